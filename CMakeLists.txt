@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(popsim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Population games with transit delays: exact agents, mean field, rate tuning")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(POPSIM_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(POPSIM_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(POPSIM_WERROR "Treat warnings as errors (on when CI=true)" OFF)
+if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
+  set(POPSIM_WERROR ON)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)            # Boost.Random is header-only
+find_package(TBB REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 REQUIRED CONFIG)
+
+add_library(popsim_warnings INTERFACE)
+target_compile_options(popsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${POPSIM_WERROR}>:-Werror>)
+
+file(GLOB_RECURSE POPSIM_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/popsim/*.cpp)
+add_library(popsim_core STATIC ${POPSIM_CORE_SOURCES})
+add_library(popsim::core ALIAS popsim_core)
+target_include_directories(popsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(popsim_core PUBLIC POPSIM_VERSION="${PROJECT_VERSION}"
+                           POPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(popsim_core PUBLIC Eigen3::Eigen Boost::headers TBB::tbb fmt::fmt
+                      nlohmann_json::nlohmann_json PkgConfig::TOMLPP
+                      PRIVATE popsim_warnings)
+
+file(GLOB POPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(popsim ${POPSIM_CLI_SOURCES})
+target_link_libraries(popsim PRIVATE popsim::core CLI11::CLI11 popsim_warnings)
+
+if(POPSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POPSIM_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED CONFIG)
+file(GLOB POPSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(POPSIM_BENCH_SOURCES)
+  add_executable(popsim_bench ${POPSIM_BENCH_SOURCES})
+  target_link_libraries(popsim_bench PRIVATE popsim::core benchmark::benchmark_main popsim_warnings)
+endif()

@@ -1,0 +1,40 @@
+// A recorded path: at each output time the in-game shares x, the shares in transit to each
+// strategy y (y_i = sum_j y_ji) and the rate in force. Derived columns (y, storage, dist_ne)
+// are computed when written, from these.
+#pragma once
+
+#include <vector>
+
+#include "popsim/core/types.hpp"
+
+namespace popsim {
+
+class Trajectory {
+ public:
+  explicit Trajectory(Index strategies = 0) : n_(strategies) {}
+
+  void reserve(Index rows) { values_.reserve(static_cast<std::size_t>(rows * stride())); }
+  void append(Time t, const Vector& x, const Vector& y_to, double lambda) {
+    times_.push_back(t);
+    values_.insert(values_.end(), x.data(), x.data() + n_);
+    values_.insert(values_.end(), y_to.data(), y_to.data() + n_);
+    values_.push_back(lambda);
+  }
+
+  Index strategies() const { return n_; }
+  Index rows() const { return static_cast<Index>(times_.size()); }
+  Time time(Index r) const { return times_[static_cast<std::size_t>(r)]; }
+  Eigen::Map<const Vector> x(Index r) const { return {row(r), n_}; }
+  Eigen::Map<const Vector> y(Index r) const { return {row(r) + n_, n_}; }
+  double lambda(Index r) const { return row(r)[2 * n_]; }
+
+ private:
+  Index stride() const { return 2 * n_ + 1; }
+  const double* row(Index r) const { return values_.data() + r * stride(); }
+
+  Index n_;
+  std::vector<Time> times_;
+  std::vector<double> values_;
+};
+
+}  // namespace popsim

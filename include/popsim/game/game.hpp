@@ -1,0 +1,59 @@
+// Payoff maps p = F(x) on the extended state space X_ext = {x >= 0, sum x <= 1}, with their
+// Jacobians. The concrete maps are small structs with inline evaluation so that hot loops can
+// std::visit once and then call them without indirection.
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "popsim/core/types.hpp"
+
+namespace popsim {
+
+// F(x) = A x + c. The paper's rock-paper-scissors game is the matrix game
+// A = [[0, -a, b], [b, 0, -a], [-a, b, 0]], c = 0.
+struct LinearGame {
+  Matrix A;
+  Vector c;
+
+  Index size() const { return A.rows(); }
+  void payoff(const Vector& x, Vector& p) const { p.noalias() = A * x + c; }
+  Matrix jacobian(const Vector& /*x*/) const { return A; }
+};
+
+// Task allocation / routing: F_i(x) = -(alpha_i + beta_i x_i^exponent), exponent >= 1 so that
+// DF stays bounded on X_ext (the paper's Assumption 1).
+struct CongestionGame {
+  Vector alpha;
+  Vector beta;
+  double exponent = 1.0;
+
+  Index size() const { return alpha.size(); }
+  void payoff(const Vector& x, Vector& p) const;
+  Matrix jacobian(const Vector& x) const;
+};
+
+class Game {
+ public:
+  using Model = std::variant<LinearGame, CongestionGame>;
+
+  static Game rps(double a, double b);
+  static Game matrix(Matrix A, Vector c);
+  static Game congestion(Vector alpha, Vector beta, double exponent);
+
+  Index size() const;
+  void payoff(const Vector& x, Vector& p) const;
+  Vector payoff(const Vector& x) const;
+  Matrix jacobian(const Vector& x) const;
+  bool is_linear() const { return std::holds_alternative<LinearGame>(model_); }
+
+  const Model& model() const { return model_; }
+  const std::string& kind() const { return kind_; }  // "rps", "matrix" or "congestion"
+
+ private:
+  Game(std::string kind, Model model) : kind_(std::move(kind)), model_(std::move(model)) {}
+  std::string kind_;
+  Model model_;
+};
+
+}  // namespace popsim

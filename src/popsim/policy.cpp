@@ -1,0 +1,46 @@
+#include "popsim/rate/policy.hpp"
+
+#include <cmath>
+
+#include "popsim/protocol/storage.hpp"
+
+namespace popsim {
+
+bool Algorithm1::observe(const Observation& obs, double& lambda) {
+  // Tolerance of a few ulps: t comes from an integer step counter, t_last + 2 d_max may not.
+  if (obs.t < t_last + 2.0 * d_max - 1e-12 * (1.0 + std::abs(obs.t))) return false;
+  const Vector grad = smith_storage_gradient(obs.p, rho);
+  const Vector vbar = smith_vector_field(obs.x, obs.p, rho);
+  const double f = M * (B * vbar.norm() + grad.norm());
+  if (!(f > 0.0)) return false;
+  const double descent = grad.dot(vbar);
+  // The paper takes gradS.Vbar <= 0 (delta-passivity); a non-negative value would give
+  // lambda <= 0 and freeze the population, so such an instant is not an update.
+  if (!(descent < 0.0)) return false;
+  if (descent + lambda * f / (1.0 - delta) < 0.0) return false;
+  lambda = -0.5 * descent / f;
+  t_last = obs.t;
+  return true;
+}
+
+RatePolicy::RatePolicy(Model model)
+    : model_(std::move(model)),
+      lambda_(std::visit([](const auto& m) { return m.initial_lambda(); }, model_)) {
+  updates_.push_back({0.0, lambda_});
+}
+
+bool RatePolicy::observe(const Observation& obs) {
+  const bool changed = std::visit([&](auto& m) { return m.observe(obs, lambda_); }, model_);
+  if (changed) updates_.push_back({obs.t, lambda_});
+  return changed;
+}
+
+std::string RatePolicy::kind() const {
+  struct Name {
+    const char* operator()(const FixedRate&) const { return "fixed"; }
+    const char* operator()(const Algorithm1&) const { return "algorithm1"; }
+  };
+  return std::visit(Name{}, model_);
+}
+
+}  // namespace popsim

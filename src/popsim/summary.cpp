@@ -1,0 +1,41 @@
+#include "popsim/io/summary.hpp"
+
+#include <cmath>
+
+namespace popsim {
+
+nlohmann::ordered_json summary_header(const std::string& command, const Scenario& scenario,
+                                      double wall_s) {
+  nlohmann::ordered_json json;
+  json["command"] = command;
+  json["scenario"] = scenario.source;
+  json["name"] = scenario.name;
+  json["version"] = POPSIM_VERSION;
+  json["wall_s"] = wall_s;
+  return json;
+}
+
+nlohmann::ordered_json rate_updates_json(const std::vector<RateUpdate>& updates) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const RateUpdate& u : updates) list.push_back({u.t, u.lambda});
+  return list;
+}
+
+nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityContext& context) {
+  nlohmann::ordered_json row = nlohmann::ordered_json::object();
+  if (path.rows() == 0) return row;
+  const Index last = path.rows() - 1;
+  const auto names = trajectory_quantities(path.strategies());
+  std::vector<double> values(names.size());
+  trajectory_quantities_row(path, last, context, values.data());
+  row["t"] = path.time(last);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (std::isnan(values[k]))
+      row[names[k]] = nullptr;
+    else
+      row[names[k]] = values[k];
+  }
+  return row;
+}
+
+}  // namespace popsim

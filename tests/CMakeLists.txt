@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE POPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(popsim_tests ${POPSIM_TEST_SOURCES})
+target_link_libraries(popsim_tests PRIVATE popsim::core GTest::gtest_main popsim_warnings)
+target_compile_definitions(popsim_tests PRIVATE
+  POPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  POPSIM_BINARY="$<TARGET_FILE:popsim>")
+add_dependencies(popsim_tests popsim)
+gtest_discover_tests(popsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Every source file must be formatted with the house style (.clang-format).
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+if(CLANG_FORMAT)
+  add_test(NAME format_check
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+endif()
+
+# Command-line tests: shell scripts in tests/cli/, each run with the popsim binary.
+file(GLOB POPSIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${POPSIM_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
+endforeach()
