@@ -3,11 +3,23 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
 #include "command.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
+
+namespace {
+
+// First SIGINT/SIGTERM: ask the running command to stop cleanly; a second one kills at once.
+extern "C" void on_stop_signal(int signal_number) {
+  popsim::request_stop();
+  std::signal(signal_number, SIG_DFL);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace popsim::cli;
@@ -48,9 +60,14 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
+  } catch (const popsim::Interrupted&) {
+    fmt::print(stderr, "popsim: interrupted; finished work was kept\n");
+    return kInterrupted;
   } catch (const popsim::InputError& e) {
     fmt::print(stderr, "popsim: error: {}\n", e.what());
     return kBadInput;

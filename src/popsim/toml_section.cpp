@@ -1,0 +1,171 @@
+#include "toml_section.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace popsim::detail {
+namespace {
+
+const char* type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+    case toml::node_type::time:
+    case toml::node_type::date_time:
+      return "a date or time";
+    default:
+      return "something else";
+  }
+}
+
+}  // namespace
+
+TomlSection::TomlSection(const toml::table* table, std::string prefix, const TomlSource& source)
+    : table_(table), prefix_(std::move(prefix)), source_(source) {}
+
+bool TomlSection::has(const std::string& key) const {
+  return table_ != nullptr && table_->contains(key);
+}
+
+InputLocation TomlSection::where(const std::string& key) const {
+  const std::string dotted = prefix_.empty() ? key : prefix_ + "." + key;
+  if (source_.overridden.count(dotted) > 0) return {"command line", 0, "--set " + dotted};
+  long line = 0;
+  if (table_ != nullptr) {
+    if (const toml::node* node = table_->get(key))
+      line = static_cast<long>(node->source().begin.line);
+    else
+      line = static_cast<long>(table_->source().begin.line);
+  }
+  return {source_.file, line, dotted};
+}
+
+InputLocation TomlSection::where() const {
+  const long line = table_ != nullptr ? static_cast<long>(table_->source().begin.line) : 0;
+  return {source_.file, line, prefix_};
+}
+
+void TomlSection::fail(const std::string& key, const std::string& what) const {
+  throw InputError(where(key), what);
+}
+
+const toml::node* TomlSection::lookup(const std::string& key) {
+  read_.insert(key);
+  return table_ != nullptr ? table_->get(key) : nullptr;
+}
+
+double TomlSection::as_number(const toml::node& node, const std::string& key) const {
+  double value = 0.0;
+  if (const auto* f = node.as_floating_point())
+    value = f->get();
+  else if (const auto* i = node.as_integer())
+    value = static_cast<double>(i->get());
+  else
+    fail(key, fmt::format("expected a number, got {}", type_name(node)));
+  if (!std::isfinite(value)) fail(key, "expected a finite number, got nan or inf");
+  return value;
+}
+
+double TomlSection::number(const std::string& key, double fallback) {
+  return optional_number(key).value_or(fallback);
+}
+
+std::optional<double> TomlSection::optional_number(const std::string& key) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return std::nullopt;
+  return as_number(*node, key);
+}
+
+long long TomlSection::integer(const std::string& key, long long fallback) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return fallback;
+  if (const auto* i = node->as_integer()) return i->get();
+  // 1e6 is a float in TOML; accept it when it is a whole number a user meant as an integer.
+  if (const auto* f = node->as_floating_point()) {
+    const double v = f->get();
+    if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.0e15)
+      return static_cast<long long>(v);
+  }
+  fail(key, "expected a whole number");
+}
+
+std::optional<std::string> TomlSection::optional_string(const std::string& key) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return std::nullopt;
+  if (const auto* s = node->as_string()) return s->get();
+  fail(key, "expected a string in double quotes");
+}
+
+std::string TomlSection::string(const std::string& key, const std::string& fallback) {
+  return optional_string(key).value_or(fallback);
+}
+
+std::optional<Vector> TomlSection::vector(const std::string& key) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (array == nullptr) fail(key, "expected an array of numbers, e.g. [0.5, 0.5]");
+  Vector v(static_cast<Index>(array->size()));
+  for (std::size_t k = 0; k < array->size(); ++k)
+    v[static_cast<Index>(k)] = as_number((*array)[k], key);
+  return v;
+}
+
+std::optional<Matrix> TomlSection::matrix(const std::string& key) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return std::nullopt;
+  const toml::array* rows = node->as_array();
+  if (rows == nullptr || rows->empty())
+    fail(key, "expected an array of rows, e.g. [[0, 1], [1, 0]]");
+  const toml::array* first = (*rows)[0].as_array();
+  if (first == nullptr) fail(key, "expected an array of rows, e.g. [[0, 1], [1, 0]]");
+  Matrix m(static_cast<Index>(rows->size()), static_cast<Index>(first->size()));
+  for (std::size_t r = 0; r < rows->size(); ++r) {
+    const toml::array* row = (*rows)[r].as_array();
+    if (row == nullptr || row->size() != first->size())
+      fail(key, fmt::format("row {} has {} entries, row 1 has {}: every row needs the same length",
+                            r + 1, row == nullptr ? 0 : row->size(), first->size()));
+    for (std::size_t c = 0; c < row->size(); ++c)
+      m(static_cast<Index>(r), static_cast<Index>(c)) = as_number((*row)[c], key);
+  }
+  return m;
+}
+
+std::optional<std::vector<long long>> TomlSection::integers(const std::string& key) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (array == nullptr) fail(key, "expected an array of whole numbers, e.g. [1000, 10000]");
+  std::vector<long long> values;
+  for (const toml::node& item : *array) {
+    const double v = as_number(item, key);
+    if (v != std::floor(v) || std::abs(v) > 9.0e15) fail(key, "expected whole numbers");
+    values.push_back(static_cast<long long>(v));
+  }
+  return values;
+}
+
+TomlSection TomlSection::section(const std::string& key) {
+  const toml::node* node = lookup(key);
+  const std::string dotted = prefix_.empty() ? key : prefix_ + "." + key;
+  if (node != nullptr && !node->is_table()) fail(key, "expected a table [" + dotted + "]");
+  return TomlSection(node != nullptr ? node->as_table() : nullptr, dotted, source_);
+}
+
+void TomlSection::reject_unread(const std::string& allowed_hint) const {
+  if (table_ == nullptr) return;
+  for (const auto& [key, node] : *table_) {
+    const std::string name(key.str());
+    if (read_.count(name) == 0) fail(name, "unknown key (allowed here: " + allowed_hint + ")");
+  }
+}
+
+}  // namespace popsim::detail

@@ -1,0 +1,62 @@
+// Reading one TOML table of a scenario with the checks every key needs: its type, its range,
+// and afterwards that no key was left unread (a typo must never fall back to a default).
+// Private to the scenario loader.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "popsim/core/error.hpp"
+#include "popsim/core/types.hpp"
+
+namespace popsim::detail {
+
+// Shared by the sections of one file: its name and the keys set on the command line.
+struct TomlSource {
+  std::string file;
+  std::set<std::string> overridden;  // dotted keys given with --set
+};
+
+class TomlSection {
+ public:
+  // `table` may be null (section absent: every key takes its default).
+  TomlSection(const toml::table* table, std::string prefix, const TomlSource& source);
+
+  bool present() const { return table_ != nullptr; }
+  bool has(const std::string& key) const;
+
+  double number(const std::string& key, double fallback);
+  std::optional<double> optional_number(const std::string& key);
+  long long integer(const std::string& key, long long fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  std::optional<std::string> optional_string(const std::string& key);
+  // Arrays of numbers; the sizes are checked by the caller against the game's n.
+  std::optional<Vector> vector(const std::string& key);
+  std::optional<Matrix> matrix(const std::string& key);
+  std::optional<std::vector<long long>> integers(const std::string& key);
+
+  // Sub-table, e.g. [game] inside the root.
+  TomlSection section(const std::string& key);
+
+  // Throws for the first key of the table that was never read.
+  void reject_unread(const std::string& allowed_hint) const;
+
+  InputLocation where(const std::string& key) const;
+  InputLocation where() const;  // the section itself
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  const toml::node* lookup(const std::string& key);
+  double as_number(const toml::node& node, const std::string& key) const;
+
+  const toml::table* table_;
+  std::string prefix_;
+  const TomlSource& source_;
+  std::set<std::string> read_;
+};
+
+}  // namespace popsim::detail
