@@ -1,0 +1,21 @@
+// Internal to the game analysis: the deterministic sample of the extended state space
+// X_ext = {x >= 0, sum x <= 1} used wherever an answer cannot be computed exactly.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "popsim/core/types.hpp"
+
+namespace popsim::detail {
+
+// The lattice {k / m : k in N^n, sum k <= m} for the largest m in [1, 64] with at most
+// max_points points, which contains 0, every vertex e_i and (for m >= n) interior points;
+// plus the barycenter 1/n and half of it. When even m = 1 is too many points, 0, the two
+// barycentric points and the first vertices up to max_points. Order: lexicographic in k.
+std::vector<Vector> extended_state_sample(Index n, std::size_t max_points);
+
+// The vertices 0, e_1, ..., e_n of X_ext.
+std::vector<Vector> extended_vertices(Index n);
+
+}  // namespace popsim::detail
