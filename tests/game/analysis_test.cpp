@@ -10,23 +10,6 @@
 namespace popsim {
 namespace {
 
-Vector vec(std::initializer_list<double> values) {
-  Vector v(static_cast<Index>(values.size()));
-  Index i = 0;
-  for (double value : values) v[i++] = value;
-  return v;
-}
-
-Matrix mat(Index rows, Index cols, std::initializer_list<double> values) {
-  Matrix m(rows, cols);
-  Index k = 0;
-  for (double value : values) {
-    m(k / cols, k % cols) = value;
-    ++k;
-  }
-  return m;
-}
-
 void expect_vector_near(const Vector& actual, const Vector& expected, double tolerance) {
   ASSERT_EQ(actual.size(), expected.size());
   for (Index i = 0; i < actual.size(); ++i)
@@ -75,7 +58,7 @@ TEST(Contractivity, CongestionWithExponentOneIsExact) {
   // DF = -diag(beta) = -diag(1, 1, 2); on the tangent space the largest value of
   // z^T DF z / |z|^2 is -1, reached at z = (1, -1, 0) (interlacing: between the two largest
   // diagonal entries, both -1).
-  const Game game = Game::congestion(vec({1.0, 2.0, 0.5}), vec({1.0, 1.0, 2.0}), 1.0);
+  const Game game = Game::congestion(Vector{{1.0, 2.0, 0.5}}, Vector{{1.0, 1.0, 2.0}}, 1.0);
   const Contractivity c = contractivity(game);
   EXPECT_TRUE(c.contractive);
   EXPECT_TRUE(c.exact);
@@ -87,7 +70,7 @@ TEST(Contractivity, NonlinearCongestionUsesTheLatticeSample) {
   // 0 at x = 0, which the sample contains. Sample size: the lattice k/m, sum k <= m, has
   // C(m + 3, 3) points; the largest m with C(m + 3, 3) + 2 <= 5000 is 29 (C(32, 3) = 4960),
   // plus the barycenter and half of it.
-  const Game game = Game::congestion(vec({0.0, 0.0, 0.0}), vec({1.0, 4.0, 1.0}), 2.0);
+  const Game game = Game::congestion(Vector{{0.0, 0.0, 0.0}}, Vector{{1.0, 4.0, 1.0}}, 2.0);
   const Contractivity c = contractivity(game);
   EXPECT_TRUE(c.contractive);
   EXPECT_FALSE(c.exact);
@@ -97,7 +80,7 @@ TEST(Contractivity, NonlinearCongestionUsesTheLatticeSample) {
 
 TEST(Contractivity, OneStrategyIsTriviallyContractive) {
   // The tangent space of a one-point simplex is {0}.
-  const Contractivity c = contractivity(Game::matrix(mat(1, 1, {5.0}), Vector()));
+  const Contractivity c = contractivity(Game::matrix(Matrix{{5.0}}, Vector()));
   EXPECT_TRUE(c.contractive);
   EXPECT_EQ(c.eigenvalue, 0.0);
 }
@@ -116,12 +99,12 @@ TEST(Nash, PaperRpsHasTheUniqueEquilibriumAtTheBarycenter) {
 
 TEST(Nash, CoordinationGameHasTwoPureAndOneMixedEquilibrium) {
   // F = (x1, 2 x2): both pure states, and p1 = p2 at x1 = 2 x2, i.e. (2/3, 1/3).
-  const Game game = Game::matrix(mat(2, 2, {1.0, 0.0, 0.0, 2.0}), Vector());
+  const Game game = Game::matrix(Matrix{{1.0, 0.0}, {0.0, 2.0}}, Vector());
   const auto equilibria = nash_equilibria(game);
   ASSERT_EQ(equilibria.size(), 3u);  // decreasing lexicographic order
-  expect_vector_near(equilibria[0], vec({1.0, 0.0}), 0.0);
-  expect_vector_near(equilibria[1], vec({2.0 / 3.0, 1.0 / 3.0}), 1e-15);
-  expect_vector_near(equilibria[2], vec({0.0, 1.0}), 0.0);
+  expect_vector_near(equilibria[0], Vector{{1.0, 0.0}}, 0.0);
+  expect_vector_near(equilibria[1], Vector{{2.0 / 3.0, 1.0 / 3.0}}, 1e-15);
+  expect_vector_near(equilibria[2], Vector{{0.0, 1.0}}, 0.0);
   // Not contractive: the tangent direction (1, -1)/sqrt 2 gives (1 + 2)/2 = 3/2.
   EXPECT_NEAR(contractivity(game).eigenvalue, 1.5, 1e-12);
 }
@@ -130,20 +113,20 @@ TEST(Nash, WeaklyDominatedStrategyCanStillBeAnEquilibrium) {
   // F = (x1 + x2, x2): p1 - p2 = x1 >= 0, strategy 2 is weakly dominated. (1, 0): p = (1, 0),
   // an equilibrium. (0, 1): p = (1, 1), also one. Interior: p1 = p2 needs x1 = 0. The full
   // support's system returns (0, 1) again, which must be reported once.
-  const Game game = Game::matrix(mat(2, 2, {1.0, 1.0, 0.0, 1.0}), Vector());
+  const Game game = Game::matrix(Matrix{{1.0, 1.0}, {0.0, 1.0}}, Vector());
   const auto equilibria = nash_equilibria(game);
   ASSERT_EQ(equilibria.size(), 2u);
-  expect_vector_near(equilibria[0], vec({1.0, 0.0}), 0.0);
-  expect_vector_near(equilibria[1], vec({0.0, 1.0}), 0.0);
+  expect_vector_near(equilibria[0], Vector{{1.0, 0.0}}, 0.0);
+  expect_vector_near(equilibria[1], Vector{{0.0, 1.0}}, 0.0);
 }
 
 TEST(Nash, StrictlyDominatedStrategyIsNeverUsed) {
   // F = (2, x1, 1), i.e. A = [[0,0,0],[1,0,0],[0,0,0]] and c = (2, 0, 1): p2 = x1 <= 1 < 2 and
   // p3 = 1 < 2 everywhere, so the unique equilibrium is e_1.
-  const Game game = Game::matrix(mat(3, 3, {0, 0, 0, 1, 0, 0, 0, 0, 0}), vec({2.0, 0.0, 1.0}));
+  const Game game = Game::matrix(Matrix{{0, 0, 0}, {1, 0, 0}, {0, 0, 0}}, Vector{{2.0, 0.0, 1.0}});
   const auto equilibria = nash_equilibria(game);
   ASSERT_EQ(equilibria.size(), 1u);
-  expect_vector_near(equilibria[0], vec({1.0, 0.0, 0.0}), 0.0);
+  expect_vector_near(equilibria[0], Vector{{1.0, 0.0, 0.0}}, 0.0);
 }
 
 TEST(Nash, DegenerateGameReportsOneRepresentativePerFace) {
@@ -151,22 +134,22 @@ TEST(Nash, DegenerateGameReportsOneRepresentativePerFace) {
   // give the solution nearest the face's barycenter: e_1, e_2 and (1/2, 1/2).
   const auto equilibria = nash_equilibria(Game::matrix(Matrix::Zero(2, 2), Vector()));
   ASSERT_EQ(equilibria.size(), 3u);
-  expect_vector_near(equilibria[0], vec({1.0, 0.0}), 0.0);
-  expect_vector_near(equilibria[1], vec({0.5, 0.5}), 1e-15);
-  expect_vector_near(equilibria[2], vec({0.0, 1.0}), 0.0);
+  expect_vector_near(equilibria[0], Vector{{1.0, 0.0}}, 0.0);
+  expect_vector_near(equilibria[1], Vector{{0.5, 0.5}}, 1e-15);
+  expect_vector_near(equilibria[2], Vector{{0.0, 1.0}}, 0.0);
 }
 
 TEST(Nash, CongestionGameByExtragradientEqualizesPayoffsOnTheSupport) {
   // Costs alpha_i + beta_i x_i = L on the support. All three: x = (L-1, L-2, (L-0.5)/2) sums
   // to 1 at L = 1.7, x2 < 0. Without strategy 2: 1.5 L - 1.25 = 1, L = 1.5, x = (0.5, 0, 0.5);
   // strategy 2 costs 2 > 1.5 there.
-  const Game game = Game::congestion(vec({1.0, 2.0, 0.5}), vec({1.0, 1.0, 2.0}), 1.0);
+  const Game game = Game::congestion(Vector{{1.0, 2.0, 0.5}}, Vector{{1.0, 1.0, 2.0}}, 1.0);
   const NashResult result = find_nash_equilibria(game);
   EXPECT_EQ(result.method, "extragradient");
   EXPECT_TRUE(result.exhaustive);  // beta > 0: strictly monotone, unique
   ASSERT_EQ(result.equilibria.size(), 1u);
   const Vector& x = result.equilibria[0];
-  expect_vector_near(x, vec({0.5, 0.0, 0.5}), 1e-12);
+  expect_vector_near(x, Vector{{0.5, 0.0, 0.5}}, 1e-12);
   const Vector p = game.payoff(x);
   EXPECT_NEAR(p[0], -1.5, 1e-12);
   EXPECT_NEAR(p[2], -1.5, 1e-12);
@@ -175,10 +158,10 @@ TEST(Nash, CongestionGameByExtragradientEqualizesPayoffsOnTheSupport) {
 
 TEST(Nash, NonlinearCongestionGame) {
   // Costs x1^2 = 4 x2^2: x1 = 2 x2, so (2/3, 1/3).
-  const Game game = Game::congestion(vec({0.0, 0.0}), vec({1.0, 4.0}), 2.0);
+  const Game game = Game::congestion(Vector{{0.0, 0.0}}, Vector{{1.0, 4.0}}, 2.0);
   const auto equilibria = nash_equilibria(game);
   ASSERT_EQ(equilibria.size(), 1u);
-  expect_vector_near(equilibria[0], vec({2.0 / 3.0, 1.0 / 3.0}), 1e-12);
+  expect_vector_near(equilibria[0], Vector{{2.0 / 3.0, 1.0 / 3.0}}, 1e-12);
 }
 
 TEST(Nash, LargeLinearGameUsesExtragradient) {
@@ -198,7 +181,7 @@ TEST(Nash, LargeLinearGameUsesExtragradient) {
 }
 
 TEST(Nash, OneStrategy) {
-  const auto equilibria = nash_equilibria(Game::matrix(mat(1, 1, {-3.0}), vec({1.0})));
+  const auto equilibria = nash_equilibria(Game::matrix(Matrix{{-3.0}}, Vector{{1.0}}));
   ASSERT_EQ(equilibria.size(), 1u);
   EXPECT_EQ(equilibria[0][0], 1.0);
 }
@@ -206,19 +189,20 @@ TEST(Nash, OneStrategy) {
 TEST(Nash, GapAndCheck) {
   // Paper RPS at e_1: p = (0, 2, -1), gap = 2 - 0 = 2.
   const Game game = Game::rps(1.0, 2.0);
-  EXPECT_DOUBLE_EQ(nash_gap(game, vec({1.0, 0.0, 0.0})), 2.0);
+  EXPECT_DOUBLE_EQ(nash_gap(game, Vector{{1.0, 0.0, 0.0}}), 2.0);
   EXPECT_TRUE(is_nash_equilibrium(game, Vector::Constant(3, 1.0 / 3.0)));
-  EXPECT_FALSE(is_nash_equilibrium(game, vec({1.0, 0.0, 0.0})));
-  EXPECT_FALSE(is_nash_equilibrium(game, vec({0.5, 0.5, 0.5})));  // not on the simplex
-  EXPECT_FALSE(is_nash_equilibrium(game, vec({0.5, 0.5})));       // wrong size
+  EXPECT_FALSE(is_nash_equilibrium(game, Vector{{1.0, 0.0, 0.0}}));
+  EXPECT_FALSE(is_nash_equilibrium(game, Vector{{0.5, 0.5, 0.5}}));  // not on the simplex
+  EXPECT_FALSE(is_nash_equilibrium(game, Vector{{0.5, 0.5}}));       // wrong size
 }
 
 TEST(Nash, ProjectionOntoTheSimplex) {
   // (0.6, 0.5, -1): tau = (0.6 + 0.5 - 1)/2 = 0.05 keeps the two largest, giving (0.55, 0.45, 0).
-  expect_vector_near(project_to_simplex(vec({0.6, 0.5, -1.0})), vec({0.55, 0.45, 0.0}), 1e-15);
-  expect_vector_near(project_to_simplex(vec({0.5, 0.5, 0.5})), Vector::Constant(3, 1.0 / 3.0),
+  expect_vector_near(project_to_simplex(Vector{{0.6, 0.5, -1.0}}), Vector{{0.55, 0.45, 0.0}},
                      1e-15);
-  expect_vector_near(project_to_simplex(vec({3.0, 0.0, 0.0})), vec({1.0, 0.0, 0.0}), 0.0);
+  expect_vector_near(project_to_simplex(Vector{{0.5, 0.5, 0.5}}), Vector::Constant(3, 1.0 / 3.0),
+                     1e-15);
+  expect_vector_near(project_to_simplex(Vector{{3.0, 0.0, 0.0}}), Vector{{1.0, 0.0, 0.0}}, 0.0);
 }
 
 // ---- Admissible revision scale ----
@@ -234,7 +218,7 @@ TEST(AdmissibleScale, SmithOnPaperRpsIsExactlyOneQuarter) {
 
 TEST(AdmissibleScale, SmithWithConstantPayoffs) {
   // F = c = (1, 0, 3): from strategy 2, [1]_+ + [3]_+ = 4, so 1/4. F = 0: nothing to bound.
-  const Game constant = Game::matrix(Matrix::Zero(3, 3), vec({1.0, 0.0, 3.0}));
+  const Game constant = Game::matrix(Matrix::Zero(3, 3), Vector{{1.0, 0.0, 3.0}});
   EXPECT_EQ(largest_admissible_scale(constant, Protocol(Smith{})), 0.25);
   const Game zero = Game::matrix(Matrix::Zero(3, 3), Vector());
   EXPECT_EQ(largest_admissible_scale(zero, Protocol(Smith{})),
@@ -244,7 +228,7 @@ TEST(AdmissibleScale, SmithWithConstantPayoffs) {
 TEST(AdmissibleScale, SmithOnCongestionIsExactAtTheVertices) {
   // At e_2, p = -(1, 3, 0.5): from strategy 2, [2]_+ + [2.5]_+ = 4.5, the largest (e_1: 1.5,
   // e_3: 2, 0: 2.5). rho_max = 1/4.5 = 2/9.
-  const Game game = Game::congestion(vec({1.0, 2.0, 0.5}), vec({1.0, 1.0, 2.0}), 1.0);
+  const Game game = Game::congestion(Vector{{1.0, 2.0, 0.5}}, Vector{{1.0, 1.0, 2.0}}, 1.0);
   const AdmissibleScale s = admissible_scale(game, Protocol(Smith{}));
   EXPECT_TRUE(s.exact);
   EXPECT_DOUBLE_EQ(s.value, 2.0 / 9.0);
@@ -275,7 +259,7 @@ TEST(AdmissibleScale, LogitIsAlwaysAdmissible) {
 }
 
 TEST(AdmissibleScale, OneStrategyNeverSwitches) {
-  const Game game = Game::matrix(mat(1, 1, {2.0}), vec({1.0}));
+  const Game game = Game::matrix(Matrix{{2.0}}, Vector{{1.0}});
   EXPECT_EQ(largest_admissible_scale(game, Protocol(Smith{})),
             std::numeric_limits<double>::infinity());
   EXPECT_EQ(largest_admissible_scale(game, Protocol(Bnn{})),

@@ -10,15 +10,8 @@
 namespace popsim {
 namespace {
 
-Vector vec(std::initializer_list<double> values) {
-  Vector v(static_cast<Index>(values.size()));
-  Index i = 0;
-  for (double value : values) v[i++] = value;
-  return v;
-}
-
-const Vector kX = vec({0.5, 0.25, 0.25});
-const Vector kP = vec({1.0, 3.0, 2.0});
+const Vector kX = Vector{{0.5, 0.25, 0.25}};
+const Vector kP = Vector{{1.0, 3.0, 2.0}};
 constexpr double kRho = 0.25;
 
 TEST(SmithStorage, Value) {
