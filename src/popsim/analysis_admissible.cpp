@@ -121,7 +121,7 @@ double max_over_sample(const Game& game, const Protocol& unit, Matrix& work) {
 
 AdmissibleScale admissible_scale(const Game& game, const Protocol& protocol) {
   // Logit probabilities are a distribution over all strategies for every eta.
-  if (std::holds_alternative<Logit>(protocol.model())) return {kInfinity, true};
+  if (std::holds_alternative<Logit>(protocol.model()) || game.size() == 0) return {kInfinity, true};
   const Protocol unit = unit_scale(protocol);
   Matrix work;
   AdmissibleScale result;

@@ -216,6 +216,12 @@ TEST(AdmissibleScale, SmithOnPaperRpsIsExactlyOneQuarter) {
   EXPECT_EQ(largest_admissible_scale(Game::rps(1.0, 2.0), Protocol(Smith{0.1})), 0.25);
 }
 
+TEST(AdmissibleScale, SmithOnGeneralRps) {
+  // At e_1, p = (0, b, -a): from strategy 3, a + (a + b) = 2a + b; from 1 only b. By symmetry
+  // the same at e_2, e_3, and 0 at x = 0. rho_max = 1 / (2a + b) = 1/7 for a = 2, b = 3.
+  EXPECT_DOUBLE_EQ(largest_admissible_scale(Game::rps(2.0, 3.0), Protocol(Smith{})), 1.0 / 7.0);
+}
+
 TEST(AdmissibleScale, SmithWithConstantPayoffs) {
   // F = c = (1, 0, 3): from strategy 2, [1]_+ + [3]_+ = 4, so 1/4. F = 0: nothing to bound.
   const Game constant = Game::matrix(Matrix::Zero(3, 3), Vector{{1.0, 0.0, 3.0}});
