@@ -1,5 +1,6 @@
 // The popsim program: argument parsing and dispatch only; the work is in popsim::core.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -47,6 +48,15 @@ int main(int argc, char** argv) {
     runners.emplace_back(app.get_subcommand(command.name), std::move(runner));
   }
 
+  // CLI11 would only say that a subcommand is required; name the word and the choices.
+  std::vector<std::string> names;
+  for (const Command& command : registry) names.push_back(command.name);
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    fmt::print(stderr, "popsim: error: unknown command '{}' (allowed: {}); see popsim --help\n",
+               argv[1], fmt::join(names, ", "));
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,8 +4,8 @@
 # A case passes when popsim exits with that status, prints the fragment on stderr, does not
 # crash, and writes nothing.
 set -u
-popsim=$1
-root=$2
+popsim=$(realpath "$1")
+root=$(realpath "$2")
 failures=0
 count=0
 for case_file in "$root"/tests/bad_inputs/*.toml; do
