@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# tools/plot.py on the synthetic popsim output folders in tests/data/plot/ (see make_fixtures.py
+# there): the figures each folder allows, the formats, --help, and clear errors without a
+# traceback for missing or malformed input.   Usage: bash plot_test.sh <popsim-binary> <repo-root>
+# (the binary is not used: plot.py reads files only).
+set -uo pipefail
+root=${2:?usage: plot_test.sh <popsim-binary> <repo-root>}
+plot=$root/tools/plot.py
+data=$root/tests/data/plot
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+# Runs plot.py, keeping its exit status in $status, stdout in $work/out, stderr in $work/err.
+run_plot() {
+  "$plot" "$@" >"$work/out" 2>"$work/err"
+  status=$?
+  if grep -q Traceback "$work/err"; then
+    fail "plot.py $*: traceback on stderr"
+    cat "$work/err" >&2
+  fi
+}
+
+expect_ok() {
+  run_plot "$@"
+  [ "$status" -eq 0 ] || { fail "plot.py $*: exit $status, expected 0"; cat "$work/err" >&2; }
+}
+
+# expect_error PATTERN ARGS...: exit 2 and a 'plot.py: error: ...PATTERN' line on stderr.
+expect_error() {
+  local pattern=$1
+  shift
+  run_plot "$@"
+  [ "$status" -eq 2 ] || fail "plot.py $*: exit $status, expected 2"
+  grep -q "^plot.py: error: .*$pattern" "$work/err" ||
+    { fail "plot.py $*: stderr lacks 'plot.py: error: ...$pattern'"; cat "$work/err" >&2; }
+}
+
+# A PNG of a column-wide figure: the signature, more than 10 kB, 3.4 in at 300 dpi = 1020 px.
+check_png() {
+  local file=$1 width=${2:-1020}
+  [ -f "$file" ] || { fail "$file: not written"; return; }
+  [ "$(head -c 4 "$file" | tail -c 3)" = PNG ] || fail "$file: not a PNG"
+  local size
+  size=$(wc -c <"$file")
+  [ "$size" -gt 10240 ] || fail "$file: only $size bytes"
+  local w
+  w=$(od -An -tu1 -j16 -N4 "$file" | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')
+  [ "$w" -eq "$width" ] || fail "$file: $w px wide, expected $width"
+}
+
+/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null ||
+  { echo "FAIL: /usr/bin/python3 lacks matplotlib or numpy; run tools/setup" >&2; exit 1; }
+[ -x "$plot" ] || fail "$plot is not executable"
+
+# --help documents the use.
+expect_ok --help
+grep -q "^usage: plot.py" "$work/out" || fail "--help: no usage line"
+cp "$work/out" "$work/help"
+for figure in run trajectory lambda simplex validation; do
+  grep -q "^ *$figure " "$work/help" || fail "--help does not list '$figure'"
+  expect_ok "$figure" --help
+  grep -q "^usage: plot.py $figure" "$work/out" || fail "$figure --help: no usage line"
+done
+
+# A fixed-rate run folder: trajectory, simplex and validation; no lambda figure (rate is fixed).
+expect_ok run "$data/fig1" --out "$work/fig1"
+for figure in trajectory simplex validation; do check_png "$work/fig1/$figure.png"; done
+[ ! -e "$work/fig1/lambda.png" ] || fail "fig1: lambda.png written for a fixed rate"
+grep -q "skipped lambda" "$work/out" || fail "fig1: no note that lambda was skipped"
+[ ! -e "$data/fig1/figures" ] || fail "run --out wrote into the fixture folder"
+
+# A tuned run folder (Algorithm 1): the lambda figure too.
+expect_ok run "$data/tuned" --out "$work/tuned" --quiet
+for figure in trajectory lambda simplex; do check_png "$work/tuned/$figure.png"; done
+[ ! -s "$work/out" ] || fail "--quiet printed: $(cat "$work/out")"
+
+# One command's folder, the default figure folder DIR/figures, and SVG / PDF.
+cp -r "$data/fig1/validate" "$work/validate"
+expect_ok run "$work/validate" --format svg
+grep -q "<svg" "$work/validate/figures/validation.svg" || fail "run --format svg: no SVG written"
+expect_ok trajectory "$data/fig1/meanfield" --ensemble "$data/fig1/ensemble" --out "$work/t.svg"
+grep -q "<svg" "$work/t.svg" || fail "trajectory --out t.svg: not an SVG"
+expect_ok simplex "$data/fig1/meanfield/trajectory.csv" \
+  --replicate "$data/fig1/ensemble/replicate0" --format pdf --out "$work/simplex"
+[ "$(head -c 5 "$work/simplex.pdf")" = "%PDF-" ] || fail "simplex --format pdf: not a PDF"
+
+# The single figures, restyled.
+expect_ok trajectory "$data/fig1/meanfield" --layout side --out "$work/side.png"
+check_png "$work/side.png" 2100
+expect_ok lambda "$data/tuned/meanfield" --ensemble "$data/tuned/ensemble" --width 5 \
+  --time-axis linear --title "Algorithm 1" --out "$work/lambda.png"
+check_png "$work/lambda.png" 1500
+expect_ok validation "$data/fig1/validate/validation.csv" --out "$work/validation.png"
+check_png "$work/validation.png"
+
+# A folder lacking a file, wrong input and wrong usage: exit 2, a clear message, no traceback.
+expect_error "incomplete/meanfield/trajectory.csv: file not found" run "$data/incomplete"
+expect_error "no such folder" run "$work/nowhere"
+expect_error "no popsim output here" run "$data"
+expect_error "validation.csv: file not found" validation "$data/fig1/meanfield"
+expect_error "unexpected header 't,quantity,.*ensemble.csv" \
+  trajectory "$data/fig1/ensemble/ensemble.csv"
+mkdir -p "$work/bad"
+printf 't,x1,x2,y1,y2,y,lambda,storage,dist_ne\n0,0.5,0.5,0,0,0,1,,\n1,0.5,oops,0,0,0,1,,\n' \
+  >"$work/bad/trajectory.csv"
+expect_error "line 3, column 'x2': 'oops' is not a number" trajectory "$work/bad"
+printf 't,x1,x2,y1,y2,y,lambda\n0,0.5,0.5,0,0,0,1\n1,0.5\n' >"$work/bad/trajectory.csv"
+expect_error "line 3: 2 fields, the header has 7" trajectory "$work/bad"
+printf 't,x1,x2,y1,y2,y,lambda\n0,0.5,0.5,0,0,0,1\n1,0.5,0.5,0,0,0,1\n' >"$work/bad/trajectory.csv"
+expect_error "simplex plot needs 3" simplex "$work/bad/trajectory.csv" --out "$work/bad/s.png"
+echo '{"command": "meanfield", "lambda_updates": 3' >"$work/bad/summary.json"
+expect_error "summary.json: not valid JSON" lambda "$work/bad"
+echo '{"command": "meanfield", "lambda_updates": [[0, "fast"]]}' >"$work/bad/summary.json"
+expect_error "'lambda_updates' must be a non-empty list of \[t, lambda\]" lambda "$work/bad"
+expect_error "unknown figure format '.jpg'" validation "$data/fig1/validate" --out "$work/v.jpg"
+run_plot trajectory
+[ "$status" -eq 2 ] || fail "trajectory without input: exit $status, expected 2"
+run_plot run "$data/fig1" --format gif
+[ "$status" -eq 2 ] || fail "--format gif: exit $status, expected 2"
+[ ! -e "$work/bad/s.png" ] || fail "a figure was written despite the error"
+
+if [ "$failures" -gt 0 ]; then
+  echo "plot_test: $failures failure(s)" >&2
+  exit 1
+fi
+echo "plot_test: all checks passed"
