@@ -15,6 +15,14 @@ The time axis is logarithmic for a tuned run (lambda changes) whose output times
 decades or more, e.g. Algorithm 1 over a horizon of 10^4 (--time-axis overrides); lambda is
 on a log axis whenever it changes. Strategy i has the same color in every figure.
 
+inputs: what popsim writes (see INTERFACE.md). A `popsim run` folder DIR holds
+  DIR/meanfield/   trajectory.csv, summary.json (lambda_updates: the exact update times)
+  DIR/ensemble/    ensemble.csv, summary.json, replicate0/trajectory.csv (optional)
+  DIR/validate/    validation.csv, summary.json (slope)
+  DIR/simulate/    trajectory.csv, summary.json (optional)
+and `run DIR` draws what is there into DIR/figures/. DIR may also be one command's folder.
+FILE_OR_DIR is the file itself or the folder that holds it.
+
 examples:
   tools/plot.py run out/paper-fig1                    # every figure the folder allows
   tools/plot.py run out/paper-fig1 --format pdf --out paper/figs
@@ -23,6 +31,7 @@ examples:
   tools/plot.py lambda out/fig3/meanfield --ensemble out/fig3/ensemble
   tools/plot.py simplex out/fig1/meanfield --replicate out/fig1/ensemble/replicate0
   tools/plot.py validation out/fig1/validate
+  tools/plot.py run --help                            # the options of one figure
 
 exit status: 0 figures written; 2 bad usage, or an input file missing or malformed.
 """
@@ -34,8 +43,8 @@ import os
 import sys
 import tempfile
 
-# Imported by import_libraries() once the command line is understood, so that --help and usage
-# errors are quick and a missing package is reported like any other error.
+# Imported once the command line is understood (numpy) and the input read (matplotlib), so that
+# --help and errors come quickly and a missing package is reported like any other error.
 mpl = np = plt = None
 
 FORMATS = ("png", "pdf", "svg")
@@ -295,18 +304,35 @@ class Style:
         self.dpi, self.time_axis, self.title = args.dpi, args.time_axis, args.title
 
 
-def import_libraries():
-    global mpl, np, plt
-    try:  # Debian's python3-matplotlib and python3-numpy (tools/setup installs them)
-        import matplotlib
-
-        matplotlib.use("Agg")  # files only, no display
-        import matplotlib.pyplot
+def import_numpy():
+    global np
+    try:  # Debian's python3-numpy (tools/setup installs it)
         import numpy
-    except ImportError as missing:
-        raise PlotError(sys.executable, f"the Python module '{missing.name}' is missing; "
-                        "tools/setup installs it (python3-matplotlib, python3-numpy)") from None
-    mpl, np, plt = matplotlib, numpy, matplotlib.pyplot
+    except ImportError:
+        raise missing_module("numpy") from None
+    np = numpy
+
+
+def new_figure(style):
+    """A figure of the style's size; matplotlib is imported on the first one, so that reading
+    errors are reported without waiting for it."""
+    global mpl, plt
+    if plt is None:
+        try:  # Debian's python3-matplotlib (tools/setup installs it)
+            import matplotlib
+
+            matplotlib.use("Agg")  # files only, no display
+            import matplotlib.pyplot
+        except ImportError:
+            raise missing_module("matplotlib") from None
+        mpl, plt = matplotlib, matplotlib.pyplot
+        apply_style()
+    return plt.figure(figsize=(style.width, style.height))
+
+
+def missing_module(name):
+    return PlotError(sys.executable, f"the Python module '{name}' is missing; tools/setup "
+                     "installs it (python3-matplotlib, python3-numpy)")
 
 
 def apply_style():
@@ -450,7 +476,7 @@ def trajectory_figure(path_, ensemble, style, layout):
     times = all_times(path_, ensemble)
     log = log_time_wanted(times, style.time_axis, tuned(path_, ensemble))
     stacked = layout == "stacked"
-    fig = plt.figure(figsize=(style.width, style.height))
+    fig = new_figure(style)
     if stacked:
         axes = fig.subplots(2, 1, sharex=True)
         legend_ax = axes[0]
@@ -498,7 +524,8 @@ def lambda_figure(path_, ensemble, style):
     if log:  # from a decade below the first update or output time, so lambda_0 shows too
         moments = np.concatenate((times, updates[:, 0] if updates is not None else []))
         start = 10 ** math.floor(math.log10(moments[moments > 0].min()) + 1e-9)
-    fig, ax = plt.subplots(figsize=(style.width, style.height))
+    fig = new_figure(style)
+    ax = fig.subplots()
     values = []
     if stats is not None:
         draw_statistics(ax, stats, "0.35", log)  # gray: lambda is no strategy's
@@ -560,7 +587,8 @@ def simplex_figure(path_, replicate, style, shares):
     for source in (path_, replicate):
         if source is not None and source.n != 3:
             raise PlotError(source.path, f"has {source.n} strategies; the simplex plot needs 3")
-    fig, ax = plt.subplots(figsize=(style.width, style.height))
+    fig = new_figure(style)
+    ax = fig.subplots()
     ax.set_aspect("equal")
     ax.axis("off")
     draw_simplex_frame(ax)
@@ -582,7 +610,8 @@ def simplex_figure(path_, replicate, style, shares):
 
 def validation_figure(validation, style):
     """Sup error against N, log-log, with 95% confidence intervals and an N^(-1/2) line."""
-    fig, ax = plt.subplots(figsize=(style.width, style.height))
+    fig = new_figure(style)
+    ax = fig.subplots()
     N, error, ci = validation.N, validation.sup_error, validation.ci95
     # A lower end of the interval at or below 0 cannot be drawn on a log axis: stop just above.
     below = np.minimum(ci, error * (1 - 1e-3))
@@ -668,11 +697,14 @@ FIGURE_SIZES = {"trajectory": (COLUMN_WIDTH, 4.0), "trajectory-side": (7.0, 2.4)
 
 
 def style_for(args, figure):
-    return Style(args, *FIGURE_SIZES[figure])
+    side = figure == "trajectory" and args.layout == "side"
+    return Style(args, *FIGURE_SIZES["trajectory-side" if side else figure])
 
 
-def trajectory_style(args):
-    return style_for(args, "trajectory" if args.layout == "stacked" else "trajectory-side")
+def write_figure(args, figure, path, fmt, draw):
+    """Draws the figure (draw(style) -> Figure) in the style the command line asks for."""
+    style = style_for(args, figure)
+    save(draw(style), path, fmt, style, args.quiet)
 
 
 def optional(loader, source):
@@ -686,34 +718,33 @@ def home_of(*sources):
 
 
 def command_trajectory(args):
-    path_, ensemble = optional(load_trajectory, args.source), optional(load_ensemble,
-                                                                       args.ensemble)
+    path_ = optional(load_trajectory, args.source)
+    ensemble = optional(load_ensemble, args.ensemble)
     out, fmt = output_path(args.out, home_of(path_, ensemble), "trajectory", args.format)
-    save(trajectory_figure(path_, ensemble, trajectory_style(args), args.layout), out, fmt,
-         trajectory_style(args), args.quiet)
+    write_figure(args, "trajectory", out, fmt,
+                 lambda style: trajectory_figure(path_, ensemble, style, args.layout))
 
 
 def command_lambda(args):
-    path_, ensemble = optional(load_trajectory, args.source), optional(load_ensemble,
-                                                                       args.ensemble)
+    path_ = optional(load_trajectory, args.source)
+    ensemble = optional(load_ensemble, args.ensemble)
     out, fmt = output_path(args.out, home_of(path_, ensemble), "lambda", args.format)
-    style = style_for(args, "lambda")
-    save(lambda_figure(path_, ensemble, style), out, fmt, style, args.quiet)
+    write_figure(args, "lambda", out, fmt, lambda style: lambda_figure(path_, ensemble, style))
 
 
 def command_simplex(args):
-    path_, replicate = optional(load_trajectory, args.source), optional(load_trajectory,
-                                                                        args.replicate)
+    path_ = optional(load_trajectory, args.source)
+    replicate = optional(load_trajectory, args.replicate)
     out, fmt = output_path(args.out, home_of(path_, replicate), "simplex", args.format)
-    style = style_for(args, "simplex")
-    save(simplex_figure(path_, replicate, style, args.shares), out, fmt, style, args.quiet)
+    write_figure(args, "simplex", out, fmt,
+                 lambda style: simplex_figure(path_, replicate, style, args.shares))
 
 
 def command_validation(args):
     validation = load_validation(args.source)
     out, fmt = output_path(args.out, os.path.dirname(validation.path), "validation", args.format)
-    style = style_for(args, "validation")
-    save(validation_figure(validation, style), out, fmt, style, args.quiet)
+    write_figure(args, "validation", out, fmt,
+                 lambda style: validation_figure(validation, style))
 
 
 RUN_PARTS = (("meanfield", TRAJECTORY_FILE), ("simulate", TRAJECTORY_FILE),
@@ -754,27 +785,28 @@ def command_run(args):
     path_ = optional(Trajectory, found.get("meanfield") or found.get("simulate"))
     ensemble = optional(Ensemble, found.get("ensemble"))
     replicate = find_replicate(found, path_)
+    validation = optional(Validation, found.get("validate"))  # all read before any is drawn
+
+    def write(figure, draw):
+        write_figure(args, figure, os.path.join(figures, f"{figure}.{fmt}"), fmt, draw)
+
+    def skip(figure, why):
+        if not args.quiet:
+            print(f"skipped {figure}: {why}")
+
     if path_ is not None or ensemble is not None:
-        style = trajectory_style(args)
-        save(trajectory_figure(path_, ensemble, style, args.layout),
-             os.path.join(figures, f"trajectory.{fmt}"), fmt, style, args.quiet)
+        write("trajectory", lambda style: trajectory_figure(path_, ensemble, style, args.layout))
         if tuned(path_, ensemble):
-            style = style_for(args, "lambda")
-            save(lambda_figure(path_, ensemble, style), os.path.join(figures, f"lambda.{fmt}"),
-                 fmt, style, args.quiet)
-        elif not args.quiet:
-            print("skipped lambda: the revision rate never changes")
+            write("lambda", lambda style: lambda_figure(path_, ensemble, style))
+        else:
+            skip("lambda", "the revision rate never changes")
     shown = [s for s in (path_, replicate) if s is not None]
     if shown and shown[0].n == 3:
-        style = style_for(args, "simplex")
-        save(simplex_figure(path_, replicate, style, args.shares),
-             os.path.join(figures, f"simplex.{fmt}"), fmt, style, args.quiet)
-    elif shown and not args.quiet:
-        print(f"skipped simplex: {shown[0].n} strategies, the simplex plot needs 3")
-    if "validate" in found:
-        style = style_for(args, "validation")
-        save(validation_figure(Validation(found["validate"]), style),
-             os.path.join(figures, f"validation.{fmt}"), fmt, style, args.quiet)
+        write("simplex", lambda style: simplex_figure(path_, replicate, style, args.shares))
+    elif shown:
+        skip("simplex", f"{shown[0].n} strategies, the simplex plot needs 3")
+    if validation is not None:
+        write("validation", lambda style: validation_figure(validation, style))
 
 
 def find_replicate(found, path_):
@@ -890,8 +922,7 @@ def main(argv=None):
         parser.error(f"{args.figure}: give a trajectory FILE_OR_DIR, or "
                      f"{'--replicate' if args.figure == 'simplex' else '--ensemble'}")
     try:
-        import_libraries()
-        apply_style()
+        import_numpy()
         args.handler(args)
     except PlotError as error:
         print(f"plot.py: error: {error}", file=sys.stderr)
