@@ -47,6 +47,14 @@ double worst_at(const Game& game, const Protocol& unit, const Vector& x, const V
   return std::max(max_row_sum(unit, x, game.payoff(x), work), max_row_sum(unit, x, p0, work));
 }
 
+// max |F| over the vertices of X_ext: the size of the payoffs.
+double payoff_size(const Game& game) {
+  double size = 0.0;
+  for (const Vector& x : detail::extended_vertices(game.size()))
+    size = std::max(size, game.payoff(x).cwiseAbs().maxCoeff());
+  return size;
+}
+
 // Smith's row sum sum_j [p_j - p_i]_+ peaks at a vertex of X_ext when F is linear (convex
 // piecewise linear in x) and for congestion games with beta >= 0 (p_j depends on x_j alone and
 // decreases in it, so x = e_i makes p_i smallest and every other p_j largest at once).
@@ -110,7 +118,11 @@ double max_over_sample(const Game& game, const Protocol& unit, Matrix& work) {
     scored.emplace_back(worst_at(game, unit, x, p0, work), x);
   const auto by_value = [](const auto& a, const auto& b) { return a.first > b.first; };
   std::stable_sort(scored.begin(), scored.end(), by_value);
-  double worst = std::max(scored.front().first, max_over_vertices(game, unit, work));
+  // The vertices through worst_at as well: at x = 0 nobody is in the game and only the limits
+  // s -> 0 count (bnn's and pairwise's values at s = 0 itself are conventions).
+  double worst = scored.front().first;
+  for (const Vector& x : detail::extended_vertices(n))
+    worst = std::max(worst, worst_at(game, unit, x, p0, work));
   if (n > 12) return worst;
   for (std::size_t k = 0; k < std::min<std::size_t>(4, scored.size()); ++k)
     worst = std::max(worst, refine(game, unit, p0, scored[k].second, scored[k].first, work));
@@ -128,7 +140,9 @@ AdmissibleScale admissible_scale(const Game& game, const Protocol& protocol) {
   result.exact = vertices_are_exact(game, protocol);
   const double worst =
       result.exact ? max_over_vertices(game, unit, work) : max_over_sample(game, unit, work);
-  result.value = worst > 0.0 ? 1.0 / worst : kInfinity;
+  // Row sums are payoff differences: below 1e-12 of the payoffs' size they are rounding (bnn's
+  // average payoff of equal payoffs is not always exactly that payoff), not a bound on rho.
+  result.value = worst > 1e-12 * payoff_size(game) ? 1.0 / worst : kInfinity;
   return result;
 }
 

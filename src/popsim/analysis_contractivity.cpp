@@ -8,6 +8,7 @@
 #include "analysis_sampling.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
+#include "popsim/rate/algorithm1_constants.hpp"
 
 namespace popsim {
 namespace {
@@ -78,7 +79,10 @@ Contractivity contractivity(const Game& game) {
           std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
     result.sample_size = static_cast<Index>(sample.size());
   }
-  result.contractive = result.eigenvalue <= kContractiveTolerance;
+  // Rounding in the eigenvalue is relative to the size of DF (a zero-sum game with payoffs of
+  // order 10^6 must still come out contractive).
+  result.contractive =
+      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
   return result;
 }
 

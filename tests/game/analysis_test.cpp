@@ -42,6 +42,18 @@ TEST(Contractivity, ZeroSumRpsIsContractiveAtTheBoundary) {
   EXPECT_NEAR(c.eigenvalue, 0.0, 1e-12);
 }
 
+TEST(Contractivity, ToleranceScalesWithThePayoffs) {
+  // A = (10^6 / 3) 11^T plus a skew pair: the exact tangent eigenvalue is 0 (11^T z = 0, skew
+  // parts vanish in z^T A z), but rounding leaves about 4e-11 > 1e-12 (measured), which must
+  // not flip the verdict for payoffs of this size (B ~ 2.3e6).
+  Matrix A = Matrix::Constant(7, 7, 1e6 / 3.0);
+  A(0, 1) += 3e5;
+  A(1, 0) -= 3e5;
+  const Contractivity c = contractivity(Game::matrix(A, Vector()));
+  EXPECT_TRUE(c.contractive);
+  EXPECT_NEAR(c.eigenvalue, 0.0, 1e-9);
+}
+
 TEST(Contractivity, IgnoresTheNormalDirection) {
   // A = 11^T (everybody gains from crowding): z^T A z = (sum z)^2 = 0 on the tangent space,
   // although A itself has eigenvalue 3. P A P would be 0 too, but so would be a spurious
@@ -248,6 +260,17 @@ TEST(AdmissibleScale, BnnOnPaperRpsIsOneHalf) {
   EXPECT_FALSE(s.exact);
   EXPECT_NEAR(s.value, 0.5, 1e-9);
   EXPECT_LE(s.value, 0.5);  // never above the hand-computed bound from e_1
+}
+
+TEST(AdmissibleScale, BnnWithConstantPayoffs) {
+  // F = c = (1, 0, 3): pbar = u.c >= 0 = min c, so the row sum sum_{j != i} [c_j - pbar]_+ is at
+  // most 1 + 3 = 4, reached when everybody in the game plays 2 (pbar = 0). rho_max = 1/4.
+  const Game game = Game::matrix(Matrix::Zero(3, 3), Vector{{1.0, 0.0, 3.0}});
+  EXPECT_NEAR(largest_admissible_scale(game, Protocol(Bnn{})), 0.25, 1e-12);
+  // Equal payoffs: no excess payoff anywhere (nobody in the game at x = 0 does not count).
+  const Game flat = Game::matrix(Matrix::Zero(3, 3), Vector::Constant(3, 5.0));
+  EXPECT_EQ(largest_admissible_scale(flat, Protocol(Bnn{})),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(AdmissibleScale, PairwiseOnPaperRpsIsOne) {

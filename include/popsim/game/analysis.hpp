@@ -16,7 +16,7 @@ struct Contractivity {
   bool contractive = false;
   // Largest eigenvalue of the symmetric part of DF restricted to the tangent space
   // {z : sum z = 0}: exact for linear games, the maximum over a documented deterministic sample
-  // of X_ext otherwise. Contractive when <= 1e-12.
+  // of X_ext otherwise. Contractive when <= 1e-12 max(1, B) (B = max ||DF||_2, for rounding).
   double eigenvalue = 0.0;
   bool exact = false;     // linear game (DF constant): one evaluation is the whole answer
   Index sample_size = 0;  // states of X_ext at which DF was evaluated
