@@ -30,12 +30,48 @@ Protocol unit_scale(const Protocol& protocol) {
       protocol.model());
 }
 
-// Largest row sum of the unit protocol with the in-game shares of `shares` facing payoffs p.
+// Largest row sum of the unit protocol with the in-game shares x facing payoffs p, in O(n)
+// rather than by forming the n x n matrix (the vertex scans were O(n^3), seconds for n = 1000):
+// every term [p_j - p_i]_+ of smith and pairwise is largest for the i of the lowest payoff, and
+// bnn's rows differ only in the term [p_i - pbar]_+ they leave out, smallest for that i too.
+struct LargestRowSum {
+  const Vector& x;
+  const Vector& p;
+  Matrix& work;
+  Index low;  // a strategy of the lowest payoff
+
+  double operator()(const Smith&) const {
+    double sum = 0.0;
+    for (Index j = 0; j < p.size(); ++j) sum += positive_part(p[j] - p[low]);
+    return sum;
+  }
+  double operator()(const Pairwise&) const {
+    const double s = x.sum();
+    if (s <= 0.0) return 0.0;
+    double sum = 0.0;
+    for (Index j = 0; j < p.size(); ++j) sum += (x[j] / s) * positive_part(p[j] - p[low]);
+    return sum;
+  }
+  double operator()(const Bnn&) const {
+    const double s = x.sum();
+    const double pbar = s > 0.0 ? x.dot(p) / s : 0.0;
+    double sum = 0.0;
+    for (Index j = 0; j < p.size(); ++j)
+      if (j != low) sum += positive_part(p[j] - pbar);
+    return sum;
+  }
+  double operator()(const Logit& logit) const {
+    logit.switch_probabilities(x, p, work);
+    return work.rowwise().sum().maxCoeff();
+  }
+};
+
 double max_row_sum(const Protocol& unit, const Vector& shares, const Vector& p, Matrix& work) {
   if (!p.allFinite())
     throw RuntimeFailure("the payoff map is not finite on X_ext (admissible scale analysis)");
-  unit.switch_probabilities(shares, p, work);
-  return work.rowwise().sum().maxCoeff();
+  Index low = 0;
+  p.minCoeff(&low);
+  return std::visit(LargestRowSum{shares, p, work, low}, unit.model());
 }
 
 // The worst state the agents of x can face: F at x itself (when anybody is in the game) and,

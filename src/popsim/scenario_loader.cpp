@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
 #include "popsim/io/scenario.hpp"
+#include "popsim/rate/algorithm1_constants.hpp"
 #include "scenario_overrides.hpp"
 #include "toml_section.hpp"
 
@@ -22,6 +24,12 @@ using detail::TomlSection;
 
 constexpr Count kMaxAgents = 1'000'000'000'000;  // 10^12
 constexpr double kMaxOutputRows = 1e6;
+// Bounds on the work and memory a scenario can ask for, so that a typo (a step of 1e-300, a
+// delay of 1e9) is an error now rather than a run that never ends or exhausts memory.
+constexpr Index kMaxStrategies = 1000;  // the analysis alone is O(n^3)
+constexpr double kMaxSteps = 1e9;       // mean-field steps, tau-leap steps, control points
+// The mean-field solver keeps the departures of every step within the longest delay.
+constexpr double kMaxHistorySteps = 1e7;
 
 void require(bool ok, TomlSection& section, const std::string& key, const std::string& what) {
   if (!ok) section.fail(key, what);
@@ -216,6 +224,66 @@ ValidateSpec read_validate(TomlSection s) {
   return v;
 }
 
+bool is_plain_folder_name(const std::string& name) {
+  const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
+  return !name.empty() && name != "." && name != ".." &&
+         name.find_first_of("/\\") == std::string::npos &&
+         std::none_of(name.begin(), name.end(), control);
+}
+
+// The step of the mean-field solver: meanfield.step, or the shortest positive delay when that
+// is shorter (a step never spans an arrival of its own departures).
+double meanfield_step(const Scenario& sc) {
+  double step = sc.meanfield.step;
+  for (double d : sc.delays.d.reshaped())
+    if (d > 0.0) step = std::min(step, d);
+  return step;
+}
+
+// The key that set the delays: "scale", "value" or "d" by kind.
+std::string delay_key(TomlSection delays) {
+  const std::string kind = delays.string("kind", "abs_diff");
+  if (kind == "uniform") return "value";
+  if (kind == "matrix") return "d";
+  return kind == "abs_diff" ? "scale" : "kind";
+}
+
+// The mean-field solver's steps to the horizon and its history (kMaxSteps, kMaxHistorySteps).
+void check_meanfield_work(const Scenario& sc, TomlSection& root) {
+  const double step = meanfield_step(sc);
+  const double steps = sc.time.horizon / step;
+  TomlSection delays = root.section("delays");
+  if (step < sc.meanfield.step)
+    require(steps <= kMaxSteps, delays, delay_key(delays),
+            fmt::format("the shortest positive delay {} bounds the mean-field step and gives "
+                        "{:.3g} steps to time.horizon; at most 10^9 are allowed (a delay of 0 "
+                        "means no transit)",
+                        step, steps));
+  TomlSection meanfield = root.section("meanfield");
+  require(steps <= kMaxSteps, meanfield, "step",
+          fmt::format("gives {:.3g} steps to time.horizon; at most 10^9 are allowed", steps));
+  const double spanned = sc.delays.max() / step;
+  require(spanned <= kMaxHistorySteps, delays, delay_key(delays),
+          fmt::format("the longest delay {} spans {:.3g} mean-field steps of {}: the solver would "
+                      "keep that many steps of history, at most 10^7 are allowed (shorten the "
+                      "delays or lengthen meanfield.step)",
+                      sc.delays.max(), spanned, step));
+}
+
+// The agent simulators' control points and tau-leap steps to the horizon (kMaxSteps).
+void check_agents_work(const Scenario& sc, TomlSection& root) {
+  TomlSection agents = root.section("agents");
+  const double points = sc.time.horizon / sc.agents.control_step;
+  require(
+      points <= kMaxSteps, agents, "control_step",
+      fmt::format("gives {:.3g} control points to time.horizon; at most 10^9 are allowed", points));
+  const double steps = sc.time.horizon / sc.agents.tau;
+  if (sc.agents.method == "tau-leap")
+    require(steps <= kMaxSteps, agents, "tau",
+            fmt::format("gives {:.3g} tau-leap steps to time.horizon; at most 10^9 are allowed",
+                        steps));
+}
+
 // Cross-section checks that need the whole scenario.
 void check_consistency(Scenario& sc, TomlSection& root) {
   TomlSection protocol = root.section("protocol");
@@ -233,6 +301,12 @@ void check_consistency(Scenario& sc, TomlSection& root) {
   if (sc.rate.policy == "algorithm1" && !sc.protocol.is_smith())
     root.section("rate").fail(
         "policy", "algorithm1 needs protocol.kind = \"smith\" (its storage function is Smith's)");
+  if (sc.rate.policy == "algorithm1" && !sc.rate.M) {
+    const double M = algorithm1_M(sc.strategies(), scale, jacobian_bound(sc.game), sc.delays);
+    TomlSection rate = root.section("rate");
+    require(std::isfinite(M), rate, "M",
+            "the paper's constant M overflows for this game, rho and delays; give rate.M");
+  }
 }
 
 Scenario read_scenario(const toml::table& table, const detail::TomlSource& source,
@@ -241,14 +315,15 @@ Scenario read_scenario(const toml::table& table, const detail::TomlSource& sourc
   Scenario sc;
   sc.source = path;
   sc.name = root.string("name", std::filesystem::path(path).stem().string());
-  require(!sc.name.empty() && sc.name.find_first_of("/\\") == std::string::npos && sc.name != "." &&
-              sc.name != "..",
-          root, "name", "must be a plain folder name (no slashes)");
+  require(is_plain_folder_name(sc.name), root, "name",
+          "must be a plain folder name (no slashes or control characters)");
   sc.game = read_game(root.section("game"));
   const Index n = sc.game.size();
-  if (n < 2)
-    root.section("game").fail(sc.game.kind() == "matrix" ? "A" : "alpha",
-                              fmt::format("a game needs at least 2 strategies, got {}", n));
+  if (n < 2 || n > kMaxStrategies)
+    root.section("game").fail(
+        sc.game.kind() == "matrix" ? "A" : "alpha",
+        fmt::format("a game needs at least 2 strategies and at most {}, got {}", kMaxStrategies,
+                    n));
   sc.protocol = read_protocol(root.section("protocol"));
   sc.delays = read_delays(root.section("delays"), n);
   sc.x0 = read_initial(root.section("initial"), n);
@@ -263,7 +338,9 @@ Scenario read_scenario(const toml::table& table, const detail::TomlSource& sourc
   root.reject_unread(
       "name, [game], [protocol], [delays], [initial], [rate], [time], [meanfield], [agents], "
       "[ensemble], [validate]");
-  check_consistency(sc, root);
+  check_meanfield_work(sc, root);
+  check_agents_work(sc, root);
+  check_consistency(sc, root);  // last: the admissible scale is the costliest check
   return sc;
 }
 

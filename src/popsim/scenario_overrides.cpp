@@ -24,15 +24,20 @@ std::vector<std::string> split_key(const std::string& key) {
   }
 }
 
+InputError not_a_value(const Override& o) {
+  return InputError(option(o.key), fmt::format("'{}' is not a TOML value", o.value));
+}
+
 // VALUE as TOML (1e6, [0.5, 0.5], "smith", true); a bare word that is not TOML is a string.
 toml::node_view<toml::node> parse_value(toml::table& holder, const Override& o) {
   try {
     holder = toml::parse("value = " + o.value);
+    // "1\nother = 2" parses, but is not one value.
+    if (holder.size() != 1) throw not_a_value(o);
   } catch (const toml::parse_error&) {
     const bool bare_word =
         !o.value.empty() && o.value.find_first_of("[]{}\"'=,#\n") == std::string::npos;
-    if (!bare_word)
-      throw InputError(option(o.key), fmt::format("'{}' is not a TOML value", o.value));
+    if (!bare_word) throw not_a_value(o);
     holder = toml::table{{"value", o.value}};
   }
   return holder["value"];

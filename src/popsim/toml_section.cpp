@@ -7,6 +7,10 @@
 namespace popsim::detail {
 namespace {
 
+// Every number of a scenario is at most this in magnitude: payoffs, their differences and
+// squares (the storage function), products with rates and delays then stay finite.
+constexpr double kMaxMagnitude = 1e100;
+
 const char* type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::string:
@@ -71,6 +75,10 @@ double TomlSection::as_number(const toml::node& node, const std::string& key) co
   else
     fail(key, fmt::format("expected a number, got {}", type_name(node)));
   if (!std::isfinite(value)) fail(key, "expected a finite number, got nan or inf");
+  if (std::abs(value) > kMaxMagnitude)
+    fail(key, fmt::format("expected a number of magnitude at most 1e100 (larger ones overflow the "
+                          "model's computations), got {}",
+                          value));
   return value;
 }
 

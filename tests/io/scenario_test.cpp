@@ -164,7 +164,22 @@ INSTANTIATE_TEST_SUITE_P(
                 "rate.policy", "smith"},
         BadCase{"validate_one_size", kMinimal + "[validate]\nN = [100]\n", 4, "validate.N",
                 "at least two"},
-        BadCase{"name_with_slash", "name = \"a/b\"\n" + kMinimal, 1, "name", "folder name"}),
+        BadCase{"name_with_slash", "name = \"a/b\"\n" + kMinimal, 1, "name", "folder name"},
+        // Found by hand and by the fuzzer (tests/fuzz): bounds on sizes, work and memory.
+        BadCase{"name_with_newline", "name = \"a\\nb\"\n" + kMinimal, 1, "name",
+                "control characters"},
+        BadCase{"huge_payoff", "[game]\nkind = \"rps\"\na = 1e101\n", 3, "game.a",
+                "magnitude at most 1e100"},
+        BadCase{"tiny_step", kMinimal + "[meanfield]\nstep = 1e-9\n", 4, "meanfield.step",
+                "3e+10 steps"},
+        BadCase{"tiny_delay", kMinimal + "[delays]\nkind = \"uniform\"\nvalue = 1e-9\n", 5,
+                "delays.value", "shortest positive delay"},
+        BadCase{"long_history", kMinimal + "[delays]\nscale = 1e6\n", 4, "delays.scale",
+                "at most 10^7"},
+        BadCase{"tiny_control_step", kMinimal + "[agents]\ncontrol_step = 1e-9\n", 4,
+                "agents.control_step", "control points"},
+        BadCase{"tiny_tau", kMinimal + "[agents]\nmethod = \"tau-leap\"\ntau = 1e-9\n", 5,
+                "agents.tau", "tau-leap steps"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(Scenario, OverrideErrorsNameTheOption) {
@@ -175,6 +190,36 @@ TEST(Scenario, OverrideErrorsNameTheOption) {
   EXPECT_NE(std::string(typo.what()).find("unknown key"), std::string::npos);
   const InputError bad = parse_error(kMinimal, {{"initial.x", "[0.5,"}});
   EXPECT_NE(std::string(bad.what()).find("not a TOML value"), std::string::npos);
+}
+
+TEST(Scenario, AnOverrideIsOneValue) {
+  const InputError e = parse_error(kMinimal, {{"agents.N", "5\nseed = 3"}});
+  EXPECT_EQ(e.where().key, "--set agents.N");
+  EXPECT_NE(std::string(e.what()).find("not a TOML value"), std::string::npos);
+}
+
+TEST(Scenario, TauIsBoundedOnlyForTauLeap) {
+  EXPECT_NO_THROW(parse_scenario(kMinimal + "[agents]\ntau = 1e-9\n", "s.toml"));
+}
+
+// n x n payoffs 1e100 everywhere: the payoffs never differ, so any rho is admissible, and
+// Algorithm 1's M = (1 + 2 rho B sqrt(n)) n |d| overflows for rho = 1e100 at n = 100.
+TEST(Scenario, Algorithm1ConstantMustBeFinite) {
+  const int n = 100;
+  std::string row = "[";
+  for (int j = 0; j < n; ++j) row += j == 0 ? "1e100" : ", 1e100";
+  row += "]";
+  std::string A = "[" + row;
+  for (int i = 1; i < n; ++i) A += ", " + row;
+  A += "]";
+  const std::string text = "[game]\nkind = \"matrix\"\nA = " + A +
+                           "\n[protocol]\nrho = 1e100\n[delays]\nkind = \"uniform\"\n"
+                           "value = 1e100\n[time]\nhorizon = 1e100\noutput_step = 1e100\n"
+                           "[meanfield]\nstep = 1e100\n[agents]\ncontrol_step = 1e100\n";
+  EXPECT_NO_THROW(parse_scenario(text, "s.toml"));  // the fixed rate does not need M
+  const InputError e = parse_error(text + "[rate]\npolicy = \"algorithm1\"\n");
+  EXPECT_EQ(e.where().key, "rate.M");
+  EXPECT_NO_THROW(parse_scenario(text + "[rate]\npolicy = \"algorithm1\"\nM = 1\n", "s.toml"));
 }
 
 TEST(Scenario, MissingFileIsAnInputError) {

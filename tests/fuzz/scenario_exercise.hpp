@@ -1,0 +1,129 @@
+// What the fuzz target does with one input, shared with the regression test that replays the
+// inputs the fuzzer once crashed on (regressions_test.cpp). An input is a scenario file; its
+// lines "#@set KEY=VALUE" (TOML comments, so they do not change the file) are --set overrides.
+// A scenario the loader rejects must be rejected with an InputError that names where; one it
+// accepts must satisfy the loader's promises (scenario.hpp, delays.hpp) and must be analysable
+// without exceptions, NaN or infinities where the analysis promises numbers. Any other outcome
+// throws InvariantViolation (the fuzzer lets it escape: a crash with the message).
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "popsim/core/error.hpp"
+#include "popsim/game/analysis.hpp"
+#include "popsim/io/scenario.hpp"
+
+namespace popsim::fuzz {
+
+struct InvariantViolation : std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+inline void expect(bool ok, const std::string& what) {
+  if (!ok) throw InvariantViolation(what);
+}
+
+// The analysis is run for games this small only, so that every input takes milliseconds
+// (support enumeration is exhaustive up to 10 strategies; beyond, extragradient).
+inline constexpr Index kMaxAnalyzedStrategies = 10;
+
+inline std::vector<Override> overrides_in(std::string_view text) {
+  constexpr std::string_view kMarker = "#@set ";
+  std::vector<Override> overrides;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(start, end - start);
+    if (line.substr(0, kMarker.size()) == kMarker) {
+      const std::string_view entry = line.substr(kMarker.size());
+      const std::size_t equals = entry.find('=');
+      if (equals != std::string_view::npos && equals > 0)
+        overrides.push_back(
+            {std::string(entry.substr(0, equals)), std::string(entry.substr(equals + 1))});
+    }
+    start = end + 1;
+  }
+  return overrides;
+}
+
+inline bool finite_nonnegative(const Matrix& m) {
+  return m.allFinite() && (m.array() >= 0.0).all();
+}
+
+// The loader's promises about an accepted scenario.
+inline void check_scenario(const Scenario& s) {
+  const Index n = s.strategies();
+  expect(n >= 2, "accepted a game with fewer than 2 strategies");
+  expect(s.x0.size() == n && finite_nonnegative(s.x0), "x0 is not a finite state of the game");
+  expect(std::abs(s.x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
+  expect(s.delays.d.rows() == n && s.delays.d.cols() == n, "delays do not match the game");
+  expect(finite_nonnegative(s.delays.d), "delays are not finite and >= 0");
+  expect(s.delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
+  expect(std::isfinite(s.protocol.scale()) && s.protocol.scale() > 0.0, "bad protocol scale");
+  expect(std::isfinite(s.time.horizon) && s.time.horizon > 0.0, "bad horizon");
+  expect(s.time.output_step > 0.0 && s.time.horizon / s.time.output_step <= 1e6, "bad rows");
+  expect(s.meanfield.step > 0.0 && s.meanfield.step <= s.time.output_step, "bad meanfield.step");
+  expect(std::isfinite(s.rate.lambda) && s.rate.lambda > 0.0, "bad lambda");
+  expect(s.agents.N >= 1 && s.agents.tau > 0.0 && s.agents.control_step > 0.0, "bad agents");
+  expect(s.ensemble.replicates >= 1 && s.validate.replicates >= 2, "bad replicates");
+  expect(!s.name.empty() && s.name.find('/') == std::string::npos, "bad name");
+}
+
+inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
+  expect(a.n == s.strategies(), "analysis of the wrong size");
+  expect(std::isfinite(a.B) && a.B >= 0.0, "B is not a finite number >= 0");
+  expect(std::isfinite(a.contractivity.eigenvalue), "contractivity eigenvalue is not finite");
+  expect(a.rho_max > 0.0, "rho_max is not > 0 (it may be +inf)");  // false for NaN as well
+  expect(a.rho_admissible, "the loader accepted a scale the analysis finds inadmissible");
+  // M may overflow for a huge rho on a game whose payoffs never differ, unless Algorithm 1 is
+  // to use it (the loader checks that case).
+  expect(a.M >= 0.0 && std::isfinite(a.d_max), "M is NaN or negative, or d_max is not finite");
+  expect(std::isfinite(a.M) || s.rate.policy != "algorithm1" || s.rate.M.has_value(),
+         "Algorithm 1's M overflows");
+  for (const Vector& x : a.nash_equilibria)
+    expect(x.size() == a.n && x.allFinite() && std::abs(x.sum() - 1.0) <= 1e-9,
+           "a Nash equilibrium is not on the simplex");
+}
+
+// What the loader's admissibility promises at a few states of X_ext: finite payoffs and switch
+// probabilities in [0, 1] whose rows sum to at most 1 (up to rounding).
+inline void check_switch_probabilities(const Scenario& s) {
+  const Index n = s.strategies();
+  const Vector barycenter = Vector::Constant(n, 1.0 / static_cast<double>(n));
+  for (const Vector& x : {Vector(s.x0), Vector(0.5 * s.x0), barycenter}) {
+    const Vector p = s.game.payoff(x);
+    expect(p.allFinite(), "the payoffs are not finite on X_ext");
+    const Matrix P = s.protocol.switch_probabilities(x, p);
+    expect(P.allFinite() && (P.array() >= 0.0).all(), "switch probabilities not finite or < 0");
+    expect(P.rowwise().sum().maxCoeff() <= 1.0 + 1e-9, "switch probabilities sum to more than 1");
+  }
+}
+
+inline void check_rejection(const InputError& e) {
+  expect(!e.reason().empty(), "an InputError without a reason");
+  expect(!e.where().file.empty(), "an InputError that names no file or option");
+}
+
+// Returns true when the scenario was accepted.
+inline bool exercise(std::string_view input) {
+  const std::string text(input);
+  Scenario scenario;
+  try {
+    scenario = parse_scenario(text, "fuzz.toml", overrides_in(text));
+  } catch (const InputError& e) {
+    check_rejection(e);
+    return false;
+  }
+  check_scenario(scenario);
+  check_switch_probabilities(scenario);
+  if (scenario.strategies() <= kMaxAnalyzedStrategies)
+    check_analysis(analyze(scenario.game, scenario.protocol, scenario.delays), scenario);
+  return true;
+}
+
+}  // namespace popsim::fuzz
