@@ -1,0 +1,54 @@
+// Per output time and quantity: mean, sd, q05, q50, q95 over the replicates.
+//
+// Definitions (R values v_0..v_{R-1}):
+//   mean  sum in replicate index order (Neumaier-compensated) divided by R;
+//   sd    sample standard deviation, sqrt(sum (v - mean)^2 / (R - 1)), two-pass; 0 when R = 1;
+//   q_p   exact quantile, Hyndman & Fan type 7 (R's default, numpy's "linear"): with the
+//         values sorted, h = (R - 1) p, q_p = v_(floor h) + (h - floor h)(v_(floor h + 1) -
+//         v_(floor h)).
+// A quantity that is undefined (NaN) in any replicate is undefined in the ensemble: all five
+// numbers are NaN and are written as empty fields.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "popsim/core/types.hpp"
+#include "popsim/ensemble/replicate_store.hpp"
+#include "popsim/io/trajectory_csv.hpp"
+
+namespace popsim {
+
+struct Summary {
+  double mean, sd, q05, q50, q95;
+};
+
+// Type-7 quantile of values sorted ascending (non-empty), 0 <= p <= 1.
+double quantile_sorted(const std::vector<double>& sorted, double p);
+
+// The summary of `values` (non-empty), in the order given; reorders `values`.
+Summary summarize(std::vector<double>& values);
+
+struct EnsembleStatistics {
+  std::vector<Time> times;
+  std::vector<std::string> quantities;  // trajectory_quantities(n)
+  std::vector<Summary> cells;           // [row][quantity]
+  int replicates = 0;
+
+  const Summary& at(Index row, Index quantity) const {
+    return cells[static_cast<std::size_t>(row) * quantities.size() +
+                 static_cast<std::size_t>(quantity)];
+  }
+};
+
+// The statistics of a complete store; rows are reduced in parallel on `threads` threads, each
+// row on its own, so the result does not depend on the thread count. Extra memory: one R x Q
+// buffer per thread.
+EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const QuantityContext& context,
+                                       int threads);
+
+// ensemble.csv: header t,quantity,mean,sd,q05,q50,q95; one line per (row, quantity), rows in
+// time order and quantities in trajectory column order.
+std::string ensemble_csv(const EnsembleStatistics& statistics);
+
+}  // namespace popsim

@@ -1,0 +1,107 @@
+#include "popsim/ensemble/statistics.hpp"
+
+#include <fmt/format.h>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace popsim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Neumaier's compensated sum, in the order given.
+double compensated_sum(const std::vector<double>& values) {
+  double sum = 0.0;
+  double compensation = 0.0;
+  for (double v : values) {
+    const double t = sum + v;
+    compensation += std::abs(sum) >= std::abs(v) ? (sum - t) + v : (v - t) + sum;
+    sum = t;
+  }
+  return sum + compensation;
+}
+
+// Quantities of one row for every replicate: out[r * Q + q].
+void row_quantities(const ReplicateStore& store, Index row, const QuantityContext& context,
+                    std::vector<double>& out) {
+  const Index n = store.strategies();
+  const auto q = static_cast<std::size_t>(2 * n + 4);
+  Trajectory slice(n);
+  slice.reserve(store.replicates());
+  Vector x(n), y(n);
+  for (int r = 0; r < store.replicates(); ++r) store.append_row_to(r, row, slice, x, y);
+  out.resize(static_cast<std::size_t>(store.replicates()) * q);
+  for (int r = 0; r < store.replicates(); ++r)
+    trajectory_quantities_row(slice, r, context, out.data() + static_cast<std::size_t>(r) * q);
+}
+
+}  // namespace
+
+double quantile_sorted(const std::vector<double>& sorted, double p) {
+  const double h = static_cast<double>(sorted.size() - 1) * p;
+  const double below = std::floor(h);
+  const auto lo = static_cast<std::size_t>(below);
+  if (lo + 1 >= sorted.size()) return sorted.back();
+  return sorted[lo] + (h - below) * (sorted[lo + 1] - sorted[lo]);
+}
+
+Summary summarize(std::vector<double>& values) {
+  if (std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
+    return {kNaN, kNaN, kNaN, kNaN, kNaN};
+  const double count = static_cast<double>(values.size());
+  const double mean = compensated_sum(values) / count;
+  double squares = 0.0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : 0.0;
+  std::sort(values.begin(), values.end());
+  return {mean, sd, quantile_sorted(values, 0.05), quantile_sorted(values, 0.5),
+          quantile_sorted(values, 0.95)};
+}
+
+EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const QuantityContext& context,
+                                       int threads) {
+  EnsembleStatistics result;
+  result.times = store.times();
+  result.quantities = trajectory_quantities(store.strategies());
+  result.replicates = store.replicates();
+  const std::size_t q = result.quantities.size();
+  const auto replicates = static_cast<std::size_t>(store.replicates());
+  result.cells.resize(static_cast<std::size_t>(store.rows()) * q);
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<Index>(0, store.rows()),
+                      [&](const tbb::blocked_range<Index>& rows) {
+                        std::vector<double> all, column(replicates);
+                        for (Index row = rows.begin(); row != rows.end(); ++row) {
+                          row_quantities(store, row, context, all);
+                          for (std::size_t k = 0; k < q; ++k) {
+                            for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
+                            result.cells[static_cast<std::size_t>(row) * q + k] = summarize(column);
+                          }
+                        }
+                      });
+  });
+  return result;
+}
+
+std::string ensemble_csv(const EnsembleStatistics& statistics) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "t,quantity,mean,sd,q05,q50,q95\n");
+  for (std::size_t row = 0; row < statistics.times.size(); ++row) {
+    const std::string t = format_number(statistics.times[row]);
+    for (std::size_t k = 0; k < statistics.quantities.size(); ++k) {
+      const Summary& s = statistics.cells[row * statistics.quantities.size() + k];
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", t, statistics.quantities[k],
+                     format_number(s.mean), format_number(s.sd), format_number(s.q05),
+                     format_number(s.q50), format_number(s.q95));
+    }
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace popsim
