@@ -58,16 +58,17 @@ TEST(Ensemble, ReplicateRDrawsFromStreamSeedR) {
 
 TEST(Ensemble, SeveralEnsemblesShareThePoolAndTheStreams) {
   std::atomic<int> calls{0};
-  const auto stores = run_ensembles({3, 5, 1}, 2, 9, [&](int ensemble, int replicate, Engine& e) {
-    ++calls;
-    Trajectory path = random_path(e, replicate);
-    // Mark the ensemble in lambda of row 0 so the test can see which one ran.
-    Trajectory marked(3);
-    for (Index row = 0; row < path.rows(); ++row)
-      marked.append(path.time(row), path.x(row), path.y(row),
-                    row == 0 ? ensemble : path.lambda(row));
-    return marked;
-  });
+  const auto stores =
+      run_ensembles({{3, 9}, {5, 9}, {1, 9}}, 2, [&](int ensemble, int replicate, Engine& e) {
+        ++calls;
+        Trajectory path = random_path(e, replicate);
+        // Mark the ensemble in lambda of row 0 so the test can see which one ran.
+        Trajectory marked(3);
+        for (Index row = 0; row < path.rows(); ++row)
+          marked.append(path.time(row), path.x(row), path.y(row),
+                        row == 0 ? ensemble : path.lambda(row));
+        return marked;
+      });
   EXPECT_EQ(calls.load(), 9);
   ASSERT_EQ(stores.size(), 3u);
   EXPECT_EQ(stores[1].replicates(), 5);
@@ -78,6 +79,14 @@ TEST(Ensemble, SeveralEnsemblesShareThePoolAndTheStreams) {
   // Replicate 0 of every ensemble used the same stream: same x path.
   EXPECT_EQ(stores[0].x(0, 7)[0], stores[1].x(0, 7)[0]);
   EXPECT_EQ(stores[0].x(0, 7)[0], stores[2].x(0, 7)[0]);
+}
+
+TEST(Ensemble, EachEnsembleUsesItsOwnSeed) {
+  const auto stores =
+      run_ensembles({{2, 1}, {2, 2}}, 2, [](int, int r, Engine& e) { return random_path(e, r); });
+  const ReplicateStore alone = run_ensemble(2, 1, 2, random_path);
+  EXPECT_EQ(stores[1].x(1, 5)[0], alone.x(1, 5)[0]);
+  EXPECT_NE(stores[0].x(1, 5)[0], stores[1].x(1, 5)[0]);
 }
 
 TEST(Ensemble, StoreKeepsPathsExactly) {

@@ -32,20 +32,25 @@ int default_threads();
 void check_replicates(int replicates, const char* option);
 void check_threads(int threads, const char* option);
 
-// Runs, for every ensemble e and replicate r < replicates[e], run_one(e, r, engine) with
-// engine = stream(seed, r), on `threads` threads; returns one complete store per ensemble.
-// run_one: (int ensemble, int replicate, Engine&) -> Trajectory. Every (ensemble, replicate)
-// pair is one task (grainsize 1): replicates differ in cost, and the pool balances them. An
-// exception from run_one cancels the rest and is rethrown here.
+// One ensemble of a batch: how many replicates, and the master seed of their streams.
+struct EnsembleRequest {
+  int replicates = 1;
+  std::uint64_t seed = 1;
+};
+
+// Runs, for every ensemble e and replicate r < requests[e].replicates, run_one(e, r, engine)
+// with engine = stream(requests[e].seed, r), on `threads` threads; returns one complete store
+// per ensemble. run_one: (int ensemble, int replicate, Engine&) -> Trajectory. Every
+// (ensemble, replicate) pair is one task (grainsize 1): replicates differ in cost, and the pool
+// balances them. An exception from run_one cancels the rest and is rethrown here.
 template <class Replicate>
-std::vector<ReplicateStore> run_ensembles(const std::vector<int>& replicates, int threads,
-                                          std::uint64_t seed, Replicate&& run_one,
-                                          Progress* progress = nullptr) {
+std::vector<ReplicateStore> run_ensembles(const std::vector<EnsembleRequest>& requests, int threads,
+                                          Replicate&& run_one, Progress* progress = nullptr) {
   std::vector<ReplicateStore> stores;
   std::vector<std::size_t> first_task{0};  // task index of each ensemble's replicate 0
-  for (int count : replicates) {
-    stores.emplace_back(count);
-    first_task.push_back(first_task.back() + static_cast<std::size_t>(count));
+  for (const EnsembleRequest& request : requests) {
+    stores.emplace_back(request.replicates);
+    first_task.push_back(first_task.back() + static_cast<std::size_t>(request.replicates));
   }
   const std::size_t tasks = first_task.back();
   tbb::task_arena arena(threads);
@@ -55,10 +60,10 @@ std::vector<ReplicateStore> run_ensembles(const std::vector<int>& replicates, in
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t task = range.begin(); task != range.end(); ++task) {
             const auto next = std::upper_bound(first_task.begin(), first_task.end(), task);
-            const auto ensemble = static_cast<int>(next - first_task.begin() - 1);
-            const auto replicate = static_cast<int>(task - first_task[ensemble]);
-            Engine engine = stream(seed, static_cast<std::uint64_t>(replicate));
-            stores[ensemble].put(replicate, run_one(ensemble, replicate, engine));
+            const auto e = static_cast<std::size_t>(next - first_task.begin() - 1);
+            const auto replicate = static_cast<int>(task - first_task[e]);
+            Engine engine = stream(requests[e].seed, static_cast<std::uint64_t>(replicate));
+            stores[e].put(replicate, run_one(static_cast<int>(e), replicate, engine));
             if (progress) progress->advance();
           }
         },
@@ -72,7 +77,7 @@ template <class Replicate>
 ReplicateStore run_ensemble(int replicates, int threads, std::uint64_t seed, Replicate&& run_one,
                             Progress* progress = nullptr) {
   auto stores = run_ensembles(
-      {replicates}, threads, seed,
+      {EnsembleRequest{replicates, seed}}, threads,
       [&](int /*ensemble*/, int replicate, Engine& engine) { return run_one(engine, replicate); },
       progress);
   return std::move(stores.front());

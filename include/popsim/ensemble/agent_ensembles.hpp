@@ -1,0 +1,33 @@
+// Ensembles of the exact agent simulator: what `popsim ensemble`, `popsim validate` and the
+// scaling benchmark run. Each scenario is one ensemble (a sweep point, a population size) with
+// its own agents.seed; all of them share one pool of `threads` threads.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "popsim/ensemble/ensemble.hpp"
+#include "popsim/io/scenario.hpp"
+
+namespace popsim {
+
+struct AgentEnsembles {
+  std::vector<ReplicateStore> stores;  // one per scenario
+  std::uint64_t events = 0;            // switches + arrivals, over every replicate
+};
+
+// Checks every scenario first (InputError before anything runs), then runs replicates[k]
+// replicates of scenarios[k], replicate r drawing from stream(scenarios[k].agents.seed, r).
+// When `stop` becomes true the running replicates stop and Interrupted is thrown.
+AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
+                                   const std::vector<int>& replicates, int threads,
+                                   Progress* progress = nullptr,
+                                   const std::atomic<bool>* stop = nullptr);
+
+// Bytes the stores of these ensembles will hold (ReplicateStore::bytes_needed on the output
+// grid of each scenario).
+std::size_t agent_ensembles_bytes(const std::vector<Scenario>& scenarios,
+                                  const std::vector<int>& replicates);
+
+}  // namespace popsim
