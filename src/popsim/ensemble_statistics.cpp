@@ -50,6 +50,27 @@ double quantile_sorted(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - below) * (sorted[lo + 1] - sorted[lo]);
 }
 
+std::vector<double> quantiles_by_selection(std::vector<double>& values,
+                                           const std::vector<double>& ascending_p) {
+  std::vector<double> result;
+  auto from = values.begin();  // everything before is <= values[lo] of the previous p
+  for (double p : ascending_p) {
+    const double h = static_cast<double>(values.size() - 1) * p;
+    const double below = std::floor(h);
+    const auto lo = values.begin() + static_cast<std::ptrdiff_t>(below);
+    std::nth_element(from, lo, values.end());
+    if (lo + 1 == values.end()) {
+      result.push_back(*lo);
+    } else {
+      // The next order statistic is the smallest of the elements after lo.
+      const double next = *std::min_element(lo + 1, values.end());
+      result.push_back(*lo + (h - below) * (next - *lo));
+    }
+    from = lo;
+  }
+  return result;
+}
+
 Summary summarize(std::vector<double>& values) {
   if (std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
     return {kNaN, kNaN, kNaN, kNaN, kNaN};
@@ -58,9 +79,8 @@ Summary summarize(std::vector<double>& values) {
   double squares = 0.0;
   for (double v : values) squares += (v - mean) * (v - mean);
   const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : 0.0;
-  std::sort(values.begin(), values.end());
-  return {mean, sd, quantile_sorted(values, 0.05), quantile_sorted(values, 0.5),
-          quantile_sorted(values, 0.95)};
+  const std::vector<double> q = quantiles_by_selection(values, {0.05, 0.5, 0.95});
+  return {mean, sd, q[0], q[1], q[2]};
 }
 
 EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const QuantityContext& context,

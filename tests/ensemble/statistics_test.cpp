@@ -2,6 +2,8 @@
 // so the only error is double rounding in a handful of operations.
 #include "popsim/ensemble/statistics.hpp"
 
+#include "popsim/random/rng.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,6 +48,20 @@ TEST(Statistics, QuantileEndpointsAndEvenCountMedian) {
   EXPECT_EQ(quantile_sorted(sorted, 0.0), 1.0);
   EXPECT_EQ(quantile_sorted(sorted, 1.0), 8.0);
   EXPECT_NEAR(quantile_sorted(sorted, 0.5), 3.0, kTol);  // h = 1.5
+}
+
+TEST(Statistics, SelectionGivesExactlyTheSortedQuantiles) {
+  Engine engine = stream(11, 0);
+  for (std::size_t size : {1u, 2u, 3u, 20u, 21u, 1000u}) {
+    std::vector<double> values(size);
+    for (double& v : values) v = std::floor(10.0 * uniform01(engine));  // with ties
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    const std::vector<double> p{0.0, 0.05, 0.5, 0.95, 1.0};
+    const std::vector<double> q = quantiles_by_selection(values, p);
+    for (std::size_t k = 0; k < p.size(); ++k)
+      EXPECT_EQ(q[k], quantile_sorted(sorted, p[k])) << "size " << size << " p " << p[k];
+  }
 }
 
 TEST(Statistics, AnyNaNMakesTheQuantityUndefined) {

@@ -23,8 +23,12 @@ struct Summary {
   double mean, sd, q05, q50, q95;
 };
 
-// Type-7 quantile of values sorted ascending (non-empty), 0 <= p <= 1.
+// Type-7 quantile of values sorted ascending (non-empty), 0 <= p <= 1: the definition.
 double quantile_sorted(const std::vector<double>& sorted, double p);
+// The same numbers for several ascending p without sorting (std::nth_element, O(R) each):
+// what summarize() uses. Reorders `values` (non-empty).
+std::vector<double> quantiles_by_selection(std::vector<double>& values,
+                                           const std::vector<double>& ascending_p);
 
 // The summary of `values` (non-empty), in the order given; reorders `values`.
 Summary summarize(std::vector<double>& values);
