@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/statistics.hpp"
 
 namespace popsim {
@@ -128,6 +129,19 @@ TEST(Ensemble, AnExceptionInAReplicateReachesTheCaller) {
                               return random_path(engine, replicate);
                             }),
                std::runtime_error);
+}
+
+TEST(Ensemble, AStopRequestInterruptsTheRun) {
+  std::atomic<int> started{0};
+  request_stop();
+  EXPECT_THROW(run_ensemble(8, 2, 1,
+                            [&](Engine& engine, int replicate) {
+                              ++started;
+                              return random_path(engine, replicate);
+                            }),
+               Interrupted);
+  clear_stop_request();
+  EXPECT_EQ(started.load(), 0);
 }
 
 TEST(Ensemble, BadCountsAreInputErrors) {

@@ -3,7 +3,6 @@
 // its own agents.seed; all of them share one pool of `threads` threads.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -19,11 +18,10 @@ struct AgentEnsembles {
 
 // Checks every scenario first (InputError before anything runs), then runs replicates[k]
 // replicates of scenarios[k], replicate r drawing from stream(scenarios[k].agents.seed, r).
-// When `stop` becomes true the running replicates stop and Interrupted is thrown.
+// A stop request (SIGINT) throws Interrupted.
 AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
                                    const std::vector<int>& replicates, int threads,
-                                   Progress* progress = nullptr,
-                                   const std::atomic<bool>* stop = nullptr);
+                                   Progress* progress = nullptr);
 
 // Bytes the stores of these ensembles will hold (ReplicateStore::bytes_needed on the output
 // grid of each scenario).

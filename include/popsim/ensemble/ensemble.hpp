@@ -18,6 +18,7 @@
 #include <numeric>
 #include <vector>
 
+#include "popsim/core/interrupt.hpp"
 #include "popsim/core/trajectory.hpp"
 #include "popsim/ensemble/progress.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
@@ -42,7 +43,8 @@ struct EnsembleRequest {
 // with engine = stream(requests[e].seed, r), on `threads` threads; returns one complete store
 // per ensemble. run_one: (int ensemble, int replicate, Engine&) -> Trajectory. Every
 // (ensemble, replicate) pair is one task (grainsize 1): replicates differ in cost, and the pool
-// balances them. An exception from run_one cancels the rest and is rethrown here.
+// balances them. An exception from run_one cancels the rest and is rethrown here; so does a
+// stop request (SIGINT), checked before every replicate: Interrupted.
 template <class Replicate>
 std::vector<ReplicateStore> run_ensembles(const std::vector<EnsembleRequest>& requests, int threads,
                                           Replicate&& run_one, Progress* progress = nullptr) {
@@ -62,6 +64,7 @@ std::vector<ReplicateStore> run_ensembles(const std::vector<EnsembleRequest>& re
             const auto next = std::upper_bound(first_task.begin(), first_task.end(), task);
             const auto e = static_cast<std::size_t>(next - first_task.begin() - 1);
             const auto replicate = static_cast<int>(task - first_task[e]);
+            throw_if_stop_requested();
             Engine engine = stream(requests[e].seed, static_cast<std::uint64_t>(replicate));
             stores[e].put(replicate, run_one(static_cast<int>(e), replicate, engine));
             if (progress) progress->advance();
