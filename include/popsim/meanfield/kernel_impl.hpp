@@ -1,0 +1,284 @@
+// Definitions of the Kernel template (kernel.hpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace popsim::meanfield_detail {
+
+// -1, 0 or 1. A switching function that is exactly 0 at a step end (a kink landed on exactly)
+// must still count as a sign change there, once.
+inline int sign(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
+
+template <class GameT, class ProtocolT>
+Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
+                                 const KernelSetup& setup, const Vector& x0, RatePolicy& policy,
+                                 const MeanfieldOptions& options, SampleSink sink)
+    : field_(game, protocol, setup.pairs),
+      setup_(setup),
+      pairs_(setup.pairs),
+      policy_(policy),
+      options_(options),
+      sink_(sink),
+      history_(setup.pairs, setup.tol.snap),
+      // Steps never exceed the smallest delay: every arrival then reads a completed step.
+      planner_(std::min(options.step, setup.pairs.min_delay()), options.output_step,
+               options.horizon, setup.tol.merge),
+      lambda_(policy.lambda()),
+      x_(x0) {
+  const Index n = pairs_.strategies(), all = pairs_.size(), delayed = pairs_.delayed();
+  for (FluxEvaluation* e : {&cur_, &s2_, &s3_, &s4_, &end_, &third_, &two_thirds_, &dense_})
+    e->resize(n, all);
+  for (Vector* v : {&x_new_, &y_to_, &k1_, &k2_, &k3_, &k4_, &k_end_}) v->setZero(n);
+  for (Vector* v :
+       {&y_, &y_carry_, &r1_, &r2_, &r4_, &arrived_, &flux_a_, &flux_b_, &flux_0_, &flux_1_})
+    v->setZero(delayed);
+  mass_.setZero(all);
+  const auto switches = static_cast<Index>(setup.switches.size());
+  for (Vector* g : {&g_cur_, &g_end_, &g_third_, &g_two_thirds_}) g->setZero(switches);
+  interior_ = delayed > 0 || (options.locate_kinks && switches > 0);
+  last_kink_.assign(setup.switches.size(), -std::numeric_limits<Time>::infinity());
+  cursor_.assign(static_cast<std::size_t>(pairs_.groups()), HistoryPoint{});
+  target_ = cursor_;
+}
+
+template <class GameT, class ProtocolT>
+MeanfieldStats Kernel<GameT, ProtocolT>::run() {
+  cur_.x = x_;
+  field_.evaluate(cur_, 0.0);
+  switching(cur_, g_cur_);
+  register_offsets(0.0, setup_.jump_offsets);  // the flux jumps from 0 at s = 0
+  emit(0.0);
+  constexpr int kMaxRedos = 8;
+  while (!planner_.finished()) {
+    const Time t0 = planner_.now();
+    Time t1 = planner_.planned_end();
+    Index kink = -1;
+    for (int redo = 0;; ++redo) {
+      attempt(t0, t1);
+      if (!options_.locate_kinks) break;
+      const Crossing c = earliest_crossing(t0, t1);
+      if (c.function < 0) break;
+      const double h = t1 - t0;
+      if ((1.0 - c.theta) * h <= setup_.tol.kink || redo == kMaxRedos) {
+        kink = c.function;
+        break;
+      }
+      // Redo the step shorter, ending at the estimated kink. If the estimate falls short (the
+      // dense output is least accurate across a kink), the next step finds the kink just after
+      // its start, where the estimate is good, and lands on it then.
+      t1 = t0 + c.theta * h;
+      ++stats_.rejected;
+    }
+    accept(t0, t1);
+    after_step(t1, kink);
+  }
+  return stats_;
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::stage(const Vector& slope, double fraction, double h,
+                                     FluxEvaluation& e, Time t) {
+  e.x = x_ + (fraction * h) * slope;
+  field_.evaluate(e, t);
+}
+
+// One RK4 step [t0, t1] from the current state, not yet committed: fills x_new_, mass_,
+// arrived_, end_ (the evaluation at x_new_) and k_end_ (dx/dt there, left limit).
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
+  const double h = t1 - t0;
+  const Time mid = t0 + 0.5 * h;
+  double* r1 = r1_.data();
+  double* r2 = r2_.data();
+  double* r4 = r4_.data();
+  for (Index g = 0; g < pairs_.groups(); ++g) {
+    const double d = pairs_.group_delay(g);
+    const auto gi = static_cast<std::size_t>(g);
+    // Start stage: right limit of the history; end stage: left limit.
+    const HistoryPoint p1 = history_.locate(t0 - d, Side::right, cursor_[gi]);
+    const HistoryPoint p2 = history_.locate(mid - d, Side::right, p1);
+    target_[gi] = history_.locate(t1 - d, Side::left, p2);
+    history_.rates(g, p1, r1);
+    history_.rates(g, p2, r2);
+    history_.rates(g, target_[gi], r4);
+  }
+  field_.derivative(cur_, lambda_, r1, k1_);
+  stage(k1_, 0.5, h, s2_, mid);
+  field_.derivative(s2_, lambda_, r2, k2_);
+  stage(k2_, 0.5, h, s3_, mid);
+  field_.derivative(s3_, lambda_, r2, k3_);
+  stage(k3_, 1.0, h, s4_, t1);
+  field_.derivative(s4_, lambda_, r4, k4_);
+
+  const double w = lambda_ * h / 6.0;
+  mass_ = w * (cur_.q + 2.0 * (s2_.q + s3_.q) + s4_.q);
+  for (Index g = 0; g < pairs_.groups(); ++g) {
+    const auto gi = static_cast<std::size_t>(g);
+    history_.delivered(g, cursor_[gi], target_[gi], arrived_.data());
+  }
+  // The update moves exactly the departed and the delivered masses.
+  x_new_ = x_;
+  const Index delayed = pairs_.delayed();
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    const TransitPair& pair = pairs_[k];
+    x_new_[pair.from] -= mass_[k];
+    x_new_[pair.to] += k < delayed ? arrived_[k] : mass_[k];
+  }
+  end_.x = x_new_;
+  field_.evaluate(end_, t1);
+  field_.derivative(end_, lambda_, r4, k_end_);
+  if (!interior_) return;
+  // The dense output at theta = 1/3 and 2/3: the history profile's interior nodes, and extra
+  // samples for the kink search (two sign changes inside one step cancel at its ends).
+  dense_state(1.0 / 3.0, h, third_.x);
+  field_.evaluate(third_, t0 + h / 3.0);
+  dense_state(2.0 / 3.0, h, two_thirds_.x);
+  field_.evaluate(two_thirds_, t0 + 2.0 * h / 3.0);
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::dense_state(double theta, double h, Vector& out) const {
+  const HermiteWeights w(theta);
+  out = w.a * x_ + (w.b * h) * k1_ + w.c * x_new_ + (w.d * h) * k_end_;
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::switching(const FluxEvaluation& e, Vector& g) const {
+  const double pbar = setup_.uses_average ? in_game_average(e.x, e.p) : 0.0;
+  for (std::size_t m = 0; m < setup_.switches.size(); ++m)
+    g[static_cast<Index>(m)] = switching_value(setup_.switches[m], e.p, pbar);
+}
+
+// The first sign change of a switching function inside the attempted step, looked for between
+// the samples at theta = 0, 1/3, 2/3, 1. Sign changes within the kink tolerance of t0 are kinks
+// already landed on (or next to): noted, not a reason to redo.
+template <class GameT, class ProtocolT>
+typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_crossing(Time t0,
+                                                                                        Time t1) {
+  switching(end_, g_end_);
+  switching(third_, g_third_);
+  switching(two_thirds_, g_two_thirds_);
+  Crossing best;
+  const double h = t1 - t0;
+  for (Index m = 0; m < g_end_.size(); ++m) {
+    const double g[4] = {g_cur_[m], g_third_[m], g_two_thirds_[m], g_end_[m]};
+    int piece = 0;
+    while (piece < 3 && sign(g[piece]) == sign(g[piece + 1])) ++piece;
+    if (piece == 3) continue;
+    const double lo = piece / 3.0, hi = (piece + 1) / 3.0;
+    const double theta = crossing_theta(m, lo, g[piece], hi, g[piece + 1], h);
+    if (theta * h <= setup_.tol.kink) {
+      note_kink(m, t0);  // just after the previous step's end: count it as landed there
+      continue;
+    }
+    if (best.function < 0 || theta < best.theta) best = {m, theta};
+  }
+  return best;
+}
+
+// Illinois regula falsi for g_m along the dense output of the attempted step, on [lo, hi]
+// where g_m changes sign.
+template <class GameT, class ProtocolT>
+double Kernel<GameT, ProtocolT>::crossing_theta(Index m, double lo, double g_lo, double hi,
+                                                double g_hi, double h) {
+  const SwitchingFunction& f = setup_.switches[static_cast<std::size_t>(m)];
+  double theta = hi;
+  int side = 0;
+  for (int it = 0; it < 60 && (hi - lo) * h > 0.01 * setup_.tol.kink; ++it) {
+    theta = (g_lo * hi - g_hi * lo) / (g_lo - g_hi);
+    dense_state(theta, h, dense_.x);
+    field_.payoff(dense_.x, dense_.p, planner_.now() + theta * h);
+    const double g = switching_value(f, dense_.p, in_game_average(dense_.x, dense_.p));
+    if (g * g_hi > 0.0) {
+      hi = theta;
+      g_hi = g;
+      if (side == -1) g_lo *= 0.5;
+      side = -1;
+    } else if (g * g_lo > 0.0) {
+      lo = theta;
+      g_lo = g;
+      if (side == 1) g_hi *= 0.5;
+      side = 1;
+    } else {
+      break;
+    }
+  }
+  return theta;
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
+  if (pairs_.delayed() > 0) store_history(t0, t1);
+  for (std::size_t g = 0; g < cursor_.size(); ++g) cursor_[g] = target_[g];
+  // Compensated (Kahan) update: y is a running balance of many small masses, and a transit
+  // that has emptied should read 0, not the rounding residue of everything that went through.
+  for (Index k = 0; k < pairs_.delayed(); ++k) {
+    const double change = (mass_[k] - arrived_[k]) - y_carry_[k];
+    const double sum = y_[k] + change;
+    y_carry_[k] = (sum - y_[k]) - change;
+    y_[k] = sum;
+  }
+  x_ = x_new_;
+  std::swap(cur_, end_);
+  if (options_.locate_kinks) std::swap(g_cur_, g_end_);
+  Index oldest = history_.steps();
+  for (const HistoryPoint& c : cursor_) oldest = std::min(oldest, std::max<Index>(c.step, 0));
+  history_.forget_before(oldest);
+  ++stats_.steps;
+}
+
+// The departure profile of the accepted step: fluxes at theta = 0, 1/3, 2/3, 1 and the
+// departed masses.
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::store_history(Time t0, Time t1) {
+  const Index delayed = pairs_.delayed();
+  flux_0_ = lambda_ * cur_.q.head(delayed);
+  flux_a_ = lambda_ * third_.q.head(delayed);
+  flux_b_ = lambda_ * two_thirds_.q.head(delayed);
+  flux_1_ = lambda_ * end_.q.head(delayed);
+  history_.append(
+      t0, t1,
+      StepFluxes{flux_0_.data(), flux_a_.data(), flux_b_.data(), flux_1_.data(), mass_.data()});
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
+  Time output_time = 0.0;
+  const bool output = planner_.advance(t1, output_time);
+  if (kink >= 0) note_kink(kink, t1);
+  const double in_transit = y_.sum();
+  if (policy_.observe(Observation{t1, x_, cur_.p, in_transit})) {
+    lambda_ = policy_.lambda();
+    register_offsets(t1, setup_.jump_offsets);  // departures jump here, arrivals later
+  }
+  if (output) emit(output_time);
+}
+
+// A kink of switching function m at t: its delayed echoes become breakpoints (once, however
+// many steps see it).
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::note_kink(Index m, Time t) {
+  Time& last = last_kink_[static_cast<std::size_t>(m)];
+  if (std::abs(t - last) <= 2.0 * setup_.tol.kink) return;
+  last = t;
+  ++stats_.kinks;
+  register_offsets(t, setup_.kink_offsets[static_cast<std::size_t>(m)]);
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::register_offsets(Time t, const std::vector<double>& offsets) {
+  for (double d : offsets) planner_.add_breakpoint(t + d);
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::emit(Time t) {
+  y_to_.setZero();
+  for (Index k = 0; k < pairs_.delayed(); ++k) y_to_[pairs_[k].to] += y_[k];
+  sink_(MeanfieldSample{t, x_, y_to_, lambda_});
+}
+
+}  // namespace popsim::meanfield_detail

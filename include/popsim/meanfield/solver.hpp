@@ -1,0 +1,96 @@
+// The mean-field delay differential equation (DESIGN.md section 1) in flux form:
+//   phi_ji(s) = lambda(s) x_j(s) rho_ji(F(x(s)))  for s >= 0, 0 before,
+//   x_i'(t)   = sum_j phi_ji(t - d_ji) - sum_j phi_ij(t),
+//   y_ji(t)   = integral_{t - d_ji}^{t} phi_ji(s) ds,
+// with the rate policy in the loop: it observes the state after every step, and an arrival
+// carries the rate that was in force at its departure.
+//
+// Method: classical Runge-Kutta 4 by the method of steps. Departures are integrated with the
+// stage fluxes; each step's departed mass goes into a history with a quartic rate profile
+// (history.hpp), and arrivals are read from it (rates at the stages, exact masses for the
+// update), so sum x + sum y is conserved to rounding error and y is a sum of non-negative
+// masses. The x dense output is the cubic Hermite interpolant. Steps land on the grid k * h, on
+// the output times, on the breakpoints (sums of up to `breakpoint_order` delays after t = 0
+// and after every rate change), and on the kinks of the protocol (sign changes of p_j - p_i,
+// located by root finding on the dense output) and their delayed echoes. Steps never exceed the
+// smallest positive delay, so every arrival reads a completed step.
+#pragma once
+
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "popsim/core/trajectory.hpp"
+#include "popsim/core/types.hpp"
+#include "popsim/delay/delays.hpp"
+#include "popsim/game/game.hpp"
+#include "popsim/io/scenario.hpp"
+#include "popsim/protocol/protocol.hpp"
+#include "popsim/rate/policy.hpp"
+
+namespace popsim {
+
+struct MeanfieldOptions {
+  Time horizon = 30.0;
+  double step = 0.01;        // the step grid; smaller where breakpoints or kinks fall
+  double output_step = 0.1;  // samples at t = m * output_step, m = 0, 1, ..., <= horizon
+  bool locate_kinks = true;  // land steps on sign changes of the protocol's brackets
+  int breakpoint_order = 3;  // derivative order up to which discontinuities are tracked (1-4)
+};
+
+// One sample on the output grid. y_to(i) is the share in transit to i.
+struct MeanfieldSample {
+  Time t;
+  const Vector& x;
+  const Vector& y_to;
+  double lambda;
+};
+
+struct MeanfieldStats {
+  long steps = 0;     // accepted steps
+  long rejected = 0;  // steps redone shorter to land on a kink
+  long kinks = 0;     // kinks landed on
+};
+
+// A non-owning reference to an observer called once per output time (not a hot path).
+class SampleSink {
+ public:
+  template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, SampleSink>>>
+  SampleSink(F& f)  // NOLINT(google-explicit-constructor): a reference wrapper
+      : object_(&f), call_([](void* o, const MeanfieldSample& s) { (*static_cast<F*>(o))(s); }) {}
+  void operator()(const MeanfieldSample& s) const { call_(object_, s); }
+
+ private:
+  void* object_;
+  void (*call_)(void*, const MeanfieldSample&);
+};
+
+// The solver proper: problem (game, protocol, delays, x0), algorithm (options), policy, and an
+// observer. Throws InputError for inconsistent input and RuntimeFailure when the payoff map
+// produces a non-finite value (naming time and state).
+MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, const Delays& delays,
+                                   const Vector& x0, RatePolicy& policy,
+                                   const MeanfieldOptions& options, SampleSink observer);
+
+template <class Observer>
+MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, const Delays& delays,
+                                   const Vector& x0, RatePolicy& policy,
+                                   const MeanfieldOptions& options, Observer&& observer) {
+  return integrate_meanfield(game, protocol, delays, x0, policy, options, SampleSink(observer));
+}
+
+struct MeanfieldResult {
+  Trajectory path;
+  std::vector<RateUpdate> lambda_updates;  // starts with [0, lambda_0]
+  long steps = 0;
+  MeanfieldStats stats;
+};
+
+// Options from the scenario's [time] and [meanfield] sections.
+MeanfieldOptions meanfield_options(const Scenario& scenario);
+
+// The scenario's mean field on its output grid, with the policy of its [rate] section.
+MeanfieldResult solve_meanfield(const Scenario& scenario);
+MeanfieldResult solve_meanfield(const Scenario& scenario, const MeanfieldOptions& options);
+
+}  // namespace popsim

@@ -1,0 +1,80 @@
+// Scenarios and comparisons shared by the mean-field tests, built in code (the paper's values).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "popsim/io/scenario.hpp"
+#include "popsim/meanfield/solver.hpp"
+
+namespace popsim::testing {
+
+// The paper's game: RPS a = 1, b = 2; Smith rho = 1/4; d_ji = |i - j|; x0 = (0.6, 0.3, 0.1).
+inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
+  Scenario s;
+  s.name = "fig1";
+  s.source = "test";
+  s.game = Game::rps(1.0, 2.0);
+  s.protocol = Protocol{Smith{0.25}};
+  s.delays = Delays::abs_diff(3, 1.0);
+  s.x0 = Vector(3);
+  s.x0 << 0.6, 0.3, 0.1;
+  s.rate.lambda = lambda;
+  s.time.horizon = horizon;
+  s.time.output_step = 0.1;
+  return s;
+}
+
+inline Scenario fig3_scenario(double horizon = 30.0) {
+  Scenario s = paper_scenario(1.0, horizon);
+  s.name = "fig3";
+  s.rate.policy = "algorithm1";
+  s.rate.delta = 0.25;
+  return s;
+}
+
+// A 4-strategy matrix game with delays that are not multiples of any step; the same numbers as
+// tools/scenarios/examples/four_strategy_nongrid.toml. rho = 0.15 is admissible: the largest
+// row sum of [p_j - p_i]_+ over the vertices of X_ext is 5.5 (column 3), and 0.15 * 5.5 < 1.
+inline Scenario four_strategy_nongrid(double horizon = 100.0) {
+  Scenario s;
+  s.name = "four_strategy_nongrid";
+  s.source = "test";
+  Matrix A(4, 4);
+  A << 0.0, -1.0, 0.5, 2.0,  //
+      2.0, 0.0, -1.0, 0.3,   //
+      0.2, 2.0, 0.0, -1.0,   //
+      -1.0, 0.4, 2.0, 0.0;
+  s.game = Game::matrix(A, Vector::Zero(4));
+  s.protocol = Protocol{Smith{0.15}};
+  Matrix d(4, 4);
+  d << 0.0, 0.737, 1.291, 0.4531,   //
+      0.8123, 0.0, 0.6667, 1.05,    //
+      1.3333, 0.5257, 0.0, 0.9091,  //
+      0.3819, 1.1414, 0.7071, 0.0;
+  s.delays = Delays{d};
+  s.x0 = Vector(4);
+  s.x0 << 0.4, 0.3, 0.2, 0.1;
+  s.time.horizon = horizon;
+  s.time.output_step = 0.1;
+  return s;
+}
+
+inline MeanfieldResult solve_with_step(const Scenario& s, double step) {
+  MeanfieldOptions options = meanfield_options(s);
+  options.step = step;
+  return solve_meanfield(s, options);
+}
+
+// Largest difference in any x_i or y_i over the rows both paths share (same output grid).
+inline double max_difference(const Trajectory& a, const Trajectory& b) {
+  double worst = 0.0;
+  const Index rows = std::min(a.rows(), b.rows());
+  for (Index r = 0; r < rows; ++r) {
+    worst = std::max(worst, (a.x(r) - b.x(r)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (a.y(r) - b.y(r)).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+}  // namespace popsim::testing
