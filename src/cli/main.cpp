@@ -1,13 +1,26 @@
 // The popsim program: argument parsing and dispatch only; the work is in popsim::core.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
 #include "command.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
+
+namespace {
+
+// First SIGINT/SIGTERM: ask the running command to stop cleanly; a second one kills at once.
+extern "C" void on_stop_signal(int signal_number) {
+  popsim::request_stop();
+  std::signal(signal_number, SIG_DFL);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace popsim::cli;
@@ -35,6 +48,15 @@ int main(int argc, char** argv) {
     runners.emplace_back(app.get_subcommand(command.name), std::move(runner));
   }
 
+  // CLI11 would only say that a subcommand is required; name the word and the choices.
+  std::vector<std::string> names;
+  for (const Command& command : registry) names.push_back(command.name);
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    fmt::print(stderr, "popsim: error: unknown command '{}' (allowed: {}); see popsim --help\n",
+               argv[1], fmt::join(names, ", "));
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,9 +70,14 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
+  } catch (const popsim::Interrupted&) {
+    fmt::print(stderr, "popsim: interrupted; finished work was kept\n");
+    return kInterrupted;
   } catch (const popsim::InputError& e) {
     fmt::print(stderr, "popsim: error: {}\n", e.what());
     return kBadInput;
