@@ -1,0 +1,36 @@
+// Output and control times t_k = k * step, k = 0 .. last, computed from the integer k (never
+// by repeated addition). When 1/step is an integer (0.1, 0.01, 0.25, ...) t_k = k / (1/step),
+// which is the double nearest to the decimal time: 3 * 0.1 gives 0.30000000000000004, 3 / 10
+// gives 0.3, and an output time then coincides exactly with the control time 30 / 100.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "popsim/core/types.hpp"
+
+namespace popsim {
+
+class TimeGrid {
+ public:
+  TimeGrid(double step, double horizon)
+      : step_(step),
+        per_unit_(std::round(1.0 / step)),
+        reciprocal_integer_(std::abs(1.0 / step - per_unit_) <= 1e-9 * per_unit_),
+        // a few ulps of slack: horizon 30 with step 0.1 must include t = 30.
+        last_(static_cast<std::int64_t>(std::floor(horizon / step + 1e-9))) {}
+
+  Time time(std::int64_t k) const {
+    const double kd = static_cast<double>(k);
+    return reciprocal_integer_ ? kd / per_unit_ : kd * step_;
+  }
+  std::int64_t points() const { return last_ + 1; }
+
+ private:
+  double step_;
+  double per_unit_;
+  bool reciprocal_integer_;
+  std::int64_t last_;
+};
+
+}  // namespace popsim

@@ -1,0 +1,117 @@
+// popsim simulate SCENARIO [--out DIR] [--seed S]: one exact stochastic run of N agents,
+// written as trajectory.csv and summary.json. The run draws from stream(seed, 0), so the same
+// seed gives the same trajectory.csv bytes (summary.json differs only in wall_s and
+// events_per_s). Ctrl-C stops the run within a few thousand events; nothing is written then.
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "popsim/agents/simulate.hpp"
+#include "popsim/core/error.hpp"
+#include "popsim/io/atomic_file.hpp"
+#include "popsim/io/summary.hpp"
+#include "popsim/io/trajectory_csv.hpp"
+#include "popsim/random/rng.hpp"
+
+namespace popsim::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::optional<std::string> out;
+  std::uint64_t seed = 0;
+  CLI::Option* seed_option = nullptr;
+};
+
+std::atomic<bool> interrupt_requested{false};
+void request_interrupt(int /*signal*/) {
+  interrupt_requested.store(true);
+}
+
+// Installs the SIGINT handler for the lifetime of the object.
+class InterruptGuard {
+ public:
+  InterruptGuard() : previous_(std::signal(SIGINT, request_interrupt)) {}
+  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
+                                        const QuantityContext& context, double wall_s) {
+  nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
+  summary["seed"] = scenario.agents.seed;
+  summary["N"] = scenario.agents.N;
+  summary["method"] = scenario.agents.method;
+  summary["events"] = result.events;
+  summary["events_per_s"] =
+      result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
+  summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
+  summary["final"] = final_row_json(result.path, context);
+  return summary;
+}
+
+int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Override> extra;
+  if (options.seed_option->count() > 0)
+    extra.push_back({"agents.seed", std::to_string(options.seed)});
+  const Scenario scenario = load_for_command(options.scenario, global, extra);
+  if (scenario.agents.method != "exact")
+    throw InputError(InputLocation{scenario.source, 0, "agents.method"},
+                     "simulate runs the exact method only (got '" + scenario.agents.method + "')");
+
+  Engine engine = stream(scenario.agents.seed, 0);
+  interrupt_requested.store(false);
+  SimulationResult result;
+  {
+    const InterruptGuard guard;
+    result = simulate_exact(scenario, engine, SimulationOptions{&interrupt_requested});
+  }
+  if (result.interrupted) {
+    fmt::print(stderr, "popsim: simulate interrupted at t = {}; nothing written\n",
+               result.path.rows() > 0 ? result.path.time(result.path.rows() - 1) : 0.0);
+    return kInterrupted;
+  }
+
+  const std::vector<Vector> equilibria;  // nash_equilibria(game) once analysis is on main
+  const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+  const auto folder = output_folder(options.out, scenario, "simulate");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_file_atomically(folder / "trajectory.csv", trajectory_csv(result.path, context));
+  write_json_atomically(folder / "summary.json",
+                        simulate_summary(scenario, result, context, wall_s));
+  if (!global.quiet)
+    fmt::print("simulate: N = {}, {} events in {:.3f} s ({:.3g} events/s); wrote {}\n",
+               scenario.agents.N, result.events, result.wall_s,
+               result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0,
+               folder.string());
+  return kSuccess;
+}
+
+const RegisterCommand registration{
+    Command{"simulate", 30, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
+              auto* sub = app.add_subcommand("simulate", "one exact stochastic run of N agents");
+              auto options = std::make_shared<SimulateOptions>();
+              sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
+              sub->add_option("--out", options->out, "output folder (default out/<name>/simulate)")
+                  ->type_name("DIR");
+              options->seed_option =
+                  sub->add_option("--seed", options->seed, "random seed (overrides agents.seed)")
+                      ->type_name("S");
+              return [options, &global] { return run_simulate(*options, global); };
+            }}};
+
+}  // namespace
+}  // namespace popsim::cli

@@ -1,0 +1,42 @@
+#include "popsim/agents/transit_queues.hpp"
+
+namespace popsim {
+
+void ArrivalRing::grow() {
+  const std::uint64_t old_capacity = capacity();
+  const std::uint64_t new_capacity = old_capacity == 0 ? 16 : 2 * old_capacity;
+  auto bigger = std::make_unique_for_overwrite<double[]>(new_capacity);  // no zeroing
+  // Unwrap: the oldest arrival goes to slot 0.
+  for (std::uint64_t k = 0; k < count_; ++k) bigger[k] = data_[(head_ + k) & mask_];
+  data_ = std::move(bigger);
+  mask_ = new_capacity - 1;
+  head_ = 0;
+}
+
+TransitQueues::TransitQueues(const Delays& delays) : n_(delays.size()) {
+  queue_of_.assign(static_cast<std::size_t>(n_ * n_), kNoQueue);
+  for (Index from = 0; from < n_; ++from) {
+    for (Index to = 0; to < n_; ++to) {
+      if (from == to || !(delays.d(from, to) > 0.0)) continue;
+      queue_of_[from * n_ + to] = static_cast<int>(rings_.size());
+      from_.push_back(from);
+      to_.push_back(to);
+      delay_.push_back(delays.d(from, to));
+      rings_.emplace_back();
+    }
+  }
+  heap_.reserve(rings_.size());
+}
+
+void TransitQueues::in_transit_to(CountVector& out) const {
+  out.setZero(n_);
+  for (int q = 0; q < queues(); ++q) out[to_[q]] += size(q);
+}
+
+std::uint64_t TransitQueues::ring_bytes() const {
+  std::uint64_t bytes = 0;
+  for (const ArrivalRing& ring : rings_) bytes += ring.capacity() * sizeof(double);
+  return bytes;
+}
+
+}  // namespace popsim

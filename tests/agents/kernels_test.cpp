@@ -1,0 +1,102 @@
+// The exact simulator's protocol and payoff kernels against the plain definitions in
+// protocol/protocol.hpp and game/game.hpp.
+#include <gtest/gtest.h>
+
+#include <variant>
+#include <vector>
+
+#include "popsim/agents/payoff_kernels.hpp"
+#include "popsim/agents/rate_kernels.hpp"
+#include "popsim/random/rng.hpp"
+
+namespace popsim {
+namespace {
+
+// A point of X_ext (sum <= 1) and payoffs with a few exact ties, to exercise the tie handling.
+void random_state(Engine& engine, Index n, Vector& x, Vector& p) {
+  x.resize(n);
+  p.resize(n);
+  for (Index k = 0; k < n; ++k) x[k] = exponential1(engine);
+  x *= (0.2 + 0.8 * uniform01(engine)) / x.sum();
+  for (Index k = 0; k < n; ++k) p[k] = 2.0 * uniform01(engine) - 1.0;
+  if (n > 2) p[n - 1] = p[0];
+}
+
+template <class Model>
+void check_against_protocol(const Model& model, Index n, int trials) {
+  const Protocol protocol{model};
+  auto kernel = make_rate_kernel(model, n);
+  Engine engine = stream(11, static_cast<std::uint64_t>(n));
+  Vector x, p;
+  std::vector<double> r(static_cast<std::size_t>(n));
+  for (int trial = 0; trial < trials; ++trial) {
+    random_state(engine, n, x, p);
+    kernel.compute(n, x, p, r.data());
+    const Matrix probabilities = protocol.switch_probabilities(x, p);
+    for (Index i = 0; i < n; ++i) {
+      ASSERT_NEAR(r[i], probabilities.row(i).sum(), 1e-12) << "i = " << i;
+      // The middle of j's slice of [0, r_i) must select j.
+      double below = 0.0;
+      for (Index j = 0; j < n; ++j) {
+        const double width = probabilities(i, j);
+        if (width > 1e-12) {
+          ASSERT_EQ(kernel.destination(n, i, below + 0.5 * width, x, p), j) << i << " -> " << j;
+        }
+        below += width;
+      }
+    }
+  }
+}
+
+class RateKernels : public ::testing::TestWithParam<Index> {};
+
+TEST_P(RateKernels, SmithMatchesTheProtocolMatrix) {
+  check_against_protocol(Smith{0.05}, GetParam(), 50);
+}
+TEST_P(RateKernels, BnnMatchesTheProtocolMatrix) {
+  check_against_protocol(Bnn{0.05}, GetParam(), 50);
+}
+TEST_P(RateKernels, PairwiseMatchesTheProtocolMatrix) {
+  check_against_protocol(Pairwise{0.3}, GetParam(), 50);
+}
+TEST_P(RateKernels, LogitMatchesTheProtocolMatrix) {
+  check_against_protocol(Logit{0.2}, GetParam(), 50);
+}
+
+// 3 and 7 take the direct double loop, 9 and 40 the sorted suffix sums.
+INSTANTIATE_TEST_SUITE_P(Sizes, RateKernels, ::testing::Values(3, 7, 9, 40));
+
+template <class Kernel>
+void check_incremental_payoffs(const Game& game, Kernel kernel, Count population) {
+  const Index n = game.size();
+  Engine engine = stream(5, 0);
+  CountVector counts = CountVector::Constant(n, population / n);
+  kernel.reset(n, counts.data());
+  for (int step = 0; step < 20000; ++step) {
+    const Index k = static_cast<Index>(uniform01(engine) * static_cast<double>(n));
+    const int delta = (counts[k] > 0 && uniform01(engine) < 0.5) ? -1 : +1;
+    counts[k] += delta;
+    kernel.change(n, k, counts[k], delta);
+  }
+  const Vector x = counts.cast<double>() / static_cast<double>(population);
+  const Vector direct = game.payoff(x);
+  // 20000 increments of size ~|A|/N: the rounding drift stays far below 1e-12.
+  EXPECT_LT((kernel.p() - direct).cwiseAbs().maxCoeff(), 1e-12);
+  kernel.reset(n, counts.data());
+  EXPECT_EQ(kernel.p(), direct);  // reset is the same computation as Game::payoff
+}
+
+TEST(PayoffKernels, LinearIncrementsMatchDirectEvaluation) {
+  const Game game = Game::rps(1.0, 2.0);
+  check_incremental_payoffs(game, make_payoff_kernel(std::get<LinearGame>(game.model()), 999), 999);
+}
+
+TEST(PayoffKernels, CongestionIncrementsMatchDirectEvaluation) {
+  const Game game = Game::congestion((Vector(3) << 1.0, 0.5, 0.2).finished(),
+                                     (Vector(3) << 2.0, 3.0, 1.0).finished(), 2.0);
+  check_incremental_payoffs(game, make_payoff_kernel(std::get<CongestionGame>(game.model()), 1001),
+                            1001);
+}
+
+}  // namespace
+}  // namespace popsim

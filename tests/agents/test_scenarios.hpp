@@ -1,0 +1,36 @@
+// The paper's game as scenarios built in code, for the agent tests (and the statistical ones).
+#pragma once
+
+#include <string>
+
+#include "popsim/io/scenario.hpp"
+
+namespace popsim::testing {
+
+// Fig. 1: rps a = 1, b = 2, Smith rho = 1/4, d_ji = |i - j|, x0 = (0.6, 0.3, 0.1), lambda = 1.
+inline Scenario paper_fig1(Count population, double horizon = 30.0) {
+  Scenario s;
+  s.name = "fig1";
+  s.source = "test";
+  s.game = Game::rps(1.0, 2.0);
+  s.protocol = Protocol{Smith{0.25}};
+  s.delays = Delays::abs_diff(3, 1.0);
+  s.x0 = (Vector(3) << 0.6, 0.3, 0.1).finished();
+  s.time.horizon = horizon;
+  s.time.output_step = 0.1;
+  s.agents.N = population;
+  s.agents.control_step = 0.01;
+  return s;
+}
+
+// Fig. 3: the same game with the rate tuned by Algorithm 1 (lambda0 = 1, delta = 0.25).
+inline Scenario paper_fig3(Count population, double horizon = 30.0) {
+  Scenario s = paper_fig1(population, horizon);
+  s.name = "fig3";
+  s.rate.policy = "algorithm1";
+  s.rate.lambda = 1.0;
+  s.rate.delta = 0.25;
+  return s;
+}
+
+}  // namespace popsim::testing

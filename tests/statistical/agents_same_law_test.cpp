@@ -1,0 +1,121 @@
+// The exact simulator and the per-agent reference have the same law: two-sample
+// Kolmogorov-Smirnov tests of x_1(t), x_3(t), y(t) and lambda(t) at several times over many
+// independent replicates (the two simulators draw from different seeds, so the samples are
+// independent). Significance: each scenario's family of tests has level 1e-3 (Bonferroni over
+// its tests); with ties in the discrete shares the KS test is conservative, so the real chance
+// that a correct implementation fails is lower still. Power: with 3000 replicates a 10% error in
+// rho fails all three scenarios (checked by hand when the test was written).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "../agents/test_scenarios.hpp"
+#include "popsim/agents/simulate.hpp"
+
+namespace popsim {
+namespace {
+
+// Two-sample KS statistic sup |F_a - F_b|, evaluated after every distinct value (ties handled).
+double ks_statistic(std::vector<double> a, std::vector<double> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  std::size_t i = 0, j = 0;
+  double d = 0.0;
+  while (i < a.size() && j < b.size()) {
+    const double v = std::min(a[i], b[j]);
+    while (i < a.size() && a[i] == v) ++i;
+    while (j < b.size() && b[j] == v) ++j;
+    d = std::max(d, std::abs(static_cast<double>(i) / static_cast<double>(a.size()) -
+                             static_cast<double>(j) / static_cast<double>(b.size())));
+  }
+  return d;
+}
+
+// Asymptotic p-value of the statistic: the Kolmogorov tail Q(z) with Stephens' correction, by
+// the series that converges fast on each side of z = 1.18 (as in Numerical Recipes' qks).
+double ks_p_value(double d, std::size_t na, std::size_t nb) {
+  const double ne =
+      static_cast<double>(na) * static_cast<double>(nb) / static_cast<double>(na + nb);
+  const double z = (std::sqrt(ne) + 0.12 + 0.11 / std::sqrt(ne)) * d;
+  if (z <= 0.0) return 1.0;
+  const double pi = 3.14159265358979323846;
+  if (z < 1.18) {
+    const double y = std::exp(-pi * pi / (8.0 * z * z));
+    const double cdf =
+        std::sqrt(2.0 * pi) / z * (y + std::pow(y, 9) + std::pow(y, 25) + std::pow(y, 49));
+    return std::clamp(1.0 - cdf, 0.0, 1.0);
+  }
+  const double x = std::exp(-2.0 * z * z);
+  return std::clamp(2.0 * (x - std::pow(x, 4) + std::pow(x, 9)), 0.0, 1.0);
+}
+
+using Simulate = std::function<SimulationResult(const Scenario&, Engine&)>;
+
+// One sample per replicate for each (quantity, row) pair.
+std::vector<std::vector<double>> sample(const Scenario& s, const Simulate& simulate,
+                                        std::uint64_t seed, int replicates,
+                                        const std::vector<Index>& rows) {
+  std::vector<std::vector<double>> samples(4 * rows.size());
+  for (int r = 0; r < replicates; ++r) {
+    Engine rng = stream(seed, static_cast<std::uint64_t>(r));
+    const SimulationResult result = simulate(s, rng);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const Index row = rows[k];
+      samples[4 * k + 0].push_back(result.path.x(row)[0]);
+      samples[4 * k + 1].push_back(result.path.x(row)[2]);
+      samples[4 * k + 2].push_back(result.path.y(row).sum());
+      samples[4 * k + 3].push_back(result.path.lambda(row));
+    }
+  }
+  return samples;
+}
+
+void expect_same_law(const Scenario& s, const std::vector<Index>& rows, int replicates) {
+  const Simulate exact = [](const Scenario& sc, Engine& e) { return simulate_exact(sc, e); };
+  const Simulate reference = [](const Scenario& sc, Engine& e) {
+    return simulate_reference(sc, e);
+  };
+  const auto a = sample(s, exact, 1001, replicates, rows);
+  const auto b = sample(s, reference, 2002, replicates, rows);
+  const char* names[] = {"x1", "x3", "y", "lambda"};
+  const double level = 1e-3 / static_cast<double>(a.size());
+  double smallest = 1.0;
+  for (std::size_t q = 0; q < a.size(); ++q) {
+    const bool constant =
+        std::all_of(a[q].begin(), a[q].end(), [&](double v) { return v == a[q][0]; }) &&
+        a[q] == b[q];
+    if (constant) continue;  // e.g. lambda under a fixed rate
+    const double p = ks_p_value(ks_statistic(a[q], b[q]), a[q].size(), b[q].size());
+    smallest = std::min(smallest, p);
+    EXPECT_GT(p, level) << s.name << ": " << names[q % 4]
+                        << " at t = " << static_cast<double>(rows[q / 4]) / 10.0;
+  }
+  ::testing::Test::RecordProperty("smallest_p_" + s.name, std::to_string(smallest));
+}
+
+TEST(AgentsSameLaw, Fig1WithTransitDelays) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  expect_same_law(s, {5, 15, 30, 60}, 3000);
+}
+
+TEST(AgentsSameLaw, Fig3WithAlgorithm1ChangingLambda) {
+  // Algorithm 1 may update from t = 2 d_max = 4 on: the samples at t = 6 and 10 see it.
+  Scenario s = testing::paper_fig3(60, 10.0);
+  expect_same_law(s, {20, 60, 100}, 3000);
+}
+
+TEST(AgentsSameLaw, BnnWithAZeroDelayPair) {
+  Scenario s = testing::paper_fig1(40, 5.0);
+  s.name = "bnn-mixed";
+  s.protocol = Protocol{Bnn{0.2}};
+  s.delays.d(0, 1) = 0.0;  // 1 -> 2 joins at once
+  s.delays.d(2, 0) = 0.35;
+  expect_same_law(s, {5, 20, 50}, 3000);
+}
+
+}  // namespace
+}  // namespace popsim
