@@ -1,0 +1,78 @@
+// Ensemble scaling (issue 5): R = 64 replicates of fig1 with N = 10^4 on 1 and 2 threads; the
+// 2-thread run should take at most 1/1.8 of the 1-thread time. And the reduction: statistics
+// of a synthetic ensemble (exact quantiles over R replicates at every output time).
+//   build/popsim_bench --benchmark_filter=Ensemble
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "popsim/ensemble/agent_ensembles.hpp"
+#include "popsim/ensemble/statistics.hpp"
+
+namespace popsim {
+namespace {
+
+const std::string kFig1 = std::string(POPSIM_SOURCE_DIR) + "/tools/scenarios/paper/fig1.toml";
+
+void BM_EnsembleFig1(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const int replicates = 64;
+  Scenario scenario;
+  try {
+    scenario = load_scenario(kFig1, {{"agents.N", "10000"}});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  std::uint64_t events = 0;
+  for (auto _ : state) {
+    const AgentEnsembles run = run_agent_ensembles({scenario}, {replicates}, threads);
+    events += run.events;
+    benchmark::DoNotOptimize(run.stores.front().x(0, 0));
+  }
+  state.counters["replicates_per_s"] =
+      benchmark::Counter(replicates, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["events_per_s"] =
+      benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EnsembleFig1)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+// A synthetic 3-strategy path of `rows` rows.
+Trajectory synthetic_path(Engine& engine, Index rows) {
+  Trajectory path(3);
+  path.reserve(rows);
+  Vector x(3), y = Vector::Zero(3);
+  for (Index k = 0; k < rows; ++k) {
+    const double u = uniform01(engine);
+    x << 0.2 + 0.3 * u, 0.3, 0.5 - 0.3 * u;
+    path.append(static_cast<double>(k) / 10.0, x, y, 1.0);
+  }
+  return path;
+}
+
+void BM_EnsembleStatistics(benchmark::State& state) {
+  const auto replicates = static_cast<int>(state.range(0));
+  const Index rows = 1001;
+  const ReplicateStore store = run_ensemble(
+      replicates, 1, 1, [&](Engine& engine, int) { return synthetic_path(engine, rows); });
+  const Game game = Game::rps(1.0, 2.0);
+  const Protocol protocol{Smith{0.25}};
+  const std::vector<Vector> equilibria{Vector::Constant(3, 1.0 / 3.0)};
+  for (auto _ : state) {
+    const EnsembleStatistics stats =
+        ensemble_statistics(store, {game, protocol, equilibria}, static_cast<int>(state.range(1)));
+    benchmark::DoNotOptimize(stats.cells.data());
+  }
+  state.counters["values_per_s"] = benchmark::Counter(
+      static_cast<double>(replicates) * rows * 10, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_EnsembleStatistics)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace popsim

@@ -1,0 +1,139 @@
+// popsim validate SCENARIO [--out DIR] [--N 1000,10000,...] [--replicates R] [--threads K]
+//                 [--seed S]
+// The agent simulation against the mean field: for each N, R replicates, the sup over the
+// output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
+// and the slope of log error against log N. Exit status 1 unless the slope lies in
+// [-0.65, -0.35] and the errors decrease with N (the N^(-1/2) law of DESIGN.md section 1).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "popsim/ensemble/agent_ensembles.hpp"
+#include "popsim/io/atomic_file.hpp"
+#include "popsim/io/summary.hpp"
+#include "popsim/meanfield/solver.hpp"
+#include "popsim/validate/meanfield_check.hpp"
+
+namespace popsim::cli {
+namespace {
+
+struct ValidateOptions {
+  std::string scenario;
+  std::optional<std::string> out;
+  std::vector<Count> sizes;
+  std::optional<int> replicates;
+  std::optional<int> threads;
+  std::uint64_t seed = 0;
+  CLI::Option* seed_option = nullptr;
+};
+
+nlohmann::ordered_json validate_summary(const Scenario& scenario,
+                                        const std::vector<ValidationRow>& rows,
+                                        const ValidationVerdict& verdict, int threads,
+                                        double wall_s) {
+  nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
+  nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
+                         mean_paths = sizes;
+  for (const ValidationRow& row : rows) {
+    sizes.push_back(row.N);
+    means.push_back(row.sup_error_mean);
+    cis.push_back(row.sup_error_ci95);
+    mean_paths.push_back(row.mean_path_error);
+  }
+  summary["N"] = sizes;
+  summary["sup_error_mean"] = means;
+  summary["sup_error_ci95"] = cis;
+  summary["mean_path_error"] = mean_paths;
+  summary["slope"] = verdict.slope;
+  summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
+  summary["errors_decrease"] = verdict.errors_decrease;
+  summary["pass"] = verdict.pass;
+  summary["replicates"] = rows.front().replicates;
+  summary["threads"] = threads;
+  summary["seed"] = scenario.agents.seed;
+  return summary;
+}
+
+void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict& verdict) {
+  fmt::print("{:>10} {:>10} {:>15} {:>15} {:>16}\n", "N", "replicates", "sup_error_mean",
+             "sup_error_ci95", "mean_path_error");
+  for (const ValidationRow& row : rows)
+    fmt::print("{:>10} {:>10} {:>15.6g} {:>15.6g} {:>16.6g}\n", row.N, row.replicates,
+               row.sup_error_mean, row.sup_error_ci95, row.mean_path_error);
+  fmt::print("slope of log error vs log N: {:.4f} (pass: [{}, {}]); errors decrease: {}; {}\n",
+             verdict.slope, SlopeRange{}.low, SlopeRange{}.high,
+             verdict.errors_decrease ? "yes" : "no", verdict.pass ? "PASS" : "FAIL");
+}
+
+int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Override> extra;
+  if (options.seed_option->count() > 0)
+    extra.push_back({"agents.seed", std::to_string(options.seed)});
+  const Scenario base = load_for_command(options.scenario, global, extra);
+  const std::vector<Count> sizes =
+      validation_sizes(options.sizes.empty() ? base.validate.N : options.sizes, "--N");
+  const int replicates = options.replicates.value_or(base.validate.replicates);
+  check_validation_replicates(replicates,
+                              options.replicates ? "--replicates" : "validate.replicates");
+  const int threads = options.threads.value_or(default_threads());
+  check_threads(threads, "--threads");
+
+  std::vector<Scenario> scenarios(sizes.size(), base);
+  for (std::size_t k = 0; k < sizes.size(); ++k) scenarios[k].agents.N = sizes[k];
+  const Trajectory meanfield = solve_meanfield(base).path;
+  // A stop request throws Interrupted through here: main exits 130, nothing is written.
+  const auto progress =
+      Progress::on_terminal(global.quiet, "validate", static_cast<long>(sizes.size()) * replicates);
+  const AgentEnsembles run = run_agent_ensembles(
+      scenarios, std::vector<int>(sizes.size(), replicates), threads, progress.get());
+  if (progress) progress->finish();
+  std::vector<ValidationRow> rows;
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    rows.push_back(validation_row(sizes[k], run.stores[k], meanfield));
+  const ValidationVerdict verdict = judge_validation(rows);
+
+  const auto folder = output_folder(options.out, base, "validate");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_file_atomically(folder / "validation.csv", validation_csv(rows));
+  write_json_atomically(folder / "summary.json",
+                        validate_summary(base, rows, verdict, threads, wall_s));
+  if (!global.quiet) {
+    print_table(rows, verdict);
+    fmt::print("validate: {:.3f} s on {} threads; wrote {}\n", wall_s, threads, folder.string());
+  }
+  return verdict.pass ? kSuccess : kValidationFailed;
+}
+
+const RegisterCommand registration{Command{
+    "validate", 50, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
+      auto* sub = app.add_subcommand(
+          "validate", "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not)");
+      auto options = std::make_shared<ValidateOptions>();
+      sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
+      sub->add_option("--out", options->out, "output folder (default out/<name>/validate)")
+          ->type_name("DIR");
+      sub->add_option("--N", options->sizes,
+                      "population sizes, comma-separated (default: the scenario's validate.N)")
+          ->type_name("N1,N2,...")
+          ->delimiter(',')
+          ->allow_extra_args(false);
+      sub->add_option("--replicates", options->replicates,
+                      "replicates per N (default: the scenario's validate.replicates)")
+          ->type_name("R");
+      sub->add_option("--threads", options->threads, "worker threads (default: all cores)")
+          ->type_name("K");
+      options->seed_option =
+          sub->add_option("--seed", options->seed, "master seed (overrides agents.seed)")
+              ->type_name("S");
+      return [options, &global] { return run_validate(*options, global); };
+    }}};
+
+}  // namespace
+}  // namespace popsim::cli

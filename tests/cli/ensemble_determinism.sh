@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# popsim ensemble: ensemble.csv is the same bytes on 1 and 2 threads, the seed matters, and a
+# run whose stderr is not a terminal prints no progress bar.
+# Usage: ensemble_determinism.sh <popsim-binary> <repo-root>
+set -euo pipefail
+popsim=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# The paper's Figure 1 scenario, made small and fast.
+scenario="$2/tools/scenarios/paper/fig1.toml"
+small=(--set agents.N=500 --set agents.seed=3 --set time.horizon=4 --set time.output_step=0.5 --set ensemble.replicates=12)
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/one" --threads 1 2> "$work/one.err"
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/two" --threads 2 2> "$work/two.err"
+cmp "$work/one/ensemble.csv" "$work/two/ensemble.csv" || fail "1 and 2 threads differ"
+[ -s "$work/one.err" ] && fail "output on stderr that is not a terminal: $(cat "$work/one.err")"
+
+head -1 "$work/one/ensemble.csv" | grep -qx 't,quantity,mean,sd,q05,q50,q95' || fail "header"
+# 9 output times x 10 quantities + header.
+[ "$(wc -l < "$work/one/ensemble.csv")" -eq 91 ] || fail "row count $(wc -l < "$work/one/ensemble.csv")"
+python3 - "$work" <<'PY' || fail "summary.json"
+import json, sys
+one = json.load(open(sys.argv[1] + "/one/summary.json"))
+two = json.load(open(sys.argv[1] + "/two/summary.json"))
+assert one["command"] == "ensemble" and one["replicates"] == 12 and one["seed"] == 3, one
+assert one["threads"] == 1 and two["threads"] == 2, (one, two)
+PY
+
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/seed" --threads 2 --seed 4 --quiet
+cmp -s "$work/one/ensemble.csv" "$work/seed/ensemble.csv" && fail "--seed 4 gave seed 3's bytes"
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/fewer" --replicates 5 --quiet
+grep -q '"replicates": 5' "$work/fewer/summary.json" || fail "--replicates 5"
+
+status=0; "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/bad" --threads 0 2>/dev/null || status=$?
+[ "$status" -eq 2 ] || fail "--threads 0 exited $status, expected 2"
+[ -e "$work/bad" ] && fail "a failed run wrote output"
+echo "ensemble determinism: ok"
