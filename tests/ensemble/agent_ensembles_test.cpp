@@ -1,0 +1,63 @@
+// Ensembles of the real exact simulator: the stores do not depend on the thread count, each
+// replicate is simulate_exact on stream(seed, r), and bad scenarios fail before anything runs.
+#include "popsim/ensemble/agent_ensembles.hpp"
+
+#include <gtest/gtest.h>
+
+#include "popsim/agents/simulate.hpp"
+#include "popsim/core/error.hpp"
+
+namespace popsim {
+namespace {
+
+Scenario small_rps(const std::vector<Override>& overrides = {}) {
+  const std::string text = R"(
+[game]
+kind = "rps"
+[delays]
+kind = "abs_diff"
+[initial]
+x = [0.6, 0.3, 0.1]
+[time]
+horizon = 3.0
+output_step = 0.5
+[agents]
+N = 400
+seed = 8
+)";
+  return parse_scenario(text, "small_rps", overrides);
+}
+
+TEST(AgentEnsembles, SameStoresOnOneAndTwoThreads) {
+  const std::vector<Scenario> scenarios{small_rps(), small_rps({{"agents.N", "800"}})};
+  const AgentEnsembles one = run_agent_ensembles(scenarios, {5, 3}, 1);
+  const AgentEnsembles two = run_agent_ensembles(scenarios, {5, 3}, 2);
+  EXPECT_EQ(one.events, two.events);
+  EXPECT_GT(one.events, 0u);
+  for (std::size_t e = 0; e < 2; ++e)
+    for (int r = 0; r < one.stores[e].replicates(); ++r)
+      for (Index row = 0; row < one.stores[e].rows(); ++row)
+        for (Index i = 0; i < 3; ++i) {
+          ASSERT_EQ(one.stores[e].x(r, row)[i], two.stores[e].x(r, row)[i]);
+          ASSERT_EQ(one.stores[e].y(r, row)[i], two.stores[e].y(r, row)[i]);
+        }
+}
+
+TEST(AgentEnsembles, ReplicateRIsTheSimulationOnStreamSeedR) {
+  const Scenario scenario = small_rps();
+  const AgentEnsembles run = run_agent_ensembles({scenario}, {4}, 2);
+  Engine engine = stream(8, 3);
+  const Trajectory alone = simulate_exact(scenario, engine).path;
+  ASSERT_EQ(run.stores[0].rows(), alone.rows());
+  for (Index row = 0; row < alone.rows(); ++row)
+    EXPECT_EQ(run.stores[0].x(3, row)[1], alone.x(row)[1]);
+  EXPECT_EQ(agent_ensembles_bytes({scenario}, {4}), ReplicateStore::bytes_needed(4, 7, 3));
+}
+
+TEST(AgentEnsembles, OnlyTheExactMethod) {
+  const Scenario tau = small_rps({{"agents.method", "\"tau-leap\""}});
+  EXPECT_THROW(run_agent_ensembles({tau}, {2}, 1), InputError);
+}
+
+}  // namespace
+}  // namespace popsim
