@@ -34,4 +34,11 @@ std::filesystem::path output_folder(const std::optional<std::string>& out, const
   return std::filesystem::path("out") / scenario.name / command;
 }
 
+int run_popsim(const std::vector<std::string>& words) {
+  std::vector<const char*> argv;
+  for (const std::string& word : words) argv.push_back(word.c_str());
+  argv.push_back(nullptr);
+  return run_popsim(static_cast<int>(words.size()), argv.data());
+}
+
 }  // namespace popsim::cli

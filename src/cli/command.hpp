@@ -36,6 +36,11 @@ struct Command {
 
 std::vector<Command>& command_registry();
 
+// The whole command line: parse argv, run the chosen command, return its exit status.
+int run_popsim(int argc, const char* const* argv);
+// The same from a list of words (argv[0] included), for commands that run other commands.
+int run_popsim(const std::vector<std::string>& words);
+
 struct RegisterCommand {
   explicit RegisterCommand(Command command) { command_registry().push_back(std::move(command)); }
 };

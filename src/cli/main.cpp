@@ -1,15 +1,8 @@
-// The popsim program: argument parsing and dispatch only; the work is in popsim::core.
-#include <fmt/format.h>
-#include <fmt/ranges.h>
-
-#include <CLI/CLI.hpp>
-#include <algorithm>
+// The popsim program: signal handling, then the command line (dispatch.cpp); the work is in
+// popsim::core.
 #include <csignal>
-#include <cstdio>
-#include <exception>
 
 #include "command.hpp"
-#include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 
 namespace {
@@ -23,70 +16,7 @@ extern "C" void on_stop_signal(int signal_number) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace popsim::cli;
-  CLI::App app{
-      "popsim: population games with transit delays -- exact agent simulation, the mean-field "
-      "delay differential equation, and revision-rate tuning.",
-      "popsim"};
-  app.set_version_flag("--version", POPSIM_VERSION);
-  app.require_subcommand(1);
-  app.fallthrough();  // --set, --quiet may follow the command name
-  GlobalOptions global;
-  app.add_option("--set", global.sets, "override a scenario key, KEY=VALUE (repeatable)")
-      ->type_name("KEY=VALUE");
-  app.add_flag("--quiet", global.quiet, "print nothing but errors");
-  app.footer(
-      "Exit status: 0 success; 1 a validation did not pass; 2 bad input or usage; 130 "
-      "interrupted.");
-
-  auto& registry = command_registry();
-  std::sort(registry.begin(), registry.end(),
-            [](const Command& a, const Command& b) { return a.order < b.order; });
-  std::vector<std::pair<CLI::App*, CommandRunner>> runners;
-  for (const Command& command : registry) {
-    CommandRunner runner = command.install(app, global);
-    runners.emplace_back(app.get_subcommand(command.name), std::move(runner));
-  }
-
-  // CLI11 would only say that a subcommand is required; name the word and the choices.
-  std::vector<std::string> names;
-  for (const Command& command : registry) names.push_back(command.name);
-  if (argc > 1 && argv[1][0] != '-' &&
-      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-    fmt::print(stderr, "popsim: error: unknown command '{}' (allowed: {}); see popsim --help\n",
-               argv[1], fmt::join(names, ", "));
-    return kBadInput;
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kBadInput;
-  }
-
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  try {
-    for (auto& [sub, run] : runners)
-      if (sub->parsed()) return run();
-  } catch (const popsim::Interrupted&) {
-    fmt::print(stderr, "popsim: interrupted; finished work was kept\n");
-    return kInterrupted;
-  } catch (const popsim::InputError& e) {
-    fmt::print(stderr, "popsim: error: {}\n", e.what());
-    return kBadInput;
-  } catch (const popsim::RuntimeFailure& e) {
-    fmt::print(stderr, "popsim: failed: {}\n", e.what());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "popsim: internal error: {}\n", e.what());
-    return 3;
-  }
-  return kBadInput;
+  return popsim::cli::run_popsim(argc, argv);
 }

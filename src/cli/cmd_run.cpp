@@ -1,0 +1,134 @@
+// popsim run SCENARIO [--out DIR] [--threads K] [--seed S] [--format png|pdf|svg] [--no-figures]
+// Everything the scenario asks for, each part in its own subfolder of DIR, then the figures:
+//   DIR/meanfield/            always
+//   DIR/ensemble/             when the scenario has an [ensemble] section, with
+//   DIR/ensemble/replicate0/  replicate 0 on its own (the same stream), for the simplex plot
+//   DIR/validate/             when the scenario has a [validate] section
+//   DIR/figures/              tools/plot.py run DIR
+// Each part runs exactly as the command of the same name would, so their outputs are the same.
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "popsim/core/error.hpp"
+
+namespace popsim::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::optional<std::string> out;
+  std::optional<int> threads;
+  std::optional<std::uint64_t> seed;
+  std::string format = "png";
+  bool figures = true;
+};
+
+// Where tools/plot.py is: $POPSIM_PLOT, else the source tree popsim was built from.
+std::string plot_script() {
+  if (const char* path = std::getenv("POPSIM_PLOT")) return path;
+  return std::string(POPSIM_SOURCE_DIR) + "/tools/plot.py";
+}
+
+// Runs a program without a shell (no quoting problems) and returns its exit status.
+int run_program(const std::vector<std::string>& words) {
+  std::vector<char*> argv;
+  for (const std::string& word : words) argv.push_back(const_cast<char*>(word.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return kBadInput;
+  if (child == 0) {
+    ::execv(argv[0], argv.data());
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : kBadInput;
+}
+
+class PartRunner {
+ public:
+  PartRunner(const RunOptions& options, const GlobalOptions& global) {
+    for (const std::string& set : global.sets) common_.insert(common_.end(), {"--set", set});
+    if (global.quiet) common_.push_back("--quiet");
+    if (options.seed) seed_ = {"--seed", std::to_string(*options.seed)};
+    if (options.threads) threads_ = {"--threads", std::to_string(*options.threads)};
+    scenario_ = options.scenario;
+  }
+
+  // popsim COMMAND SCENARIO --out DIR [--seed S] [--threads K] [--set ...] [--quiet]
+  int run(const std::string& command, const std::filesystem::path& out, bool seeded,
+          bool threaded) const {
+    std::vector<std::string> words = {"popsim", command, scenario_, "--out", out.string()};
+    if (seeded) words.insert(words.end(), seed_.begin(), seed_.end());
+    if (threaded) words.insert(words.end(), threads_.begin(), threads_.end());
+    words.insert(words.end(), common_.begin(), common_.end());
+    return run_popsim(words);
+  }
+
+ private:
+  std::string scenario_;
+  std::vector<std::string> common_, seed_, threads_;
+};
+
+int run_all(const RunOptions& options, const GlobalOptions& global) {
+  std::vector<Override> extra;
+  if (options.seed) extra.push_back({"agents.seed", std::to_string(*options.seed)});
+  // Load once up front: a bad scenario stops here, before any folder is made.
+  const Scenario scenario = load_for_command(options.scenario, global, extra);
+  const std::filesystem::path dir = output_folder(options.out, scenario, "run");
+  const PartRunner parts(options, global);
+  int status = parts.run("meanfield", dir / "meanfield", false, false);
+  if (status != kSuccess) return status;
+  if (scenario.ensemble.present) {
+    if ((status = parts.run("ensemble", dir / "ensemble", true, true)) != kSuccess) return status;
+    const auto replicate0 = dir / "ensemble" / "replicate0";
+    if ((status = parts.run("simulate", replicate0, true, false)) != kSuccess) return status;
+  }
+  int verdict = kSuccess;
+  if (scenario.validate.present) {
+    verdict = parts.run("validate", dir / "validate", true, true);
+    if (verdict != kSuccess && verdict != kValidationFailed) return verdict;
+  }
+  if (options.figures) {
+    std::vector<std::string> words = {"/usr/bin/python3", plot_script(), "run",
+                                      dir.string(),       "--format",    options.format};
+    if (global.quiet) words.push_back("--quiet");
+    if (run_program(words) != 0)
+      throw RuntimeFailure(
+          fmt::format("the figures could not be drawn (tools/plot.py run {}); "
+                      "the results themselves are complete in {}",
+                      dir.string(), dir.string()));
+  }
+  if (!global.quiet) fmt::print("run: wrote {}\n", dir.string());
+  return verdict;
+}
+
+const RegisterCommand registration{Command{
+    "run", 60, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
+      auto options = std::make_shared<RunOptions>();
+      CLI::App* sub = app.add_subcommand(
+          "run",
+          "everything the scenario asks for (mean field; ensemble and validation when it has "
+          "[ensemble] / [validate] sections), then the figures");
+      sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
+      sub->add_option("--out", options->out, "output folder (default out/<name>/run)");
+      sub->add_option("--threads", options->threads, "threads for ensemble and validation");
+      sub->add_option("--seed", options->seed, "override agents.seed");
+      sub->add_option("--format", options->format, "figure format")
+          ->check(CLI::IsMember({"png", "pdf", "svg"}));
+      sub->add_flag("!--no-figures", options->figures, "skip the figures");
+      return [options, &global] { return run_all(*options, global); };
+    }}};
+
+}  // namespace
+}  // namespace popsim::cli
