@@ -26,8 +26,12 @@ constexpr Count kMaxAgents = 1'000'000'000'000;  // 10^12
 constexpr double kMaxOutputRows = 1e6;
 // Bounds on the work and memory a scenario can ask for, so that a typo (a step of 1e-300, a
 // delay of 1e9) is an error now rather than a run that never ends or exhausts memory.
-constexpr Index kMaxStrategies = 1000;  // the analysis alone is O(n^3)
-constexpr double kMaxSteps = 1e9;       // mean-field steps, tau-leap steps, control points
+constexpr Index kMaxStrategies = 1000;     // the analysis alone is O(n^3)
+constexpr double kMaxSteps = 1e9;          // mean-field steps, tau-leap steps
+constexpr double kMaxControlPoints = 1e8;  // as many as the agent simulators take
+// The mean-field solver's rounding tolerances are absolute (64 ulps of times of order 1, about
+// 1e-14): a step of 1e-300 made its grid search count to 1e286.
+constexpr double kMinStep = 1e-9;
 // The mean-field solver keeps the departures of every step within the longest delay.
 constexpr double kMaxHistorySteps = 1e7;
 
@@ -253,13 +257,21 @@ void check_meanfield_work(const Scenario& sc, TomlSection& root) {
   const double step = meanfield_step(sc);
   const double steps = sc.time.horizon / step;
   TomlSection delays = root.section("delays");
-  if (step < sc.meanfield.step)
-    require(steps <= kMaxSteps, delays, delay_key(delays),
-            fmt::format("the shortest positive delay {} bounds the mean-field step and gives "
-                        "{:.3g} steps to time.horizon; at most 10^9 are allowed (a delay of 0 "
-                        "means no transit)",
-                        step, steps));
   TomlSection meanfield = root.section("meanfield");
+  if (step < sc.meanfield.step) {
+    const std::string what =
+        fmt::format("the shortest positive delay {} bounds the mean-field step", step);
+    require(step >= kMinStep, delays, delay_key(delays),
+            what + "; it must be at least 1e-9 (a delay of 0 means no transit)");
+    require(steps <= kMaxSteps, delays, delay_key(delays),
+            fmt::format("{} and gives {:.3g} steps to time.horizon; at most 10^9 are allowed (a "
+                        "delay of 0 means no transit)",
+                        what, steps));
+  }
+  require(step >= kMinStep, meanfield, "step",
+          fmt::format("must be at least 1e-9, got {} (the solver's rounding tolerances are "
+                      "absolute: measure time in longer units)",
+                      step));
   require(steps <= kMaxSteps, meanfield, "step",
           fmt::format("gives {:.3g} steps to time.horizon; at most 10^9 are allowed", steps));
   const double spanned = sc.delays.max() / step;
@@ -270,13 +282,13 @@ void check_meanfield_work(const Scenario& sc, TomlSection& root) {
                       sc.delays.max(), spanned, step));
 }
 
-// The agent simulators' control points and tau-leap steps to the horizon (kMaxSteps).
+// The agent simulators' control points and tau-leap steps to the horizon.
 void check_agents_work(const Scenario& sc, TomlSection& root) {
   TomlSection agents = root.section("agents");
   const double points = sc.time.horizon / sc.agents.control_step;
-  require(
-      points <= kMaxSteps, agents, "control_step",
-      fmt::format("gives {:.3g} control points to time.horizon; at most 10^9 are allowed", points));
+  require(points < kMaxControlPoints, agents, "control_step",
+          fmt::format("gives {:.3g} control points to time.horizon; fewer than 10^8 are allowed",
+                      points));
   const double steps = sc.time.horizon / sc.agents.tau;
   if (sc.agents.method == "tau-leap")
     require(steps <= kMaxSteps, agents, "tau",

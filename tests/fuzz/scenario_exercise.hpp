@@ -2,20 +2,26 @@
 // inputs the fuzzer once crashed on (regressions_test.cpp). An input is a scenario file; its
 // lines "#@set KEY=VALUE" (TOML comments, so they do not change the file) are --set overrides.
 // A scenario the loader rejects must be rejected with an InputError that names where; one it
-// accepts must satisfy the loader's promises (scenario.hpp, delays.hpp) and must be analysable
-// without exceptions, NaN or infinities where the analysis promises numbers. Any other outcome
-// throws InvariantViolation (the fuzzer lets it escape: a crash with the message).
+// accepts must satisfy the loader's promises (scenario.hpp, delays.hpp), must be analysable
+// without exceptions, NaN or infinities where the analysis promises numbers, and, cut down to a
+// tiny run (tiny() below), must give a mean field and a simulation with finite shares that
+// conserve mass. Any other outcome throws InvariantViolation or lets the library's exception
+// through (the fuzzer reports either as a crash, with the message).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
 #include "popsim/io/scenario.hpp"
+#include "popsim/meanfield/solver.hpp"
+#include "popsim/random/rng.hpp"
 
 namespace popsim::fuzz {
 
@@ -27,9 +33,9 @@ inline void expect(bool ok, const std::string& what) {
   if (!ok) throw InvariantViolation(what);
 }
 
-// The analysis is run for games this small only, so that every input takes milliseconds
-// (support enumeration is exhaustive up to 10 strategies; beyond, extragradient).
-inline constexpr Index kMaxAnalyzedStrategies = 10;
+// The analysis, the mean field and a simulation are run for games this small only, so that
+// every input takes milliseconds (support enumeration is exhaustive up to 10 strategies).
+inline constexpr Index kMaxExercisedStrategies = 10;
 
 inline std::vector<Override> overrides_in(std::string_view text) {
   constexpr std::string_view kMarker = "#@set ";
@@ -104,6 +110,47 @@ inline void check_switch_probabilities(const Scenario& s) {
   }
 }
 
+// The scenario cut down to a run of milliseconds: horizon <= 1, at most 100 output rows and
+// 1000 mean-field steps (positive delays at least one step, at most twice the horizon), at most
+// 50 agents revising at a rate of at most 10 and observed at most 100 times.
+inline Scenario tiny(Scenario s) {
+  s.time.horizon = std::min(s.time.horizon, 1.0);
+  const double horizon = s.time.horizon;
+  s.time.output_step = std::clamp(s.time.output_step, horizon / 100.0, horizon);
+  s.meanfield.step = std::clamp(s.meanfield.step, horizon / 1000.0, s.time.output_step);
+  const double step = s.meanfield.step;
+  s.delays.d = s.delays.d.unaryExpr(
+      [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
+  s.agents.N = std::min<Count>(s.agents.N, 50);
+  s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
+  s.rate.lambda = std::min(s.rate.lambda, 10.0);
+  return s;
+}
+
+// Every row of a path: finite shares, none below -tol, in game plus in transit summing to 1.
+inline void check_path(const Trajectory& path, Index n, double tol, const std::string& what) {
+  expect(path.rows() >= 1 && path.strategies() == n, what + ": no rows or the wrong width");
+  for (Index r = 0; r < path.rows(); ++r) {
+    const Vector x = path.x(r);
+    const Vector y = path.y(r);
+    expect(std::isfinite(path.time(r)) && x.allFinite() && y.allFinite() &&
+               std::isfinite(path.lambda(r)),
+           what + ": a value is not finite");
+    expect(x.minCoeff() >= -tol && y.minCoeff() >= -tol, what + ": a negative share");
+    expect(std::abs(x.sum() + y.sum() - 1.0) <= tol, what + ": mass is not conserved");
+    expect(path.lambda(r) >= 0.0, what + ": a negative rate");
+  }
+}
+
+inline void check_runs(const Scenario& scenario) {
+  const Scenario s = tiny(scenario);
+  const MeanfieldResult meanfield = solve_meanfield(s);
+  check_path(meanfield.path, s.strategies(), 1e-9, "mean field");
+  Engine engine = stream(s.agents.seed, 0);
+  const SimulationResult run = simulate_exact(s, engine);
+  check_path(run.path, s.strategies(), 1e-12, "simulation");
+}
+
 inline void check_rejection(const InputError& e) {
   expect(!e.reason().empty(), "an InputError without a reason");
   expect(!e.where().file.empty(), "an InputError that names no file or option");
@@ -121,8 +168,9 @@ inline bool exercise(std::string_view input) {
   }
   check_scenario(scenario);
   check_switch_probabilities(scenario);
-  if (scenario.strategies() <= kMaxAnalyzedStrategies)
-    check_analysis(analyze(scenario.game, scenario.protocol, scenario.delays), scenario);
+  if (scenario.strategies() > kMaxExercisedStrategies) return true;
+  check_analysis(analyze(scenario.game, scenario.protocol, scenario.delays), scenario);
+  check_runs(scenario);
   return true;
 }
 
