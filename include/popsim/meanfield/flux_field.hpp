@@ -13,6 +13,7 @@
 #include "popsim/core/types.hpp"
 #include "popsim/game/game.hpp"
 #include "popsim/meanfield/transit_pairs.hpp"
+#include "popsim/protocol/protocol.hpp"
 
 namespace popsim {
 
@@ -39,10 +40,18 @@ class FluxField {
   // Fills e.p, e.R, e.q from e.x; t only labels the error when F(x) is not finite.
   void evaluate(FluxEvaluation& e, Time t) const {
     payoff(e.x, e.p, t);
-    protocol_.switch_probabilities(e.x, e.p, e.R);
-    for (Index k = 0; k < pairs_.size(); ++k) {
-      const TransitPair& pair = pairs_[k];
-      e.q[k] = e.x[pair.from] * e.R(pair.from, pair.to);
+    if constexpr (std::is_same_v<ProtocolT, Smith>) {
+      // The paper's protocol, written out per pair: no n x n probability matrix in the loop.
+      for (Index k = 0; k < pairs_.size(); ++k) {
+        const TransitPair& pair = pairs_[k];
+        e.q[k] = e.x[pair.from] * protocol_.rho * positive_part(e.p[pair.to] - e.p[pair.from]);
+      }
+    } else {
+      protocol_.switch_probabilities(e.x, e.p, e.R);
+      for (Index k = 0; k < pairs_.size(); ++k) {
+        const TransitPair& pair = pairs_[k];
+        e.q[k] = e.x[pair.from] * e.R(pair.from, pair.to);
+      }
     }
   }
 
@@ -52,7 +61,9 @@ class FluxField {
     else
       game_.payoff(x, p);
     // One test for all entries: a NaN or an infinity anywhere makes the sum non-finite.
-    if (!std::isfinite(p.sum())) fail(x, t);
+    double sum = 0.0;
+    for (Index i = 0; i < p.size(); ++i) sum += p[i];
+    if (!std::isfinite(sum)) fail(x, t);
   }
 
   // dx/dt at e: departures at `lambda`, instant pairs arrive at once, delayed pairs arrive at

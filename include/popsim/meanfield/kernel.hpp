@@ -87,7 +87,7 @@ class Kernel {
   bool interior_;  // evaluate the dense output at theta = 1/3, 2/3 of every step
   FluxEvaluation cur_, s2_, s3_, s4_, end_, third_, two_thirds_, dense_;
   Vector k1_, k2_, k3_, k4_, k_end_;
-  Vector r1_, r2_, r4_, mass_, arrived_, flux_a_, flux_b_, flux_0_, flux_1_;
+  Vector r1_, r2_, r4_, mass_, arrived_;
   Vector g_cur_, g_end_, g_third_, g_two_thirds_;
   std::vector<HistoryPoint> cursor_, target_;
   std::vector<Time> last_kink_;

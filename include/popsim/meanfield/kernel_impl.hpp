@@ -33,9 +33,7 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
   for (FluxEvaluation* e : {&cur_, &s2_, &s3_, &s4_, &end_, &third_, &two_thirds_, &dense_})
     e->resize(n, all);
   for (Vector* v : {&x_new_, &y_to_, &k1_, &k2_, &k3_, &k4_, &k_end_}) v->setZero(n);
-  for (Vector* v :
-       {&y_, &y_carry_, &r1_, &r2_, &r4_, &arrived_, &flux_a_, &flux_b_, &flux_0_, &flux_1_})
-    v->setZero(delayed);
+  for (Vector* v : {&y_, &y_carry_, &r1_, &r2_, &r4_, &arrived_}) v->setZero(delayed);
   mass_.setZero(all);
   const auto switches = static_cast<Index>(setup.switches.size());
   for (Vector* g : {&g_cur_, &g_end_, &g_third_, &g_two_thirds_}) g->setZero(switches);
@@ -235,14 +233,9 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
 // departed masses.
 template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::store_history(Time t0, Time t1) {
-  const Index delayed = pairs_.delayed();
-  flux_0_ = lambda_ * cur_.q.head(delayed);
-  flux_a_ = lambda_ * third_.q.head(delayed);
-  flux_b_ = lambda_ * two_thirds_.q.head(delayed);
-  flux_1_ = lambda_ * end_.q.head(delayed);
-  history_.append(
-      t0, t1,
-      StepFluxes{flux_0_.data(), flux_a_.data(), flux_b_.data(), flux_1_.data(), mass_.data()});
+  history_.append(t0, t1,
+                  StepFluxes{cur_.q.data(), third_.q.data(), two_thirds_.q.data(), end_.q.data(),
+                             mass_.data(), lambda_});
 }
 
 template <class GameT, class ProtocolT>
