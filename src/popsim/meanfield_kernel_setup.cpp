@@ -37,8 +37,9 @@ Tolerances tolerances(const MeanfieldOptions& options, double max_delay) {
   // At least the merge tolerance (twice): a step end merged onto a grid point still reads the
   // history at the boundary it was meant to.
   tol.snap = 2.0 * tol.merge;
-  // Landing within this of a kink leaves a local error of order slope_jump * tol^2.
-  tol.kink = std::max(1e-7 * options.step, 100.0 * tol.merge);
+  // Landing within this of a kink leaves a local error of order slope_jump * tol^2 (< 1e-17
+  // at the default step); it is also the least progress a step redone at a kink makes.
+  tol.kink = std::max(1e-6 * options.step, 100.0 * tol.merge);
   return tol;
 }
 

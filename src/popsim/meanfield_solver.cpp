@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "popsim/core/error.hpp"
@@ -25,6 +26,15 @@ void check_input(const Game& game, const Delays& delays, const Vector& x0,
     throw InputError(InputLocation{"", 0, "delays"}, "delays must be finite and >= 0");
   if (options.breakpoint_order < 1 || options.breakpoint_order > 4)
     throw InputError(InputLocation{"", 0, "meanfield.breakpoint_order"}, "allowed: 1 to 4");
+  // Steps never exceed the smallest positive delay: refuse what would run for hours.
+  const double step = std::min(options.step, TransitPairs(delays).min_delay());
+  constexpr double kMaxSteps = 1e9;
+  if (options.horizon / step > kMaxSteps)
+    throw InputError(
+        InputLocation{"", 0, step < options.step ? "delays" : "meanfield.step"},
+        fmt::format("a horizon of {} at steps of {} (the step, or the smallest positive delay, "
+                    "whichever is smaller) needs more than {:g} steps",
+                    options.horizon, step, kMaxSteps));
 }
 
 }  // namespace

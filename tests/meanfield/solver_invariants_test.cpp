@@ -29,11 +29,18 @@ void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
   EXPECT_GE(lowest, -1e-15) << s.name;
 }
 
+// Also across rate changes, with delays on the step grid and off it.
 TEST(MeanfieldInvariants, MassIsConservedAndTransitNonNegative) {
+  Scenario tuned_nongrid = four_strategy_nongrid(100.0);
+  tuned_nongrid.rate.policy = "algorithm1";
+  tuned_nongrid.rate.M = 0.02;  // small enough for 5 updates within the horizon
   for (Scenario s : {paper_scenario(1.0, 100.0), paper_scenario(0.5, 100.0),
-                     testing::fig3_scenario(100.0), four_strategy_nongrid(100.0)}) {
+                     testing::fig3_scenario(100.0), four_strategy_nongrid(100.0), tuned_nongrid}) {
     const MeanfieldResult r = solve_meanfield(s);
     expect_conserved(r, s);
+    if (s.rate.M) {
+      EXPECT_GE(r.lambda_updates.size(), 5u);
+    }
   }
 }
 
@@ -150,6 +157,17 @@ TEST(MeanfieldInvariants, NonFinitePayoffFailsWithTimeAndState) {
   }
 }
 
+// Converged to the equilibrium, p_j - p_i is rounding noise whose sign flips are no kinks: the
+// steps stay on the grid (a regression: they used to shrink to the kink tolerance).
+TEST(MeanfieldInvariants, AtAnEquilibriumRoundingIsNoKink) {
+  Scenario s = paper_scenario(1.0, 1000.0);
+  s.delays = Delays::none(3);
+  const MeanfieldResult r = solve_meanfield(s);
+  EXPECT_LT(r.stats.steps, 101000);  // 100000 grid steps plus one per kink
+  EXPECT_LT(r.stats.rejected, 1000);
+  EXPECT_LT((r.path.x(r.path.rows() - 1) - Vector::Constant(3, 1.0 / 3.0)).norm(), 1e-12);
+}
+
 TEST(MeanfieldInvariants, InconsistentInputIsAnInputError) {
   Scenario s = paper_scenario(1.0);
   s.x0 = Vector::Constant(2, 0.5);
@@ -160,6 +178,14 @@ TEST(MeanfieldInvariants, InconsistentInputIsAnInputError) {
   s = paper_scenario(1.0);
   s.meanfield.step = 0.0;
   EXPECT_THROW(solve_meanfield(s), InputError);
+  s = paper_scenario(1.0);
+  s.delays.d(0, 1) = 1e-9;  // steps of 1e-9 over t <= 30: refused, not run for hours
+  try {
+    solve_meanfield(s);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "delays");
+  }
 }
 
 }  // namespace

@@ -59,9 +59,12 @@ class Kernel {
     double theta = 1.0;
   };
 
+  Time step_from(Time t0, Time planned, Index& kink);
+  void read_arrival_rates(Time t0, Time mid, Time t1);
   void attempt(Time t0, Time t1);
   void stage(const Vector& slope, double fraction, double h, FluxEvaluation& e, Time t);
   Crossing earliest_crossing(Time t0, Time t1);
+  void remember_signs();
   double crossing_theta(Index m, double lo, double g_lo, double hi, double g_hi, double h);
   void dense_state(double theta, double h, Vector& out) const;
   void switching(const FluxEvaluation& e, Vector& g) const;
@@ -89,6 +92,11 @@ class Kernel {
   Vector k1_, k2_, k3_, k4_, k_end_;
   Vector r1_, r2_, r4_, mass_, arrived_;
   Vector g_cur_, g_end_, g_third_, g_two_thirds_;
+  // Switching values within band_ of 0 are rounding, not sign: 1e-12 of the largest payoff
+  // (ignoring a crossing inside the band costs a local error of order band * h).
+  static constexpr double kSwitchingBand = 1e-12;
+  double band_ = 0.0;
+  std::vector<int> sign_;  // per function, the last sign outside the band
   std::vector<HistoryPoint> cursor_, target_;
   std::vector<Time> last_kink_;
 };

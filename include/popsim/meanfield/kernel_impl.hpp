@@ -7,10 +7,9 @@
 
 namespace popsim::meanfield_detail {
 
-// -1, 0 or 1. A switching function that is exactly 0 at a step end (a kink landed on exactly)
-// must still count as a sign change there, once.
-inline int sign(double v) {
-  return (v > 0.0) - (v < 0.0);
+// -1, 0 or 1; values within `band` of 0 are 0 (p_j - p_i at rounding level says nothing).
+inline int sign(double v, double band) {
+  return (v > band) - (v < -band);
 }
 
 template <class GameT, class ProtocolT>
@@ -48,33 +47,44 @@ MeanfieldStats Kernel<GameT, ProtocolT>::run() {
   cur_.x = x_;
   field_.evaluate(cur_, 0.0);
   switching(cur_, g_cur_);
+  band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+  sign_.assign(setup_.switches.size(), 0);
+  for (Index m = 0; m < g_cur_.size(); ++m)
+    sign_[static_cast<std::size_t>(m)] = sign(g_cur_[m], band_);
   register_offsets(0.0, setup_.jump_offsets);  // the flux jumps from 0 at s = 0
   emit(0.0);
-  constexpr int kMaxRedos = 8;
   while (!planner_.finished()) {
     const Time t0 = planner_.now();
-    Time t1 = planner_.planned_end();
     Index kink = -1;
-    for (int redo = 0;; ++redo) {
-      attempt(t0, t1);
-      if (!options_.locate_kinks) break;
-      const Crossing c = earliest_crossing(t0, t1);
-      if (c.function < 0) break;
-      const double h = t1 - t0;
-      if ((1.0 - c.theta) * h <= setup_.tol.kink || redo == kMaxRedos) {
-        kink = c.function;
-        break;
-      }
-      // Redo the step shorter, ending at the estimated kink. If the estimate falls short (the
-      // dense output is least accurate across a kink), the next step finds the kink just after
-      // its start, where the estimate is good, and lands on it then.
-      t1 = t0 + c.theta * h;
-      ++stats_.rejected;
-    }
+    const Time t1 = step_from(t0, planner_.planned_end(), kink);
     accept(t0, t1);
     after_step(t1, kink);
   }
   return stats_;
+}
+
+// Attempts the step [t0, planned]; when a switching function changes sign inside, redoes it
+// ending at the estimated kink. Returns the end of the attempt to accept; `kink` is the
+// function whose kink the step ends on, or -1.
+template <class GameT, class ProtocolT>
+Time Kernel<GameT, ProtocolT>::step_from(Time t0, Time planned, Index& kink) {
+  constexpr int kMaxRedos = 8;
+  Time t1 = planned;
+  for (int redo = 0;; ++redo) {
+    attempt(t0, t1);
+    if (!options_.locate_kinks) return t1;
+    const Crossing c = earliest_crossing(t0, t1);
+    if (c.function < 0) return t1;
+    const double h = t1 - t0;
+    if ((1.0 - c.theta) * h <= setup_.tol.kink || redo == kMaxRedos) {
+      kink = c.function;
+      return t1;
+    }
+    // If the estimate falls short (the dense output is least accurate across a kink), the next
+    // step finds the kink just after its start, where the estimate is good, and lands on it.
+    t1 = t0 + c.theta * h;
+    ++stats_.rejected;
+  }
 }
 
 template <class GameT, class ProtocolT>
@@ -84,26 +94,32 @@ void Kernel<GameT, ProtocolT>::stage(const Vector& slope, double fraction, doubl
   field_.evaluate(e, t);
 }
 
+// Arrival rates at the stage times of [t0, t1] for every delayed pair (r1_: start, right limit;
+// r2_: midpoint; r4_: end, left limit), and where each group's delivery will end (target_).
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::read_arrival_rates(Time t0, Time mid, Time t1) {
+  for (Index g = 0; g < pairs_.groups(); ++g) {
+    const double d = pairs_.group_delay(g);
+    const auto gi = static_cast<std::size_t>(g);
+    const HistoryPoint p1 = history_.locate(t0 - d, Side::right, cursor_[gi]);
+    const HistoryPoint p2 = history_.locate(mid - d, Side::right, p1);
+    target_[gi] = history_.locate(t1 - d, Side::left, p2);
+    history_.rates(g, p1, r1_.data());
+    history_.rates(g, p2, r2_.data());
+    history_.rates(g, target_[gi], r4_.data());
+  }
+}
+
 // One RK4 step [t0, t1] from the current state, not yet committed: fills x_new_, mass_,
 // arrived_, end_ (the evaluation at x_new_) and k_end_ (dx/dt there, left limit).
 template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   const double h = t1 - t0;
   const Time mid = t0 + 0.5 * h;
-  double* r1 = r1_.data();
-  double* r2 = r2_.data();
-  double* r4 = r4_.data();
-  for (Index g = 0; g < pairs_.groups(); ++g) {
-    const double d = pairs_.group_delay(g);
-    const auto gi = static_cast<std::size_t>(g);
-    // Start stage: right limit of the history; end stage: left limit.
-    const HistoryPoint p1 = history_.locate(t0 - d, Side::right, cursor_[gi]);
-    const HistoryPoint p2 = history_.locate(mid - d, Side::right, p1);
-    target_[gi] = history_.locate(t1 - d, Side::left, p2);
-    history_.rates(g, p1, r1);
-    history_.rates(g, p2, r2);
-    history_.rates(g, target_[gi], r4);
-  }
+  read_arrival_rates(t0, mid, t1);
+  const double* r1 = r1_.data();
+  const double* r2 = r2_.data();
+  const double* r4 = r4_.data();
   field_.derivative(cur_, lambda_, r1, k1_);
   stage(k1_, 0.5, h, s2_, mid);
   field_.derivative(s2_, lambda_, r2, k2_);
@@ -151,9 +167,10 @@ void Kernel<GameT, ProtocolT>::switching(const FluxEvaluation& e, Vector& g) con
     g[static_cast<Index>(m)] = switching_value(setup_.switches[m], e.p, pbar);
 }
 
-// The first sign change of a switching function inside the attempted step, looked for between
-// the samples at theta = 0, 1/3, 2/3, 1. Sign changes within the kink tolerance of t0 are kinks
-// already landed on (or next to): noted, not a reason to redo.
+// The first sign change of a switching function inside the attempted step, looked for at
+// theta = 0, 1/3, 2/3, 1 against the function's last sign outside the rounding band (a value
+// that only enters the band is no crossing: at an equilibrium p_j - p_i is rounding noise).
+// Crossings within the kink tolerance of t0 are kinks already landed on: noted, not redone.
 template <class GameT, class ProtocolT>
 typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_crossing(Time t0,
                                                                                         Time t1) {
@@ -164,11 +181,14 @@ typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_c
   const double h = t1 - t0;
   for (Index m = 0; m < g_end_.size(); ++m) {
     const double g[4] = {g_cur_[m], g_third_[m], g_two_thirds_[m], g_end_[m]};
-    int piece = 0;
-    while (piece < 3 && sign(g[piece]) == sign(g[piece + 1])) ++piece;
-    if (piece == 3) continue;
-    const double lo = piece / 3.0, hi = (piece + 1) / 3.0;
-    const double theta = crossing_theta(m, lo, g[piece], hi, g[piece + 1], h);
+    const int before = sign_[static_cast<std::size_t>(m)];
+    int k = 0;
+    while (k < 4 && (before == 0 || sign(g[k], band_) != -before)) ++k;
+    if (k == 4) continue;
+    // Between the sample before (own sign or in the band) and sample k (the other sign).
+    const double lo = k == 0 ? 0.0 : (k - 1) / 3.0;
+    const bool at_lo = k == 0 || sign(g[k - 1], band_) == 0;
+    const double theta = at_lo ? lo : crossing_theta(m, lo, g[k - 1], k / 3.0, g[k], h);
     if (theta * h <= setup_.tol.kink) {
       note_kink(m, t0);  // just after the previous step's end: count it as landed there
       continue;
@@ -176,6 +196,16 @@ typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_c
     if (best.function < 0 || theta < best.theta) best = {m, theta};
   }
   return best;
+}
+
+// After an accepted step: each function's last sign outside the band.
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::remember_signs() {
+  for (Index m = 0; m < g_end_.size(); ++m)
+    for (const Vector* g : {&g_cur_, &g_third_, &g_two_thirds_, &g_end_}) {
+      const int s = sign((*g)[m], band_);
+      if (s != 0) sign_[static_cast<std::size_t>(m)] = s;
+    }
 }
 
 // Illinois regula falsi for g_m along the dense output of the attempted step, on [lo, hi]
@@ -222,7 +252,11 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
   }
   x_ = x_new_;
   std::swap(cur_, end_);
-  if (options_.locate_kinks) std::swap(g_cur_, g_end_);
+  if (options_.locate_kinks) {
+    remember_signs();
+    std::swap(g_cur_, g_end_);
+    band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+  }
   Index oldest = history_.steps();
   for (const HistoryPoint& c : cursor_) oldest = std::min(oldest, std::max<Index>(c.step, 0));
   history_.forget_before(oldest);
