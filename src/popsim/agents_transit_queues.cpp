@@ -1,16 +1,27 @@
 #include "popsim/agents/transit_queues.hpp"
 
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
 namespace popsim {
 
 void ArrivalRing::grow() {
   const std::uint64_t old_capacity = capacity();
   const std::uint64_t new_capacity = old_capacity == 0 ? 16 : 2 * old_capacity;
-  auto bigger = std::make_unique_for_overwrite<double[]>(new_capacity);  // no zeroing
-  // Unwrap: the oldest arrival goes to slot 0.
-  for (std::uint64_t k = 0; k < count_; ++k) bigger[k] = data_[(head_ + k) & mask_];
-  data_ = std::move(bigger);
+  // realloc: large blocks are moved by remapping their pages, not by copying and touching
+  // fresh memory (which costs page faults).
+  void* bigger = std::realloc(data_.get(), new_capacity * sizeof(double));
+  if (bigger == nullptr) throw std::bad_alloc();
+  (void)data_.release();
+  data_.reset(static_cast<double*>(bigger));
+  // A wrapped ring [head, old end) + [0, head): move the second piece past the old end, so
+  // the ring runs from head on without wrapping.
+  if (head_ + count_ > old_capacity) {
+    const std::uint64_t wrapped = head_ + count_ - old_capacity;
+    std::memcpy(data_.get() + old_capacity, data_.get(), wrapped * sizeof(double));
+  }
   mask_ = new_capacity - 1;
-  head_ = 0;
 }
 
 TransitQueues::TransitQueues(const Delays& delays) : n_(delays.size()) {

@@ -28,19 +28,21 @@ void check_against_protocol(const Model& model, Index n, int trials) {
   auto kernel = make_rate_kernel(model, n);
   Engine engine = stream(11, static_cast<std::uint64_t>(n));
   Vector x, p;
-  std::vector<double> r(static_cast<std::size_t>(n));
+  std::vector<double> raw(static_cast<std::size_t>(n));
   for (int trial = 0; trial < trials; ++trial) {
     random_state(engine, n, x, p);
-    kernel.compute(n, x, p, r.data());
+    kernel.compute(n, x, p, raw.data());
+    const double scale = kernel.scale();
     const Matrix probabilities = protocol.switch_probabilities(x, p);
     for (Index i = 0; i < n; ++i) {
-      ASSERT_NEAR(r[i], probabilities.row(i).sum(), 1e-12) << "i = " << i;
-      // The middle of j's slice of [0, r_i) must select j.
+      ASSERT_NEAR(scale * raw[i], probabilities.row(i).sum(), 1e-12) << "i = " << i;
+      // The middle of j's slice of [0, r_i), in raw units, must select j.
       double below = 0.0;
       for (Index j = 0; j < n; ++j) {
         const double width = probabilities(i, j);
         if (width > 1e-12) {
-          ASSERT_EQ(kernel.destination(n, i, below + 0.5 * width, x, p), j) << i << " -> " << j;
+          const double u = (below + 0.5 * width) / scale;
+          ASSERT_EQ(kernel.destination(n, i, u, x, p), j) << i << " -> " << j;
         }
         below += width;
       }

@@ -59,7 +59,7 @@ class ExactEngine {
   // (E against R times the time to the next arrival or limit) so that no division sits on the
   // path of arrivals.
   [[gnu::flatten]] AgentEvent advance(Time limit) {
-    const double rate = lambda_ * total_weight_;
+    const double rate = lambda_ * rates_.scale() * total_weight_;
     const Time t_arrival = queues_.next_time();
     const bool arrival_due = t_arrival <= limit;
     const Time until = arrival_due ? t_arrival : limit;
@@ -94,7 +94,7 @@ class ExactEngine {
   Count in_transit() const { return queues_.total(); }
   void in_transit_to(CountVector& out) const { queues_.in_transit_to(out); }
   const Vector& payoffs() const { return payoffs_.p(); }
-  double switch_rate() const { return lambda_ * total_weight_; }
+  double switch_rate() const { return lambda_ * rates_.scale() * total_weight_; }
   std::uint64_t switches() const { return switches_; }
   std::uint64_t arrivals() const { return arrivals_; }
   // The last switch, from -> to.
@@ -177,9 +177,9 @@ class ExactEngine {
   Counts counts_;
   Index n_;
   Count population_;
-  Vector shares_;  // c / N (current only at resync unless Rates::kUsesShares)
-  Doubles r_;
-  Doubles weight_;  // c_i r_i
+  Vector shares_;   // c / N (current only at resync unless Rates::kUsesShares)
+  Doubles r_;       // raw weights: r_i = rates_.scale() * r_[i]
+  Doubles weight_;  // c_i r_[i]
   double total_weight_ = 0.0;
   double lambda_;
   Time t_ = 0.0;

@@ -1,11 +1,13 @@
-// The revision protocols as the exact simulator needs them: for every strategy i the total
-// switch probability r_i = sum_{j != i} rho_ij(x, p), and, given i and u uniform on [0, r_i),
-// the destination j (j with probability rho_ij / r_i). Both take the number of strategies n as
-// an argument so that a simulator compiled for a fixed n gets fully unrolled loops. kUsesShares
-// says whether x is read (if not, the simulator need not keep it current between resyncs). Same
-// definitions as protocol/protocol.hpp (the tests check that they agree), but O(n) or O(n log n)
-// per call and without allocation: Smith and pairwise sort the payoffs (insertion sort on the
-// previous order, which an event barely changes) and use suffix sums.
+// The revision protocols as the exact simulator needs them. compute() fills raw weights w_i
+// with r_i = scale() * w_i, r_i = sum_{j != i} rho_ij(x, p) the total switch probability of an
+// agent playing i; given i and u uniform on [0, w_i), destination() returns j with probability
+// rho_ij / r_i. Keeping the common factor (rho, rho / s, 1 / sum exp) out of the per-strategy
+// loops saves a pass per event. Both take the number of strategies n as an argument so that a
+// simulator compiled for a fixed n gets fully unrolled loops. kUsesShares says whether x is
+// read (if not, the simulator need not keep it current between resyncs). Same definitions as
+// protocol/protocol.hpp (the tests check that they agree), but O(n) or O(n log n) per call and
+// without allocation: Smith and pairwise sort the payoffs (insertion sort on the previous
+// order, which an event barely changes) and use suffix sums.
 #pragma once
 
 #include <algorithm>
@@ -67,25 +69,25 @@ Index scan_destination(Index n, Index i, double u, Weight&& weight) {
 
 }  // namespace rate_detail
 
-// rho_ij = rho [p_j - p_i]_+
+// rho_ij = rho [p_j - p_i]_+: w_i = sum_j [p_j - p_i]_+, scale rho.
 class SmithRates {
  public:
   static constexpr bool kUsesShares = false;
   SmithRates(const Smith& smith, Index n) : rho_(smith.rho), order_(n) {
     for (Index k = 0; k < n; ++k) order_[k] = k;
   }
-  void compute(Index n, const Vector& /*x*/, const Vector& p, double* r) {
+  double scale() const { return rho_; }
+  void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) {
     if (n <= rate_detail::kDirectLimit) {
       // Each unordered pair once: the gap counts for whichever of the two earns less.
-      for (Index i = 0; i < n; ++i) r[i] = 0.0;
+      for (Index i = 0; i < n; ++i) w[i] = 0.0;
       for (Index i = 0; i < n; ++i) {
         for (Index j = i + 1; j < n; ++j) {
           const double gap = p[j] - p[i];
-          r[i] += positive_part(gap);
-          r[j] += positive_part(-gap);
+          w[i] += positive_part(gap);
+          w[j] += positive_part(-gap);
         }
       }
-      for (Index i = 0; i < n; ++i) r[i] *= rho_;
       return;
     }
     rate_detail::sort_by_payoff(order_, p);
@@ -93,7 +95,7 @@ class SmithRates {
     double above = 0.0;      // how many (ties add p_j - p_i = 0, so they may count)
     for (std::size_t k = order_.size(); k-- > 0;) {
       const Index i = order_[k];
-      r[i] = rho_ * positive_part(above_sum - above * p[i]);
+      w[i] = positive_part(above_sum - above * p[i]);
       above_sum += p[i];
       above += 1.0;
     }
@@ -101,7 +103,7 @@ class SmithRates {
   Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
     const double pi = p[i];
     return rate_detail::scan_destination(n, i, u,
-                                         [&](Index j) { return rho_ * positive_part(p[j] - pi); });
+                                         [&](Index j) { return positive_part(p[j] - pi); });
   }
 
  private:
@@ -109,20 +111,22 @@ class SmithRates {
   std::vector<Index> order_;
 };
 
-// rho_ij = rho [p_j - pbar]_+, pbar the in-game average payoff.
+// rho_ij = rho [p_j - pbar]_+, pbar the in-game average payoff: w_i = sum_{j != i} g_j with
+// g_j = [p_j - pbar]_+, scale rho.
 class BnnRates {
  public:
   static constexpr bool kUsesShares = true;
   BnnRates(const Bnn& bnn, Index n) : rho_(bnn.rho), gain_(n) {}
-  void compute(Index n, const Vector& x, const Vector& p, double* r) {
+  double scale() const { return rho_; }
+  void compute(Index n, const Vector& x, const Vector& p, double* w) {
     double s = 0.0, xp = 0.0;
     for (Index k = 0; k < n; ++k) {
       s += x[k];
       xp += x[k] * p[k];
     }
     const double pbar = s > 0.0 ? xp / s : 0.0;
-    for (Index j = 0; j < n; ++j) gain_[j] = rho_ * positive_part(p[j] - pbar);
-    rate_detail::sums_excluding_self(n, gain_.data(), r);
+    for (Index j = 0; j < n; ++j) gain_[j] = positive_part(p[j] - pbar);
+    rate_detail::sums_excluding_self(n, gain_.data(), w);
   }
   Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& /*p*/) const {
     return rate_detail::scan_destination(n, i, u, [&](Index j) { return gain_[j]; });
@@ -130,17 +134,19 @@ class BnnRates {
 
  private:
   double rho_;
-  std::vector<double> gain_;  // rho [p_j - pbar]_+ of the last compute()
+  std::vector<double> gain_;  // [p_j - pbar]_+ of the last compute()
 };
 
-// rho_ij = rho (x_j / s) [p_j - p_i]_+, s the in-game mass.
+// rho_ij = rho (x_j / s) [p_j - p_i]_+, s the in-game mass: w_i = sum_j x_j [p_j - p_i]_+,
+// scale rho / s.
 class PairwiseRates {
  public:
   static constexpr bool kUsesShares = true;
   PairwiseRates(const Pairwise& pairwise, Index n) : rho_(pairwise.rho), order_(n) {
     for (Index k = 0; k < n; ++k) order_[k] = k;
   }
-  void compute(Index n, const Vector& x, const Vector& p, double* r) {
+  double scale() const { return scale_; }
+  void compute(Index n, const Vector& x, const Vector& p, double* w) {
     double s = 0.0;
     for (Index k = 0; k < n; ++k) s += x[k];
     scale_ = s > 0.0 ? rho_ / s : 0.0;
@@ -148,7 +154,7 @@ class PairwiseRates {
       for (Index i = 0; i < n; ++i) {
         double sum = 0.0;
         for (Index j = 0; j < n; ++j) sum += x[j] * positive_part(p[j] - p[i]);
-        r[i] = scale_ * sum;
+        w[i] = sum;
       }
       return;
     }
@@ -157,15 +163,15 @@ class PairwiseRates {
     double above_x = 0.0;   // sum of x_j over the same
     for (std::size_t k = order_.size(); k-- > 0;) {
       const Index i = order_[k];
-      r[i] = scale_ * positive_part(above_xp - above_x * p[i]);
+      w[i] = positive_part(above_xp - above_x * p[i]);
       above_xp += x[i] * p[i];
       above_x += x[i];
     }
   }
   Index destination(Index n, Index i, double u, const Vector& x, const Vector& p) const {
     const double pi = p[i];
-    return rate_detail::scan_destination(
-        n, i, u, [&](Index j) { return scale_ * x[j] * positive_part(p[j] - pi); });
+    return rate_detail::scan_destination(n, i, u,
+                                         [&](Index j) { return x[j] * positive_part(p[j] - pi); });
   }
 
  private:
@@ -174,12 +180,14 @@ class PairwiseRates {
   std::vector<Index> order_;
 };
 
-// rho_ij = exp(p_j / eta) / sum_k exp(p_k / eta), j != i.
+// rho_ij = e_j / sum_k e_k with e_j = exp((p_j - max p) / eta), j != i: w_i = sum_{j != i} e_j,
+// scale 1 / sum_k e_k.
 class LogitRates {
  public:
   static constexpr bool kUsesShares = false;
   LogitRates(const Logit& logit, Index n) : eta_(logit.eta), weight_(n) {}
-  void compute(Index n, const Vector& /*x*/, const Vector& p, double* r) {
+  double scale() const { return scale_; }
+  void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) {
     double top = p[0];
     for (Index k = 1; k < n; ++k) top = std::max(top, p[k]);
     double total = 0.0;
@@ -187,8 +195,8 @@ class LogitRates {
       weight_[k] = std::exp((p[k] - top) / eta_);
       total += weight_[k];
     }
-    for (Index k = 0; k < n; ++k) weight_[k] /= total;
-    rate_detail::sums_excluding_self(n, weight_.data(), r);
+    scale_ = 1.0 / total;  // total >= 1: the best strategy has weight exp(0)
+    rate_detail::sums_excluding_self(n, weight_.data(), w);
   }
   Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& /*p*/) const {
     return rate_detail::scan_destination(n, i, u, [&](Index j) { return weight_[j]; });
@@ -196,7 +204,8 @@ class LogitRates {
 
  private:
   double eta_;
-  std::vector<double> weight_;  // choice probabilities of the last compute()
+  double scale_ = 1.0;
+  std::vector<double> weight_;  // e_k of the last compute()
 };
 
 inline SmithRates make_rate_kernel(const Smith& m, Index n) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -20,11 +21,11 @@ class ArrivalRing {
   bool empty() const { return count_ == 0; }
   std::uint64_t size() const { return count_; }
   std::uint64_t capacity() const { return data_ ? mask_ + 1 : 0; }
-  double front() const { return data_[head_]; }
+  double front() const { return data_.get()[head_]; }
 
   void push_back(double time) {
     if (!data_ || count_ == mask_ + 1) grow();
-    data_[(head_ + count_) & mask_] = time;
+    data_.get()[(head_ + count_) & mask_] = time;
     ++count_;
   }
   void pop_front() {
@@ -35,7 +36,10 @@ class ArrivalRing {
  private:
   void grow();  // doubles the capacity (first allocation: 16), keeps the order
 
-  std::unique_ptr<double[]> data_;
+  struct Free {
+    void operator()(double* p) const { std::free(p); }
+  };
+  std::unique_ptr<double, Free> data_;  // malloc'ed, so that grow() can realloc
   std::uint64_t mask_ = 0;
   std::uint64_t head_ = 0;
   std::uint64_t count_ = 0;
