@@ -4,9 +4,7 @@
 // events_per_s). Ctrl-C stops the run within a few thousand events; nothing is written then.
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +13,8 @@
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
+#include "popsim/game/analysis.hpp"
 #include "popsim/io/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
@@ -28,23 +28,6 @@ struct SimulateOptions {
   std::optional<std::string> out;
   std::uint64_t seed = 0;
   CLI::Option* seed_option = nullptr;
-};
-
-std::atomic<bool> interrupt_requested{false};
-void request_interrupt(int /*signal*/) {
-  interrupt_requested.store(true);
-}
-
-// Installs the SIGINT handler for the lifetime of the object.
-class InterruptGuard {
- public:
-  InterruptGuard() : previous_(std::signal(SIGINT, request_interrupt)) {}
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int);
 };
 
 nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
@@ -72,19 +55,12 @@ int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
                      "simulate runs the exact method only (got '" + scenario.agents.method + "')");
 
   Engine engine = stream(scenario.agents.seed, 0);
-  interrupt_requested.store(false);
-  SimulationResult result;
-  {
-    const InterruptGuard guard;
-    result = simulate_exact(scenario, engine, SimulationOptions{&interrupt_requested});
-  }
-  if (result.interrupted) {
-    fmt::print(stderr, "popsim: simulate interrupted at t = {}; nothing written\n",
-               result.path.rows() > 0 ? result.path.time(result.path.rows() - 1) : 0.0);
-    return kInterrupted;
-  }
+  // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes
+  // main exit 130 with nothing written.
+  const SimulationResult result = simulate_exact(scenario, engine);
+  if (result.interrupted) throw Interrupted();
 
-  const std::vector<Vector> equilibria;  // nash_equilibria(game) once analysis is on main
+  const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
   const QuantityContext context{scenario.game, scenario.protocol, equilibria};
   const auto folder = output_folder(options.out, scenario, "simulate");
   const double wall_s =

@@ -10,6 +10,7 @@
 #include "popsim/agents/reference_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {
@@ -165,6 +166,16 @@ TEST(SimulateExact, StopFlagEndsTheRunEarly) {
   EXPECT_TRUE(result.interrupted);
   EXPECT_LT(result.path.rows(), 301);
   EXPECT_LE(result.events, 10000u);
+}
+
+TEST(SimulateExact, TheProcessWideStopRequestEndsTheRunEarly) {
+  const Scenario s = paper_fig1(100000, 30.0);
+  request_stop();
+  Engine rng = stream(1, 0);
+  const SimulationResult result = simulate_exact(s, rng);
+  clear_stop_request();
+  EXPECT_TRUE(result.interrupted);
+  EXPECT_LT(result.path.rows(), 301);
 }
 
 TEST(SimulateExact, RejectsWhatItCannotSimulate) {

@@ -16,6 +16,7 @@
 #include "popsim/agents/event.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/time_grid.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "popsim/rate/policy.hpp"
 
 namespace popsim {
@@ -25,8 +26,9 @@ namespace driver_detail {
 // How many events run between two looks at the stop flag.
 inline constexpr int kStopCheckInterval = 4096;
 
+// The caller's flag, or the process-wide request (SIGINT, SIGTERM: core/interrupt.hpp).
 inline bool stop_requested(const std::atomic<bool>* stop) {
-  return stop != nullptr && stop->load(std::memory_order_relaxed);
+  return (stop != nullptr && stop->load(std::memory_order_relaxed)) || popsim::stop_requested();
 }
 
 // Runs every event up to and including time t; false when stopped first. The flag is looked

@@ -30,8 +30,9 @@ struct SimulationResult {
 };
 
 struct SimulationOptions {
-  // When set and it becomes true, the run stops within a few thousand events and returns what
-  // it has with interrupted = true (for SIGINT handling).
+  // When this flag, or the process-wide stop request of core/interrupt.hpp (SIGINT, SIGTERM),
+  // becomes true, the run stops within a few thousand events and returns what it has with
+  // interrupted = true.
   const std::atomic<bool>* stop = nullptr;
 };
 
