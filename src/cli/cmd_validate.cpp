@@ -70,43 +70,63 @@ void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict
              verdict.errors_decrease ? "yes" : "no", verdict.pass ? "PASS" : "FAIL");
 }
 
-int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
-  const auto start = std::chrono::steady_clock::now();
+// What to run: the scenario once per size (through the loader, so that agents.N gets its
+// checks), the replicates and threads.
+struct ValidatePlan {
+  Scenario base;
+  std::vector<Count> sizes;
+  std::vector<Scenario> scenarios;
+  int replicates = 0;
+  int threads = 1;
+};
+
+ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& global) {
+  ValidatePlan plan;
   std::vector<Override> extra;
   if (options.seed_option->count() > 0)
     extra.push_back({"agents.seed", std::to_string(options.seed)});
-  const Scenario base = load_for_command(options.scenario, global, extra);
-  const std::vector<Count> sizes =
-      validation_sizes(options.sizes.empty() ? base.validate.N : options.sizes, "--N");
-  const int replicates = options.replicates.value_or(base.validate.replicates);
-  check_validation_replicates(replicates,
+  plan.base = load_for_command(options.scenario, global, extra);
+  plan.sizes =
+      validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
+  plan.replicates = options.replicates.value_or(plan.base.validate.replicates);
+  check_validation_replicates(plan.replicates,
                               options.replicates ? "--replicates" : "validate.replicates");
-  const int threads = options.threads.value_or(default_threads());
-  check_threads(threads, "--threads");
+  plan.threads = options.threads.value_or(default_threads());
+  check_threads(plan.threads, "--threads");
+  for (Count n : plan.sizes) {
+    std::vector<Override> with_size = extra;
+    with_size.push_back({"agents.N", std::to_string(n)});
+    plan.scenarios.push_back(load_for_command(options.scenario, global, with_size));
+  }
+  return plan;
+}
 
-  std::vector<Scenario> scenarios(sizes.size(), base);
-  for (std::size_t k = 0; k < sizes.size(); ++k) scenarios[k].agents.N = sizes[k];
-  const Trajectory meanfield = solve_meanfield(base).path;
+int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
+  const auto start = std::chrono::steady_clock::now();
+  const ValidatePlan plan = make_plan(options, global);
+  const Trajectory meanfield = solve_meanfield(plan.base).path;
   // A stop request throws Interrupted through here: main exits 130, nothing is written.
-  const auto progress =
-      Progress::on_terminal(global.quiet, "validate", static_cast<long>(sizes.size()) * replicates);
-  const AgentEnsembles run = run_agent_ensembles(
-      scenarios, std::vector<int>(sizes.size(), replicates), threads, progress.get());
+  const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
+  const auto progress = Progress::on_terminal(
+      global.quiet, "validate", static_cast<long>(plan.sizes.size()) * plan.replicates);
+  const AgentEnsembles run =
+      run_agent_ensembles(plan.scenarios, replicates, plan.threads, progress.get());
   if (progress) progress->finish();
   std::vector<ValidationRow> rows;
-  for (std::size_t k = 0; k < sizes.size(); ++k)
-    rows.push_back(validation_row(sizes[k], run.stores[k], meanfield));
+  for (std::size_t k = 0; k < plan.sizes.size(); ++k)
+    rows.push_back(validation_row(plan.sizes[k], run.stores[k], meanfield));
   const ValidationVerdict verdict = judge_validation(rows);
 
-  const auto folder = output_folder(options.out, base, "validate");
+  const auto folder = output_folder(options.out, plan.base, "validate");
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(folder / "validation.csv", validation_csv(rows));
   write_json_atomically(folder / "summary.json",
-                        validate_summary(base, rows, verdict, threads, wall_s));
+                        validate_summary(plan.base, rows, verdict, plan.threads, wall_s));
   if (!global.quiet) {
     print_table(rows, verdict);
-    fmt::print("validate: {:.3f} s on {} threads; wrote {}\n", wall_s, threads, folder.string());
+    fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads,
+               plan.threads == 1 ? "" : "s", folder.string());
   }
   return verdict.pass ? kSuccess : kValidationFailed;
 }
