@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -43,6 +44,7 @@ int run_program(const std::vector<std::string>& words) {
   std::vector<char*> argv;
   for (const std::string& word : words) argv.push_back(const_cast<char*>(word.c_str()));
   argv.push_back(nullptr);
+  std::fflush(nullptr);  // our own output first, then the child's
   const pid_t child = ::fork();
   if (child < 0) return kBadInput;
   if (child == 0) {
