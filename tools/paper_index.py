@@ -3,7 +3,7 @@
 numbers of each scenario (final distance to the Nash equilibrium, time-averaged transit share,
 rate updates, validation slope), read from popsim's own output files only.
 
-usage: tools/paper_index.py OUT      (OUT holds fig1/, fig2/, fig3/ written by `popsim run`)
+usage: tools/paper_index.py OUT      (OUT holds fig1/, fig2/, fig3/, fig3_long/ written by `popsim run`)
 """
 import csv
 import json
@@ -14,6 +14,17 @@ CAPTIONS = {
     "fig1": "Paper Figure 1: RPS (a = 1, b = 2), Smith rho = 1/4, d_ji = |i - j|, fixed lambda = 1.",
     "fig2": "Paper Figure 2: the same game with fixed lambda = 0.5.",
     "fig3": "Paper Figure 3: the same game with lambda tuned by Algorithm 1 (lambda_0 = 1, delta = 0.25).",
+    "fig3_long": "Paper Figure 3 continued to t = 10^5 (log time axis): where Algorithm 1 takes the population.",
+}
+
+
+FIGURE_CAPTIONS = {
+    "trajectory": "x_i(t), the shares playing each strategy (top), and y_i(t), the shares in transit "
+                  "to it (bottom): mean field solid; mean of the ensemble of agents dashed, 5-95% band shaded",
+    "simplex": "the path of the in-game state in the simplex: mean field and replicate 0 of the ensemble",
+    "lambda": "the revision rate lambda(t) in force (log scale)",
+    "validation": "sup over the horizon of ||x_N(t) - x(t)||_2 against N (mean over replicates, 95% "
+                  "confidence bars) with an N^(-1/2) reference line",
 }
 
 
@@ -87,7 +98,8 @@ def scenario_section(folder):
     for png in sorted((folder / "figures").glob("*.png")):
         lines.append(f"![{name} {png.stem}]({name}/figures/{png.name})")
         lines.append("")
-        lines.append(f"*{name}: {png.stem.replace('_', ' ')}.*")
+        caption = FIGURE_CAPTIONS.get(png.stem, png.stem.replace("_", " "))
+        lines.append(f"*{name}, {png.stem}: {caption}.*")
         lines.append("")
     return lines
 
@@ -97,9 +109,9 @@ def main(argv):
         print(__doc__.strip())
         return 0 if len(argv) == 2 else 2
     out = Path(argv[1])
-    folders = [out / f for f in ("fig1", "fig2", "fig3") if (out / f).is_dir()]
+    folders = [out / f for f in ("fig1", "fig2", "fig3", "fig3_long") if (out / f).is_dir()]
     if not folders:
-        raise IndexError_(f"{out}: no fig1/, fig2/ or fig3/ folder (run tools/run first)")
+        raise IndexError_(f"{out}: no fig1/, fig2/, fig3/ or fig3_long/ folder (run tools/run first)")
     lines = ["# popsim: the paper's figures", "",
              "Made by `tools/run`. Mean field as lines; ensemble of agents as dashed lines with 5-95% bands.", ""]
     for folder in folders:

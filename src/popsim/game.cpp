@@ -1,19 +1,22 @@
 #include "popsim/game/game.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace popsim {
 
 void CongestionGame::payoff(const Vector& x, Vector& p) const {
   p.resize(size());
-  for (Index i = 0; i < size(); ++i) p[i] = -(alpha[i] + beta[i] * std::pow(x[i], exponent));
+  for (Index i = 0; i < size(); ++i)
+    p[i] = -(alpha[i] + beta[i] * std::pow(std::max(x[i], 0.0), exponent));
 }
 
 Matrix CongestionGame::jacobian(const Vector& x) const {
   Matrix J = Matrix::Zero(size(), size());
   for (Index i = 0; i < size(); ++i) {
     // d/dx x^e = e x^(e-1); written so that exponent == 1 gives beta exactly, also at x = 0.
-    const double slope = exponent == 1.0 ? 1.0 : exponent * std::pow(x[i], exponent - 1.0);
+    const double slope =
+        exponent == 1.0 ? 1.0 : exponent * std::pow(std::max(x[i], 0.0), exponent - 1.0);
     J(i, i) = -beta[i] * slope;
   }
   return J;

@@ -61,12 +61,12 @@ struct Logit {
   void switch_probabilities(const Vector& /*x*/, const Vector& p, Matrix& out) const {
     const Index n = p.size();
     const double top = p.maxCoeff();  // subtract the maximum: exp never overflows
-    Vector w(n);
-    for (Index k = 0; k < n; ++k) w[k] = std::exp((p[k] - top) / eta);
-    w /= w.sum();
     out.resize(n, n);
-    for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : w[j];
+    double total = 0.0;
+    for (Index j = 0; j < n; ++j) total += out(0, j) = std::exp((p[j] - top) / eta);
+    // Every row has the same choice probabilities; row 0 holds the weights until the end.
+    for (Index i = n - 1; i >= 0; --i)
+      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : out(0, j) / total;
   }
 };
 
