@@ -107,7 +107,7 @@ void BM_ExactScale(benchmark::State& state) {
   const Scenario s = fig1(population, 10.0);
   std::uint64_t events = 0;
   Count peak_in_transit = 0;
-  double ring_bytes = 0.0;
+  double transit_bytes = 0.0;
   for (auto _ : state) {
     Engine rng = stream(1, 0);
     with_exact_engine(s, initial_counts(s.x0, population), 1.0, rng, [&](auto& sim) {
@@ -118,15 +118,15 @@ void BM_ExactScale(benchmark::State& state) {
         peak_in_transit = std::max(peak_in_transit, sim.in_transit());
       }
       events += sim.switches() + sim.arrivals();
-      ring_bytes = static_cast<double>(sim.transit_bytes());
+      transit_bytes = static_cast<double>(sim.transit_bytes());
       return 0;
     });
   }
   state.counters["events_per_s"] =
       benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
   state.counters["peak_in_transit"] = static_cast<double>(peak_in_transit);
-  state.counters["ring_bytes_per_agent_in_transit"] =
-      ring_bytes / static_cast<double>(std::max<Count>(peak_in_transit, 1));
+  state.counters["transit_bytes_per_agent"] =
+      transit_bytes / static_cast<double>(std::max<Count>(peak_in_transit, 1));
   state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
 }
 BENCHMARK(BM_ExactScale)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -13,32 +14,60 @@
 namespace popsim {
 namespace {
 
-TEST(ArrivalRing, KeepsFifoOrderAcrossGrowthAndWrapAround) {
-  ArrivalRing ring;
-  std::deque<double> expected;
+TEST(ArrivalQueue, KeepsFifoOrderAcrossBlocks) {
+  BlockPool pool;
+  ArrivalQueue a, b;
+  std::deque<double> expected_a, expected_b;
   double next = 0.0;
-  // Interleave pushes and pops so that the ring wraps before it grows several times.
-  for (int round = 0; round < 200; ++round) {
+  // Two queues interleaved on one pool, growing by one per round, so that blocks are taken,
+  // handed back and reused by the other queue.
+  for (int round = 0; round < 2000; ++round) {
     for (int k = 0; k < 3; ++k) {
-      ring.push_back(next);
-      expected.push_back(next);
+      ArrivalQueue& q = k == 1 ? b : a;
+      std::deque<double>& e = k == 1 ? expected_b : expected_a;
+      q.push_back(next, pool);
+      e.push_back(next);
       next += 1.0;
     }
-    for (int k = 0; k < 2; ++k) {
-      ASSERT_EQ(ring.front(), expected.front());
-      ring.pop_front();
-      expected.pop_front();
+    ASSERT_EQ(a.front(), expected_a.front());
+    a.pop_front(pool);
+    expected_a.pop_front();
+    if (round % 3 == 0) {
+      ASSERT_EQ(b.front(), expected_b.front());
+      b.pop_front(pool);
+      expected_b.pop_front();
     }
   }
-  EXPECT_EQ(ring.size(), expected.size());
-  while (!expected.empty()) {
-    ASSERT_EQ(ring.front(), expected.front());
-    ring.pop_front();
-    expected.pop_front();
+  EXPECT_EQ(a.size(), expected_a.size());
+  EXPECT_EQ(b.size(), expected_b.size());
+  for (auto* pair : {&a, &b}) {
+    std::deque<double>& e = pair == &a ? expected_a : expected_b;
+    while (!e.empty()) {
+      ASSERT_EQ(pair->front(), e.front());
+      pair->pop_front(pool);
+      e.pop_front();
+    }
+    EXPECT_TRUE(pair->empty());
   }
-  EXPECT_TRUE(ring.empty());
-  // 200 agents at the peak fit in 256 slots: growth by doubling, never more than 2x.
-  EXPECT_EQ(ring.capacity(), 256u);
+}
+
+TEST(ArrivalQueue, MemoryFollowsThePeakOccupancy) {
+  // 100 000 times through one queue, at most 10 000 held at once: the pool holds about
+  // 10 000 * 8 bytes (plus its last chunk), not 100 000.
+  BlockPool pool;
+  ArrivalQueue q;
+  for (int k = 0; k < 100000; ++k) {
+    q.push_back(k, pool);
+    if (k >= 10000) q.pop_front(pool);
+  }
+  const double bytes_per_agent = static_cast<double>(pool.bytes()) / 10000.0;
+  EXPECT_GT(bytes_per_agent, 8.0);
+  EXPECT_LT(bytes_per_agent, 11.0);  // 1024 / 127 = 8.06 per time, a quarter spare at most
+  // Emptied and refilled: nothing new is allocated.
+  const std::uint64_t before = pool.bytes();
+  while (!q.empty()) q.pop_front(pool);
+  for (int k = 0; k < 10000; ++k) q.push_back(k, pool);
+  EXPECT_EQ(pool.bytes(), before);
 }
 
 TEST(TransitQueues, OneQueuePerPairWithPositiveDelay) {
@@ -56,17 +85,18 @@ TEST(TransitQueues, OneQueuePerPairWithPositiveDelay) {
   EXPECT_EQ(queues.delay(q), 0.5);
 }
 
-TEST(TransitQueues, ArrivalsComeOutInTimeOrderAcrossPairs) {
-  // Delays 0.7, 1.4, 2.1 between four strategies: departures on random pairs at increasing
-  // times must come out sorted by arrival time, whatever pair they are on.
-  TransitQueues queues(Delays::abs_diff(4, 0.7));
-  ASSERT_EQ(queues.queues(), 12);
+// Departures on random pairs at increasing times must come out sorted by arrival time (ties
+// by queue index), whatever pair they are on.
+void expect_arrivals_in_time_order(Index strategies) {
+  TransitQueues queues(Delays::abs_diff(strategies, 0.7));
+  const int pairs = static_cast<int>(strategies * (strategies - 1));
+  ASSERT_EQ(queues.queues(), pairs);
   Engine engine = stream(7, 0);
   std::vector<std::pair<double, int>> expected;
   double t = 0.0;
   for (int k = 0; k < 5000; ++k) {
     t += exponential1(engine) * 0.01;
-    const int q = static_cast<int>(uniform01(engine) * 12.0);
+    const int q = static_cast<int>(uniform01(engine) * pairs);
     queues.depart(q, t);
     expected.emplace_back(t + queues.delay(q), q);
   }
@@ -80,6 +110,37 @@ TEST(TransitQueues, ArrivalsComeOutInTimeOrderAcrossPairs) {
   EXPECT_TRUE(std::isinf(queues.next_time()));
 }
 
+TEST(TransitQueues, ArrivalsInTimeOrderWithTheScanOfFewPairs) {
+  static_assert(6 <= EarliestFront::kScanLimit);
+  expect_arrivals_in_time_order(3);  // 6 pairs: the scan
+}
+
+TEST(TransitQueues, ArrivalsInTimeOrderWithTheHeapOfManyPairs) {
+  static_assert(20 > EarliestFront::kScanLimit);
+  expect_arrivals_in_time_order(5);  // 20 pairs: the heap
+}
+
+TEST(EarliestFront, SameOrderInBothModes) {
+  // Equal times on different queues, inserted out of order: both modes pop by (time, queue).
+  for (const int queues : {4, 12}) {
+    EarliestFront front(queues);
+    front.insert(3, 2.0);
+    front.insert(1, 2.0);
+    front.insert(2, 1.0);
+    EXPECT_EQ(front.queue(), 2);
+    front.advance_top(std::numeric_limits<double>::infinity());
+    EXPECT_EQ(front.queue(), 1);
+    EXPECT_EQ(front.time(), 2.0);
+    front.advance_top(5.0);
+    EXPECT_EQ(front.queue(), 3);
+    front.advance_top(std::numeric_limits<double>::infinity());
+    EXPECT_EQ(front.queue(), 1);
+    EXPECT_EQ(front.time(), 5.0);
+    front.advance_top(std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(std::isinf(front.time()));
+  }
+}
+
 TEST(TransitQueues, CountsInTransitPerDestination) {
   TransitQueues queues(Delays::abs_diff(3, 1.0));
   queues.depart(queues.queue_of(0, 2), 0.0);
@@ -88,7 +149,7 @@ TEST(TransitQueues, CountsInTransitPerDestination) {
   CountVector to;
   queues.in_transit_to(to);
   EXPECT_EQ(to, (CountVector(3) << 1, 0, 2).finished());
-  EXPECT_EQ(queues.ring_bytes(), 3 * 16 * sizeof(double));  // three rings of 16 slots
+  EXPECT_EQ(queues.storage_bytes(), 4 * sizeof(TimeBlock));  // the pool's first chunk
 }
 
 }  // namespace

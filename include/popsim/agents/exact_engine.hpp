@@ -100,7 +100,7 @@ class ExactEngine {
   // The last switch, from -> to.
   Index last_from() const { return last_from_; }
   Index last_to() const { return last_to_; }
-  std::uint64_t transit_bytes() const { return queues_.ring_bytes(); }
+  std::uint64_t transit_bytes() const { return queues_.storage_bytes(); }
   // In-game plus in-transit agents equal N.
   bool conserved() const { return counts_.sum() + queues_.total() == population_; }
 
