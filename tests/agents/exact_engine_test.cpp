@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "popsim/agents/reference_engine.hpp"
 #include "popsim/agents/simulate.hpp"
@@ -176,6 +177,15 @@ TEST(SimulateExact, TheProcessWideStopRequestEndsTheRunEarly) {
   clear_stop_request();
   EXPECT_TRUE(result.interrupted);
   EXPECT_LT(result.path.rows(), 301);
+}
+
+TEST(SimulateExact, NonFinitePayoffsFailLoudly) {
+  Scenario s = paper_fig1(1000, 2.0);
+  Matrix A = Matrix::Zero(3, 3);
+  A(0, 1) = std::numeric_limits<double>::infinity();
+  s.game = Game::matrix(A, Vector::Zero(3));
+  Engine rng = stream(1, 0);
+  EXPECT_THROW(simulate_exact(s, rng), RuntimeFailure);
 }
 
 TEST(SimulateExact, RejectsWhatItCannotSimulate) {

@@ -9,13 +9,16 @@
 // changes (after an arrival, or when the policy changes lambda), and it costs one exponential
 // per switch and none per arrival. Null revisions never need to be simulated.
 //
-// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) heap.
+// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) for
+// the next arrival; no allocation once the transit storage has grown to its peak.
 #pragma once
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "popsim/agents/payoff_kernels.hpp"
 #include "popsim/agents/rate_kernels.hpp"
 #include "popsim/agents/transit_queues.hpp"
+#include "popsim/core/error.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/delay/delays.hpp"
 #include "popsim/io/scenario.hpp"
@@ -80,11 +84,15 @@ class ExactEngine {
 
   // The policy's new rate, in force from now on (the residual E carries over: exact).
   void set_lambda(double lambda) { lambda_ = lambda; }
-  // Recomputes payoffs and rates from the counts, discarding incremental rounding.
+  // Recomputes payoffs and rates from the counts, discarding incremental rounding. Throws
+  // RuntimeFailure when they are not finite (a NaN rate would silently stop all switching).
   void resync() {
     for (Index k = 0; k < n(); ++k) shares_[k] = share_of(k);
     payoffs_.reset(n(), counts_.data());
     refresh_rates();
+    if (!std::isfinite(total_weight_) || !std::isfinite(rates_.scale()))
+      throw RuntimeFailure("agent simulation: the switch rates are not finite at t = " +
+                           std::to_string(t_) + " (check the payoff map)");
   }
 
   Time time() const { return t_; }

@@ -39,7 +39,8 @@ struct SimulationOptions {
 // The exact simulator: in-game counts and one FIFO of arrival times per ordered pair. Draws
 // only from `engine` (popsim simulate passes stream(seed, 0), replicate r of an ensemble
 // stream(seed, r)). Throws InputError when the scenario cannot be simulated (N < 1, x0 of the
-// wrong size or off the simplex, non-positive steps).
+// wrong size or off the simplex, non-positive steps) and RuntimeFailure when the switch rates
+// stop being finite (checked at every output and control time).
 SimulationResult simulate_exact(const Scenario& scenario, Engine& engine,
                                 const SimulationOptions& options = {});
 
