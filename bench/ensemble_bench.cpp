@@ -4,8 +4,13 @@
 //   build/popsim_bench --benchmark_filter=Ensemble
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
+#include <algorithm>
+#include <numeric>
 #include <string>
 
+#include "popsim/agents/simulate.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/statistics.hpp"
 
@@ -36,6 +41,49 @@ void BM_EnsembleFig1(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EnsembleFig1)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+// The same run with each replicate's CPU time charged to the pool thread that ran it. On a
+// shared machine the wall time above also measures the neighbours; busy_max_s, the CPU time
+// of the busiest thread, is what the wall time would be on idle cores (plus scheduling), and
+// busy_sum_s against the 1-thread run shows whether threads slow each other down.
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+void BM_EnsembleFig1Busy(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  Scenario scenario;
+  try {
+    scenario = load_scenario(kFig1, {{"agents.N", "10000"}});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  std::vector<double> busy(static_cast<std::size_t>(threads), 0.0);
+  for (auto _ : state) {
+    const auto stores =
+        run_ensembles({{64, scenario.agents.seed}}, threads, [&](int, int, Engine& e) {
+          const double start = thread_cpu_s();
+          Trajectory path = simulate_exact(scenario, e).path;
+          busy[static_cast<std::size_t>(tbb::this_task_arena::current_thread_index())] +=
+              thread_cpu_s() - start;
+          return path;
+        });
+    benchmark::DoNotOptimize(stores.front().x(0, 0));
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["busy_max_s"] = *std::max_element(busy.begin(), busy.end()) / iterations;
+  state.counters["busy_sum_s"] = std::accumulate(busy.begin(), busy.end(), 0.0) / iterations;
+}
+BENCHMARK(BM_EnsembleFig1Busy)
     ->Arg(1)
     ->Arg(2)
     ->Iterations(1)
