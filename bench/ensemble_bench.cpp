@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "popsim/agents/simulate.hpp"
@@ -19,16 +20,22 @@ namespace {
 
 const std::string kFig1 = std::string(POPSIM_SOURCE_DIR) + "/tools/scenarios/paper/fig1.toml";
 
+// fig1 with N = 10^4, or nullopt (and the benchmark skipped) when it cannot be loaded.
+std::optional<Scenario> fig1_or_skip(benchmark::State& state) {
+  try {
+    return load_scenario(kFig1, {{"agents.N", "10000"}});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return std::nullopt;
+  }
+}
+
 void BM_EnsembleFig1(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const int replicates = 64;
-  Scenario scenario;
-  try {
-    scenario = load_scenario(kFig1, {{"agents.N", "10000"}});
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  const std::optional<Scenario> loaded = fig1_or_skip(state);
+  if (!loaded) return;
+  const Scenario& scenario = *loaded;
   std::uint64_t events = 0;
   for (auto _ : state) {
     const AgentEnsembles run = run_agent_ensembles({scenario}, {replicates}, threads);
@@ -60,13 +67,9 @@ double thread_cpu_s() {
 
 void BM_EnsembleFig1Busy(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
-  Scenario scenario;
-  try {
-    scenario = load_scenario(kFig1, {{"agents.N", "10000"}});
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  const std::optional<Scenario> loaded = fig1_or_skip(state);
+  if (!loaded) return;
+  const Scenario& scenario = *loaded;
   std::vector<double> busy(static_cast<std::size_t>(threads), 0.0);
   for (auto _ : state) {
     const auto stores =
