@@ -66,7 +66,7 @@ int run_popsim(int argc, const char* const* argv) {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
   } catch (const Interrupted&) {
-    fmt::print(stderr, "popsim: interrupted; finished work was kept\n");
+    fmt::print(stderr, "popsim: interrupted; no partial output was written\n");
     return kInterrupted;
   } catch (const InputError& e) {
     fmt::print(stderr, "popsim: error: {}\n", e.what());
