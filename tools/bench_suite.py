@@ -219,7 +219,8 @@ class Plan:
     exact_sizes: list          # fig1 at T = 10: exact and per-agent reference
     scale_sizes: list          # fig1 through `popsim simulate`, one process per N
     scale_events: float        # about this many events per scaling run ...
-    min_horizon: float         # ... but T at least this: transit (delays 1 and 2) settled
+    min_horizon: float         # ... but T at least this: one turn of fig1's cycle (about 12),
+                               # so that each transit queue has reached its peak
     min_time: float | None     # Google Benchmark --benchmark_min_time for auto-iterated ones
     timeout_s: float = 900.0
 
@@ -229,13 +230,13 @@ FIG1_EVENTS_PER_AGENT_TIME = 0.24  # fig1 from (0.6, 0.3, 0.1): measured events 
 
 def make_plan(quick: bool) -> Plan:
     if quick:
-        return Plan([10**3, 10**4], [10**3, 10**4, 10**5, 10**6], 2e6, 3.0, 0.05, 300.0)
-    return Plan([10**4, 10**5, 10**6], [10**k for k in range(3, 9)], 2e7, 3.0, None)
+        return Plan([10**3, 10**4], [10**3, 10**4, 10**5, 10**6], 2e6, 12.0, 0.05, 300.0)
+    return Plan([10**4, 10**5, 10**6], [10**k for k in range(3, 9)], 2e7, 12.0, None)
 
 
 def scale_horizon(plan: Plan, population: int) -> float:
     horizon = plan.scale_events / (FIG1_EVENTS_PER_AGENT_TIME * population)
-    return float(f"{max(plan.min_horizon, horizon):.1g}")
+    return max(plan.min_horizon, float(f"{horizon:.1g}"))
 
 
 def power(n: int) -> str:
@@ -292,7 +293,7 @@ def make_rows(plan: Plan, clock: str) -> list:
     def sim_time(r):
         return r["cpu_s"] if clock == "cpu" else r["loop_wall_s"]
 
-    rows = exact_rows(plan, bench_time) + scale_rows(plan, sim_time)
+    rows = exact_rows(plan, bench_time, clock) + scale_rows(plan, sim_time)
     section = "Mean field, T = 100 at the default step 0.01"
     rows += [Row(section, "fig1 (rps, Smith, d = |i - j|)", "ms", 1e-3,
                  lambda v: bench_time(v["meanfield/fig1"]), Target("<=", 5.0, "< 5 ms")),
@@ -303,12 +304,15 @@ def make_rows(plan: Plan, clock: str) -> list:
              Row(section, "2 threads", "s", 1.0, lambda v: v["ensemble/2"]["real_s"]),
              Row(section, "speed-up, 2 threads over 1", "x", 1.0,
                  lambda v: v["ensemble/1"]["real_s"] / v["ensemble/2"]["real_s"],
-                 Target(">=", 1.8, ">= 1.8"))]
+                 Target(">=", 1.8, ">= 1.8")),
+             Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
+                 "x", 1.0, lambda v: v["ensemble/2"]["process_cpu_s"]
+                 / v["ensemble/1"]["process_cpu_s"])]
     rows.append(Row("Tau-leaping", "tau-leaping simulator (not yet implemented)", "", 1.0, None))
     return rows
 
 
-def exact_rows(plan: Plan, bench_time) -> list:
+def exact_rows(plan: Plan, bench_time, clock: str) -> list:
     section = "Exact simulator vs per-agent reference, fig1, T = 10"
     rows = []
     largest = max(plan.exact_sizes)
@@ -317,11 +321,11 @@ def exact_rows(plan: Plan, bench_time) -> list:
         rate_target = Target(">=", 20.0, ">= 20 M/s") if n == largest else None
         speed_target = Target(">=", 30.0, ">= 30") if n == 10**6 else None
         rows += [
-            Row(section, f"exact, N = {power(n)}: time", "ms", 1e-3,
+            Row(section, f"exact, N = {power(n)}: time ({clock})", "ms", 1e-3,
                 lambda v, e=e: bench_time(v[e])),
             Row(section, f"exact, N = {power(n)}: events/s", "M/s", 1e6,
                 lambda v, e=e: v[e]["events"] / bench_time(v[e]), rate_target),
-            Row(section, f"reference, N = {power(n)}: time", "ms", 1e-3,
+            Row(section, f"reference, N = {power(n)}: time ({clock})", "ms", 1e-3,
                 lambda v, r=r: bench_time(v[r])),
             Row(section, f"reference, N = {power(n)}: events/s", "M/s", 1e6,
                 lambda v, r=r: v[r]["events"] / bench_time(v[r])),
@@ -488,7 +492,8 @@ bench/results.json for the exact commands):
 - random-number floor: BM_RandomFloor (one exponential1 + one uniform01, what a switch draws;
   an arrival draws nothing). Time per event / floor is formed within one repetition.
 - scaling: `popsim simulate fig1.toml --set agents.N=N --set time.horizon=T` as a whole process
-  (100 output rows and control ticks); events from summary.json; peak RSS from the child's
+  (100 output rows and control ticks; T about 2e7 events, at least 12: one turn of fig1's
+  cycle, so that every transit queue has been at its peak); events from summary.json; peak RSS from the child's
   rusage (wait4), or its VmHWM polled every 10 ms when rusage only shows the driver's own size
   (Linux carries it over the exec); agents in transit at peak from trajectory.csv (column y
   times N). Bytes per agent in transit = RSS growth over the smallest N divided by that peak:
@@ -619,7 +624,7 @@ def parse_args(argv: list) -> argparse.Namespace:
 def check_build(build: Path) -> None:
     for binary in (build / "popsim", build / "bench" / "popsim_bench"):
         if not os.access(binary, os.X_OK):
-            sys.exit(f"bench_suite: {binary} missing; build first (tools/build, or use tools/bench)")
+            sys.exit(f"bench_suite: {binary} missing; build it (tools/build) or run tools/bench")
     build_type = cmake_cache(build).get("CMAKE_BUILD_TYPE", "")
     if build_type != "Release":
         sys.exit(f"bench_suite: {build} is a '{build_type}' build; benchmarks need Release")
