@@ -492,12 +492,12 @@ bench/results.json for the exact commands):
 - random-number floor: BM_RandomFloor (one exponential1 + one uniform01, what a switch draws;
   an arrival draws nothing). Time per event / floor is formed within one repetition.
 - scaling: `popsim simulate fig1.toml --set agents.N=N --set time.horizon=T` as a whole process
-  (100 output rows and control ticks; T about 2e7 events, at least 12: one turn of fig1's
-  cycle, so that every transit queue has been at its peak); events from summary.json; peak RSS from the child's
-  rusage (wait4), or its VmHWM polled every 10 ms when rusage only shows the driver's own size
-  (Linux carries it over the exec); agents in transit at peak from trajectory.csv (column y
-  times N). Bytes per agent in transit = RSS growth over the smallest N divided by that peak:
-  the constant part cancels.
+  (100 output rows and control ticks; T for about 2e7 events, at least 12: one turn of fig1's
+  cycle, so that every transit queue has been at its peak). Events from summary.json; peak
+  RSS from the child's rusage (wait4), or its VmHWM polled every 10 ms when rusage shows only
+  the driver's own size (Linux carries it over the exec); agents in transit at peak from
+  trajectory.csv (column y times N). Bytes per agent in transit = RSS growth over the smallest
+  N divided by that peak: the constant part cancels.
 - mean field: BM_MeanfieldFig1T100, BM_MeanfieldFourStrategyNonGridT100 (solve_meanfield only).
 - ensemble: BM_EnsembleFig1/1 and /2 (run_agent_ensembles, 64 replicates of fig1 N = 10^4,
   T = 30; median of its 3 internal repetitions per process), wall clock.
@@ -509,7 +509,7 @@ def number(x) -> str:
         return "-"
     if abs(x) >= 1000:
         return f"{x:,.0f}"
-    return f"{x:.3g}"
+    return f"{x:#.3g}".rstrip(".")  # 3 significant digits, kept: 3.00 is not 3.004
 
 
 def markdown_table(rows: list) -> str:
@@ -552,7 +552,7 @@ def markdown_block(report: dict) -> str:
         f"commit {g['commit'][:12]}{dirty}, in {report['duration_s']:.0f} s.",
         "",
         f"Machine: {m['cpu_model']}, {m['nproc']} CPUs, {m['memory_gib']} GiB, Linux "
-        f"{m['kernel']}. Compiler: {c['version'] or c['path']}, {c['build_type']} "
+        f"{m['kernel']}. Compiler: {c['version']} ({c['path']}), {c['build_type']} "
         f"(`{c['flags'].strip()}`).",
         "",
         load_sentence(report),
@@ -582,6 +582,9 @@ def write_atomically(path: Path, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as f:
         f.write(text)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(f.name, 0o666 & ~umask)  # a temporary file is 0600; the result is an ordinary file
     os.replace(f.name, path)
 
 

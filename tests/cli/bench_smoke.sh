@@ -32,6 +32,7 @@ else
   : >"$work/list"
 fi
 
+export PYTHONDONTWRITEBYTECODE=1  # no __pycache__ in the source tree
 POPSIM_SMOKE_WORK=$work POPSIM_SMOKE_LIST=$work/list PYTHONPATH=$root/tools \
   /usr/bin/python3 - <<'EOF'
 import contextlib, io, json, os, sys
@@ -123,7 +124,9 @@ for _ in range(2):  # the second time replaces the generated part, does not appe
 text = md.read_text()
 check(text.startswith("# Results\n\nHand-written analysis.\n"), "text before markers lost")
 check(text.count(b.BEGIN_MARK) == 1 and text.count(b.END_MARK) == 1, "markers duplicated")
-check("| rate | 25 | 10 | 30 | M/s | >= 20 | met |" in text, "table row not rendered")
+check("| rate | 25.0 | 10.0 | 30.0 | M/s | >= 20 | met |" in text, "table row not rendered")
+check([b.number(x) for x in (3.004, 52.0, 0.9691, 124.0, 4415.2, None)]
+      == ["3.00", "52.0", "0.969", "124", "4,415", "-"], "number format")
 md.write_text(text.replace(b.END_MARK, b.END_MARK + "\nAfter the table.\n"))
 with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
     b.main(["--from-json", str(work / "results.json"), "--write-results", "--markdown", str(md)])
