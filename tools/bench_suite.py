@@ -689,7 +689,11 @@ def main(argv: list) -> int:
         print(f"\nwrote {args.markdown}", file=sys.stderr)
     if not args.from_json:
         print(f"wrote {args.results}", file=sys.stderr)
-    return 0
+    failed = [row["label"] for row in report["rows"] if row["status"] == "error"]
+    if failed:  # a missed target is a finding, not a failure; a measurement that broke is
+        print(f"bench_suite: {len(failed)} row(s) could not be measured: see 'errors' in the "
+              "JSON", file=sys.stderr)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
