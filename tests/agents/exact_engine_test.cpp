@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "popsim/agents/reference_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {
@@ -165,6 +167,25 @@ TEST(SimulateExact, StopFlagEndsTheRunEarly) {
   EXPECT_TRUE(result.interrupted);
   EXPECT_LT(result.path.rows(), 301);
   EXPECT_LE(result.events, 10000u);
+}
+
+TEST(SimulateExact, TheProcessWideStopRequestEndsTheRunEarly) {
+  const Scenario s = paper_fig1(100000, 30.0);
+  request_stop();
+  Engine rng = stream(1, 0);
+  const SimulationResult result = simulate_exact(s, rng);
+  clear_stop_request();
+  EXPECT_TRUE(result.interrupted);
+  EXPECT_LT(result.path.rows(), 301);
+}
+
+TEST(SimulateExact, NonFinitePayoffsFailLoudly) {
+  Scenario s = paper_fig1(1000, 2.0);
+  Matrix A = Matrix::Zero(3, 3);
+  A(0, 1) = std::numeric_limits<double>::infinity();
+  s.game = Game::matrix(A, Vector::Zero(3));
+  Engine rng = stream(1, 0);
+  EXPECT_THROW(simulate_exact(s, rng), RuntimeFailure);
 }
 
 TEST(SimulateExact, RejectsWhatItCannotSimulate) {

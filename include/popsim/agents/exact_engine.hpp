@@ -9,13 +9,16 @@
 // changes (after an arrival, or when the policy changes lambda), and it costs one exponential
 // per switch and none per arrival. Null revisions never need to be simulated.
 //
-// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) heap.
+// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) for
+// the next arrival; no allocation once the transit storage has grown to its peak.
 #pragma once
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "popsim/agents/payoff_kernels.hpp"
 #include "popsim/agents/rate_kernels.hpp"
 #include "popsim/agents/transit_queues.hpp"
+#include "popsim/core/error.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/delay/delays.hpp"
 #include "popsim/io/scenario.hpp"
@@ -59,7 +63,7 @@ class ExactEngine {
   // (E against R times the time to the next arrival or limit) so that no division sits on the
   // path of arrivals.
   [[gnu::flatten]] AgentEvent advance(Time limit) {
-    const double rate = lambda_ * total_weight_;
+    const double rate = lambda_ * rates_.scale() * total_weight_;
     const Time t_arrival = queues_.next_time();
     const bool arrival_due = t_arrival <= limit;
     const Time until = arrival_due ? t_arrival : limit;
@@ -80,11 +84,15 @@ class ExactEngine {
 
   // The policy's new rate, in force from now on (the residual E carries over: exact).
   void set_lambda(double lambda) { lambda_ = lambda; }
-  // Recomputes payoffs and rates from the counts, discarding incremental rounding.
+  // Recomputes payoffs and rates from the counts, discarding incremental rounding. Throws
+  // RuntimeFailure when they are not finite (a NaN rate would silently stop all switching).
   void resync() {
     for (Index k = 0; k < n(); ++k) shares_[k] = share_of(k);
     payoffs_.reset(n(), counts_.data());
     refresh_rates();
+    if (!std::isfinite(total_weight_) || !std::isfinite(rates_.scale()))
+      throw RuntimeFailure("agent simulation: the switch rates are not finite at t = " +
+                           std::to_string(t_) + " (check the payoff map)");
   }
 
   Time time() const { return t_; }
@@ -94,13 +102,13 @@ class ExactEngine {
   Count in_transit() const { return queues_.total(); }
   void in_transit_to(CountVector& out) const { queues_.in_transit_to(out); }
   const Vector& payoffs() const { return payoffs_.p(); }
-  double switch_rate() const { return lambda_ * total_weight_; }
+  double switch_rate() const { return lambda_ * rates_.scale() * total_weight_; }
   std::uint64_t switches() const { return switches_; }
   std::uint64_t arrivals() const { return arrivals_; }
   // The last switch, from -> to.
   Index last_from() const { return last_from_; }
   Index last_to() const { return last_to_; }
-  std::uint64_t transit_bytes() const { return queues_.ring_bytes(); }
+  std::uint64_t transit_bytes() const { return queues_.storage_bytes(); }
   // In-game plus in-transit agents equal N.
   bool conserved() const { return counts_.sum() + queues_.total() == population_; }
 
@@ -177,9 +185,9 @@ class ExactEngine {
   Counts counts_;
   Index n_;
   Count population_;
-  Vector shares_;  // c / N (current only at resync unless Rates::kUsesShares)
-  Doubles r_;
-  Doubles weight_;  // c_i r_i
+  Vector shares_;   // c / N (current only at resync unless Rates::kUsesShares)
+  Doubles r_;       // raw weights: r_i = rates_.scale() * r_[i]
+  Doubles weight_;  // c_i r_[i]
   double total_weight_ = 0.0;
   double lambda_;
   Time t_ = 0.0;

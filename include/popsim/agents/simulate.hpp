@@ -30,15 +30,17 @@ struct SimulationResult {
 };
 
 struct SimulationOptions {
-  // When set and it becomes true, the run stops within a few thousand events and returns what
-  // it has with interrupted = true (for SIGINT handling).
+  // When this flag, or the process-wide stop request of core/interrupt.hpp (SIGINT, SIGTERM),
+  // becomes true, the run stops within a few thousand events and returns what it has with
+  // interrupted = true.
   const std::atomic<bool>* stop = nullptr;
 };
 
 // The exact simulator: in-game counts and one FIFO of arrival times per ordered pair. Draws
 // only from `engine` (popsim simulate passes stream(seed, 0), replicate r of an ensemble
 // stream(seed, r)). Throws InputError when the scenario cannot be simulated (N < 1, x0 of the
-// wrong size or off the simplex, non-positive steps).
+// wrong size or off the simplex, non-positive steps) and RuntimeFailure when the switch rates
+// stop being finite (checked at every output and control time).
 SimulationResult simulate_exact(const Scenario& scenario, Engine& engine,
                                 const SimulationOptions& options = {});
 
