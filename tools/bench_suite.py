@@ -261,6 +261,9 @@ def make_probes(plan: Plan, build: Path) -> list:
     for threads in (1, 2):
         probes.append(benchmark_probe(f"ensemble/{threads}", bench, f"BM_EnsembleFig1/{threads}",
                                       None, t))
+    for k in TAU_LEAP_EXPONENTS:
+        probes.append(benchmark_probe(f"tauleap/{k}", bench, f"BM_TauLeapFig1/{k}",
+                                      plan.min_time, t))
     return probes
 
 
@@ -308,7 +311,22 @@ def make_rows(plan: Plan, clock: str) -> list:
              Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
                  "x", 1.0, lambda v: v["ensemble/2"]["process_cpu_s"]
                  / v["ensemble/1"]["process_cpu_s"])]
-    rows.append(Row("Tau-leaping", "tau-leaping simulator (not yet implemented)", "", 1.0, None))
+    return rows + tau_leap_rows(bench_time)
+
+
+TAU_LEAP_EXPONENTS = (6, 8, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
+
+
+def tau_leap_rows(bench_time) -> list:
+    section = "Tau-leaping (midpoint), fig1, tau = 0.002, T = 30 (15000 leaps)"
+    rows = [Row(section, f"N = 10^{k}: time per run", "ms", 1e-3,
+                lambda v, k=k: bench_time(v[f"tauleap/{k}"])) for k in TAU_LEAP_EXPONENTS]
+    first, last = TAU_LEAP_EXPONENTS[0], TAU_LEAP_EXPONENTS[-1]
+    rows += [Row(section, f"time per leap, N = 10^{last}", "us", 1e-6,
+                 lambda v: bench_time(v[f"tauleap/{last}"]) / 15000.0),
+             Row(section, f"cost ratio, N = 10^{last} over N = 10^{first}", "x", 1.0,
+                 lambda v: bench_time(v[f"tauleap/{last}"]) / bench_time(v[f"tauleap/{first}"]),
+                 Target("<=", 1.5, "<= 1.5"))]
     return rows
 
 
@@ -501,6 +519,8 @@ bench/results.json for the exact commands):
 - mean field: BM_MeanfieldFig1T100, BM_MeanfieldFourStrategyNonGridT100 (solve_meanfield only).
 - ensemble: BM_EnsembleFig1/1 and /2 (run_agent_ensembles, 64 replicates of fig1 N = 10^4,
   T = 30; median of its 3 internal repetitions per process), wall clock.
+- tau-leaping: BM_TauLeapFig1/k (bench/tau_leap_bench.cpp): simulate_tau_leap on fig1 with
+  N = 10^k, tau = 0.002, T = 30, midpoint scheme; the cost should not grow with N.
 - Status compares the median with the target; min and max show the spread."""
 
 

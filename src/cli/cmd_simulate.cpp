@@ -1,4 +1,5 @@
-// popsim simulate SCENARIO [--out DIR] [--seed S]: one exact stochastic run of N agents,
+// popsim simulate SCENARIO [--out DIR] [--seed S]: one stochastic run of N agents (exact or
+// tau-leap, as agents.method says),
 // written as trajectory.csv and summary.json. The run draws from stream(seed, 0), so the same
 // seed gives the same trajectory.csv bytes (summary.json differs only in wall_s and
 // events_per_s). Ctrl-C stops the run within a few thousand events; nothing is written then.
@@ -12,6 +13,7 @@
 
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/game/analysis.hpp"
@@ -50,14 +52,11 @@ int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
   if (options.seed_option->count() > 0)
     extra.push_back({"agents.seed", std::to_string(options.seed)});
   const Scenario scenario = load_for_command(options.scenario, global, extra);
-  if (scenario.agents.method != "exact")
-    throw InputError(InputLocation{scenario.source, 0, "agents.method"},
-                     "simulate runs the exact method only (got '" + scenario.agents.method + "')");
 
   Engine engine = stream(scenario.agents.seed, 0);
   // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes
   // main exit 130 with nothing written.
-  const SimulationResult result = simulate_exact(scenario, engine);
+  const SimulationResult result = simulate_agents(scenario, engine);  // agents.method
   if (result.interrupted) throw Interrupted();
 
   const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
@@ -78,7 +77,7 @@ int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
 
 const RegisterCommand registration{
     Command{"simulate", 30, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
-              auto* sub = app.add_subcommand("simulate", "one exact stochastic run of N agents");
+              auto* sub = app.add_subcommand("simulate", "one stochastic run of N agents");
               auto options = std::make_shared<SimulateOptions>();
               sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
               sub->add_option("--out", options->out, "output folder (default out/<name>/simulate)")

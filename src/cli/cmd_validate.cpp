@@ -1,5 +1,5 @@
 // popsim validate SCENARIO [--out DIR] [--N 1000,10000,...] [--replicates R] [--threads K]
-//                 [--seed S]
+//                 [--seed S] [--method exact|tau-leap]
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
 // and the slope of log error against log N. Exit status 1 unless the slope lies in
@@ -28,6 +28,7 @@ struct ValidateOptions {
   std::vector<Count> sizes;
   std::optional<int> replicates;
   std::optional<int> threads;
+  std::optional<std::string> method;  // overrides agents.method
   std::uint64_t seed = 0;
   CLI::Option* seed_option = nullptr;
 };
@@ -56,6 +57,7 @@ nlohmann::ordered_json validate_summary(const Scenario& scenario,
   summary["replicates"] = rows.front().replicates;
   summary["threads"] = threads;
   summary["seed"] = scenario.agents.seed;
+  summary["method"] = scenario.agents.method;
   return summary;
 }
 
@@ -85,6 +87,7 @@ ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& glob
   std::vector<Override> extra;
   if (options.seed_option->count() > 0)
     extra.push_back({"agents.seed", std::to_string(options.seed)});
+  if (options.method) extra.push_back({"agents.method", "\"" + *options.method + "\""});
   plan.base = load_for_command(options.scenario, global, extra);
   plan.sizes =
       validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
@@ -152,6 +155,10 @@ const RegisterCommand registration{Command{
       options->seed_option =
           sub->add_option("--seed", options->seed, "master seed (overrides agents.seed)")
               ->type_name("S");
+      sub->add_option("--method", options->method,
+                      "agent simulator (overrides agents.method; tau-leap steps by agents.tau)")
+          ->type_name("exact|tau-leap")
+          ->check(CLI::IsMember({"exact", "tau-leap"}));
       return [options, &global] { return run_validate(*options, global); };
     }}};
 

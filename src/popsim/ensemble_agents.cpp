@@ -1,28 +1,19 @@
 #include <cmath>
 
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 
 namespace popsim {
-namespace {
-
-void check_method(const Scenario& scenario) {
-  if (scenario.agents.method != "exact")
-    throw InputError(InputLocation{scenario.source, 0, "agents.method"},
-                     "ensembles run the exact method only (got '" + scenario.agents.method + "')");
-}
-
-}  // namespace
 
 AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
                                    const std::vector<int>& replicates, int threads,
                                    Progress* progress) {
   std::vector<EnsembleRequest> requests;
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
-    check_method(scenarios[k]);
-    check_simulation_inputs(scenarios[k]);
+    check_agent_inputs(scenarios[k]);
     requests.push_back({replicates[k], scenarios[k].agents.seed});
   }
   std::atomic<std::uint64_t> events{0};
@@ -30,7 +21,7 @@ AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
       requests, threads,
       [&](int ensemble, int /*replicate*/, Engine& engine) {
         SimulationResult result =
-            simulate_exact(scenarios[static_cast<std::size_t>(ensemble)], engine);
+            simulate_agents(scenarios[static_cast<std::size_t>(ensemble)], engine);
         if (result.interrupted) throw Interrupted();
         events.fetch_add(result.events, std::memory_order_relaxed);
         return std::move(result.path);
