@@ -1,6 +1,7 @@
 // Benchmarks of the tau-leap simulator (issue 11):
-//   BM_TauLeapFig1/k   paper fig1, N = 10^k, tau = 0.002, T = 30 (15000 leaps): the cost of a
-//                      whole run should not depend on N (binomial draws are O(1) in the trials)
+//   BM_TauLeapFig1/k   paper fig1, N = 10^k (k = 6, 8, 9, 10, 12), tau = 0.002, T = 30 (15000
+//                      leaps, midpoint scheme): the cost of a whole run should not depend on N
+//                      (binomial draws are O(1) in the trials)
 //   BM_TauLeapLeap/n   one leap of an n-strategy cyclic game (n = 3, 10, 30), N = 10^9:
 //                      O(n^2) per leap
 #include <benchmark/benchmark.h>
@@ -42,10 +43,10 @@ void BM_TauLeapFig1(benchmark::State& state) {
   state.counters["N"] = static_cast<double>(s.agents.N);
   state.counters["leaps"] = leaps;
   state.counters["agent_events"] = static_cast<double>(events);
-  state.counters["ns_per_leap"] = benchmark::Counter(
-      leaps * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["leaps_per_s"] =
+      benchmark::Counter(leaps, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_TauLeapFig1)->DenseRange(6, 12, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TauLeapFig1)->Arg(6)->Arg(8)->Arg(9)->Arg(10)->Arg(12)->Unit(benchmark::kMillisecond);
 
 // n-strategy cyclic rock-paper-scissors (as bench/agents_bench.cpp's BM_ExactEvent).
 Scenario cyclic(Index n) {

@@ -314,7 +314,7 @@ def make_rows(plan: Plan, clock: str) -> list:
     return rows + tau_leap_rows(bench_time)
 
 
-TAU_LEAP_EXPONENTS = (6, 8, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
+TAU_LEAP_EXPONENTS = (6, 8, 9, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
 
 
 def tau_leap_rows(bench_time) -> list:
@@ -322,11 +322,12 @@ def tau_leap_rows(bench_time) -> list:
     rows = [Row(section, f"N = 10^{k}: time per run", "ms", 1e-3,
                 lambda v, k=k: bench_time(v[f"tauleap/{k}"])) for k in TAU_LEAP_EXPONENTS]
     first, last = TAU_LEAP_EXPONENTS[0], TAU_LEAP_EXPONENTS[-1]
-    rows += [Row(section, f"time per leap, N = 10^{last}", "us", 1e-6,
-                 lambda v: bench_time(v[f"tauleap/{last}"]) / 15000.0),
-             Row(section, f"cost ratio, N = 10^{last} over N = 10^{first}", "x", 1.0,
-                 lambda v: bench_time(v[f"tauleap/{last}"]) / bench_time(v[f"tauleap/{first}"]),
-                 Target("<=", 1.5, "<= 1.5"))]
+    rows.append(Row(section, f"time per leap, N = 10^{last}", "us", 1e-6,
+                    lambda v: bench_time(v[f"tauleap/{last}"]) / 15000.0))
+    for k in (9, last):  # issue 11's acceptance: 10^9 agents under 1.5 times the cost of 10^6
+        rows.append(Row(section, f"cost ratio, N = 10^{k} over N = 10^{first}", "x", 1.0,
+                        lambda v, k=k: bench_time(v[f"tauleap/{k}"])
+                        / bench_time(v[f"tauleap/{first}"]), Target("<=", 1.5, "<= 1.5")))
     return rows
 
 
