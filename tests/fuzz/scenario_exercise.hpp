@@ -144,8 +144,15 @@ inline void check_path(const Trajectory& path, Index n, double tol, const std::s
 
 inline void check_runs(const Scenario& scenario) {
   const Scenario s = tiny(scenario);
-  const MeanfieldResult meanfield = solve_meanfield(s);
-  check_path(meanfield.path, s.strategies(), 1e-9, "mean field");
+  // An explicit step too large for the rates (lambda h far beyond 1) must be reported as such,
+  // never returned as a path with negative shares (a past finding of this fuzzer).
+  try {
+    const MeanfieldResult meanfield = solve_meanfield(s);
+    check_path(meanfield.path, s.strategies(), 1e-9, "mean field");
+  } catch (const RuntimeFailure& e) {
+    expect(std::string(e.what()).find("left the state space") != std::string::npos,
+           std::string("mean field failed without saying where: ") + e.what());
+  }
   Engine engine = stream(s.agents.seed, 0);
   const SimulationResult run = simulate_exact(s, engine);
   check_path(run.path, s.strategies(), 1e-12, "simulation");

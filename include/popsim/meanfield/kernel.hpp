@@ -71,6 +71,7 @@ class Kernel {
   void accept(Time t0, Time t1);
   void store_history(Time t0, Time t1);
   void after_step(Time t1, Index kink);
+  void check_state(Time t) const;  // RuntimeFailure when the solution left the state space
   void note_kink(Index m, Time t);
   void register_offsets(Time t, const std::vector<double>& offsets);
   void emit(Time t);

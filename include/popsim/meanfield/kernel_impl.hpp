@@ -4,6 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "popsim/core/error.hpp"
 
 namespace popsim::meanfield_detail {
 
@@ -274,6 +279,7 @@ void Kernel<GameT, ProtocolT>::store_history(Time t0, Time t1) {
 
 template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
+  check_state(t1);
   Time output_time = 0.0;
   const bool output = planner_.advance(t1, output_time);
   if (kink >= 0) note_kink(kink, t1);
@@ -283,6 +289,25 @@ void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
     register_offsets(t1, setup_.jump_offsets);  // departures jump here, arrivals later
   }
   if (output) emit(output_time);
+}
+
+// The classical RK4 step is explicit: when lambda times the switch-rate sensitivity times the
+// step is far beyond 1 it is unstable and the shares swing to large negative values or
+// overflow, without any other sign. Rounding alone leaves shares above -1e-12 (observed
+// minimum -2e-18), so -1e-6 separates the two with room on both sides.
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::check_state(Time t) const {
+  constexpr double kLowestShare = -1e-6;
+  const bool finite = x_.allFinite() && y_.allFinite();
+  const double lowest = std::min(x_.minCoeff(), y_.size() > 0 ? y_.minCoeff() : 0.0);
+  if (finite && lowest >= kLowestShare) return;
+  std::string state;
+  for (Index i = 0; i < x_.size(); ++i) state += (i ? ", " : "") + fmt::format("{:.6g}", x_[i]);
+  throw RuntimeFailure(fmt::format(
+      "mean field: the solution left the state space at t = {:.9g} (x = ({}), lowest share "
+      "{:.3g}): the integration is unstable at lambda = {:.6g} with steps of {:.3g}; set a "
+      "smaller meanfield.step (or check the payoff map for non-finite values)",
+      t, state, finite ? lowest : std::nan(""), lambda_, options_.step));
 }
 
 // A kink of switching function m at t: its delayed echoes become breakpoints (once, however
