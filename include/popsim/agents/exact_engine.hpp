@@ -152,18 +152,25 @@ class ExactEngine {
     assert(conserved());
   }
 
-  // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both.
+  // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both. `from` is
+  // the number of cumulative weights at or below u, counted without branches (conditional
+  // moves): which strategy switches is random, so a branch per strategy would be mispredicted
+  // about half the time.
   void switch_one() {
-    double u = uniform01(*rng_) * total_weight_;
-    Index from = -1;
-    for (Index i = 0; i < n(); ++i) {
-      const double w = weight_[i];
-      if (!(w > 0.0)) continue;
-      from = i;
-      if (u < w) break;
-      u -= w;  // past the last positive weight only by rounding: `from` stays the last one
+    const double u = uniform01(*rng_) * total_weight_;
+    Index from = 0;
+    double below = 0.0, cumulative = 0.0;  // below: the cumulative weight before `from`
+    for (Index i = 0; i + 1 < n(); ++i) {
+      cumulative += weight_[i];
+      const bool past = u >= cumulative;
+      from += past ? 1 : 0;
+      below = past ? cumulative : below;
     }
-    const double within = std::min(u, weight_[from]) / static_cast<double>(counts_[from]);
+    // Zero weights are skipped by construction; only rounding (u at the total) can land past
+    // the last positive weight, and then that one is taken.
+    if (!(weight_[from] > 0.0)) from = last_positive_weight(below);
+    const double within =
+        std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
     const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
     last_from_ = from;
     last_to_ = to;
@@ -176,6 +183,16 @@ class ExactEngine {
     refresh_rates();
     ++switches_;
     assert(conserved());
+  }
+
+  // The last strategy with a positive weight, and the cumulative weight before it.
+  Index last_positive_weight(double& below) const {
+    Index last = 0;
+    for (Index i = 0; i < n(); ++i)
+      if (weight_[i] > 0.0) last = i;
+    below = 0.0;
+    for (Index i = 0; i < last; ++i) below += weight_[i];
+    return last;
   }
 
   Payoffs payoffs_;

@@ -1,11 +1,12 @@
 // Randomness is data: replicate r of master seed s always draws from stream(s, r), whatever
-// thread or rank runs it. The variate transforms are written here, not taken from a library
-// distribution, so that results are the same bytes with every standard library.
+// thread or rank runs it. Engine and variates come from Boost.Random, whose algorithms are
+// fixed in its source (unlike the std:: distributions, which differ between standard
+// libraries), so a seed gives the same bytes on every platform with the same Boost release.
 #pragma once
 
+#include <boost/random/exponential_distribution.hpp>
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/seed_seq.hpp>
-#include <cmath>
 #include <cstdint>
 
 namespace popsim {
@@ -27,9 +28,11 @@ inline double uniform01(Engine& engine) {
   return static_cast<double>(engine() >> 11) * 0x1.0p-53;
 }
 
-// Exponential with rate 1: -log(1 - U), U uniform on [0, 1), so never infinite.
+// Exponential with rate 1, by Boost's ziggurat (Marsaglia and Tsang): one engine draw and a
+// table look-up in about 99% of the calls, a logarithm only in the rest. It replaced
+// -log1p(-U), whose libm call was 29% of the exact simulator's cycles (bench/RESULTS.md).
 inline double exponential1(Engine& engine) {
-  return -std::log1p(-uniform01(engine));
+  return boost::random::exponential_distribution<double>(1.0)(engine);
 }
 
 }  // namespace popsim
