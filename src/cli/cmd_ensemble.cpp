@@ -1,11 +1,11 @@
-// popsim ensemble SCENARIO [--out DIR] [--replicates R] [--threads K] [--seed
-// S]
+// popsim ensemble SCENARIO [--out DIR] [--replicates R] [--threads K] [--seed S] [--resume]
 //                 [--sweep KEY=V1,V2,...]...
-// R replicates of the exact agent simulation, replicate r drawing from
-// stream(seed, r); DIR/ensemble.csv holds mean, sd and type-7 quantiles per
-// output time and quantity, the same bytes for any thread count. With sweeps,
-// one ensemble per point of the cartesian product in DIR/<key>=<value>/...,
-// indexed by DIR/sweep.csv; all points share one thread pool.
+// R replicates of the exact agent simulation, replicate r drawing from stream(seed, r);
+// DIR/ensemble.csv holds mean, sd and type-7 quantiles per output time and quantity, the same
+// bytes for any thread count (and any number of MPI ranks). With sweeps, one ensemble per
+// point of the cartesian product in DIR/<key>=<value>/..., indexed by DIR/sweep.csv; all
+// points share one thread pool. Finished replicates go to DIR/.checkpoint as they finish;
+// --resume continues from there.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -17,6 +17,7 @@
 #include "command.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
+#include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/statistics.hpp"
 #include "popsim/ensemble/sweep_table.hpp"
 #include "popsim/game/analysis.hpp"
@@ -26,13 +27,7 @@
 namespace popsim::cli {
 namespace {
 
-struct EnsembleOptions {
-  std::string scenario;
-  std::optional<std::string> out;
-  std::optional<int> replicates;
-  std::optional<int> threads;
-  std::uint64_t seed = 0;
-  CLI::Option* seed_option = nullptr;
+struct EnsembleOptions : CommandOptions {
   std::vector<std::string> sweeps;
 };
 
@@ -62,9 +57,7 @@ Scenario load_point(const std::string& path, const GlobalOptions& global,
 
 Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   Plan plan;
-  std::vector<Override> extra;
-  if (options.seed_option->count() > 0)
-    extra.push_back({"agents.seed", std::to_string(options.seed)});
+  const std::vector<Override> extra = options.seed_override();
   plan.base = load_for_command(options.scenario, global, extra);
   for (const std::string& sweep : options.sweeps) plan.axes.push_back(parse_sweep(sweep));
   plan.points = expand_sweep(plan.axes);
@@ -76,9 +69,20 @@ Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
     check_replicates(replicates, options.replicates ? "--replicates" : "ensemble.replicates");
     plan.replicates.push_back(replicates);
   }
-  plan.threads = options.threads.value_or(default_threads());
-  check_threads(plan.threads, "--threads");
+  plan.threads = options.thread_count();
   return plan;
+}
+
+// What decides the results of each point, for the checkpoint's plan.
+nlohmann::ordered_json plan_ensembles(const Plan& plan) {
+  nlohmann::ordered_json ensembles = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < plan.scenarios.size(); ++k)
+    ensembles.push_back({{"folder", plan.points[k].folder},
+                         {"seed", plan.scenarios[k].agents.seed},
+                         {"N", plan.scenarios[k].agents.N},
+                         {"method", plan.scenarios[k].agents.method},
+                         {"replicates", plan.replicates[k]}});
+  return ensembles;
 }
 
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
@@ -107,18 +111,8 @@ nlohmann::ordered_json sweep_summary(const Plan& plan, double wall_s, const Agen
   return summary;
 }
 
-int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& global) {
-  const auto start = std::chrono::steady_clock::now();
-  const Plan plan = make_plan(options, global);
-  long total = 0;
-  for (int r : plan.replicates) total += r;
-  // A stop request throws Interrupted through here: main exits 130, nothing is
-  // written.
-  const auto progress = Progress::on_terminal(global.quiet, "ensemble", total);
-  const AgentEnsembles run =
-      run_agent_ensembles(plan.scenarios, plan.replicates, plan.threads, progress.get());
-  if (progress) progress->finish();
-  const auto folder = output_folder(options.out, plan.base, "ensemble");
+void write_outputs(const Plan& plan, const std::filesystem::path& folder, const AgentEnsembles& run,
+                   double wall_s) {
   std::vector<EnsembleStatistics> statistics;
   for (std::size_t k = 0; k < plan.scenarios.size(); ++k) {
     const Scenario& scenario = plan.scenarios[k];
@@ -127,8 +121,6 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
         run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
         plan.threads));
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t k = 0; k < plan.scenarios.size(); ++k) {
     const auto point_folder = folder / plan.points[k].folder;
     write_file_atomically(point_folder / "ensemble.csv", ensemble_csv(statistics[k]));
@@ -138,40 +130,49 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
     write_file_atomically(folder / "sweep.csv", sweep_csv(plan.axes, plan.points, statistics));
     write_json_atomically(folder / "summary.json", sweep_summary(plan, wall_s, run));
   }
+}
+
+int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& global) {
+  const auto start = std::chrono::steady_clock::now();
+  const Plan plan = make_plan(options, global);
+  check_agent_ensembles(plan.scenarios);  // every input error before the checkpoint exists
+  const auto folder = output_folder(options.out, plan.base, "ensemble");
+  BatchCheckpoint checkpoint(folder, "ensemble", plan_ensembles(plan), options, global);
+  const std::optional<AgentEnsembles> run =
+      checkpoint.run(plan.scenarios, plan.replicates, plan.threads, global.quiet);
+  if (!run) return kInterrupted;
+  if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_outputs(plan, folder, *run, wall_s);
+  checkpoint.remove();
+  long total = 0;
+  for (int r : plan.replicates) total += r;
   if (!global.quiet)
-    fmt::print(
-        "ensemble: {} replicates{} on {} thread{}, {} events in {:.3f} "
-        "s; wrote {}\n",
-        total, plan.axes.empty() ? "" : fmt::format(" over {} sweep points", plan.points.size()),
-        plan.threads, plan.threads == 1 ? "" : "s", run.events, wall_s, folder.string());
+    fmt::print("ensemble: {} replicates{} on {} thread{}{}, {} events in {:.3f} s; wrote {}\n",
+               total,
+               plan.axes.empty() ? "" : fmt::format(" over {} sweep points", plan.points.size()),
+               plan.threads, plan.threads == 1 ? "" : "s",
+               process_count() > 1 ? fmt::format(" x {} ranks", process_count()) : "", run->events,
+               wall_s, folder.string());
   return kSuccess;
 }
 
-const RegisterCommand registration{
-    Command{"ensemble", 40, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
-              auto* sub = app.add_subcommand("ensemble",
-                                             "R replicates of the agent simulation: "
-                                             "mean, sd and quantiles over time");
-              auto options = std::make_shared<EnsembleOptions>();
-              sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
-              sub->add_option("--out", options->out, "output folder (default out/<name>/ensemble)")
-                  ->type_name("DIR");
-              sub->add_option("--replicates", options->replicates,
-                              "number of replicates (default: the scenario's "
-                              "ensemble.replicates)")
-                  ->type_name("R");
-              sub->add_option("--threads", options->threads, "worker threads (default: all cores)")
-                  ->type_name("K");
-              options->seed_option =
-                  sub->add_option("--seed", options->seed, "master seed (overrides agents.seed)")
-                      ->type_name("S");
-              sub->add_option("--sweep", options->sweeps,
-                              "one ensemble per value, KEY=V1,V2,... (repeatable: "
-                              "cartesian product)")
-                  ->type_name("KEY=V1,V2,...")
-                  ->allow_extra_args(false);  // one KEY=... per --sweep; commas are ours to split
-              return [options, &global] { return run_ensemble_command(*options, global); };
-            }}};
+const RegisterCommand registration{Command{
+    "ensemble", 40, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
+      auto* sub = app.add_subcommand("ensemble",
+                                     "R replicates of the agent simulation: "
+                                     "mean, sd and quantiles over time");
+      auto options = std::make_shared<EnsembleOptions>();
+      add_command_options(sub, *options, "ensemble", OptionSet::batch,
+                          "number of replicates (default: the scenario's ensemble.replicates)");
+      sub->add_option("--sweep", options->sweeps,
+                      "one ensemble per value, KEY=V1,V2,... (repeatable: "
+                      "cartesian product)")
+          ->type_name("KEY=V1,V2,...")
+          ->allow_extra_args(false);  // one KEY=... per --sweep; commas are ours to split
+      return [options, &global] { return run_ensemble_command(*options, global); };
+    }}};
 
 }  // namespace
 }  // namespace popsim::cli

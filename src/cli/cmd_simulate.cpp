@@ -23,13 +23,6 @@
 namespace popsim::cli {
 namespace {
 
-struct SimulateOptions {
-  std::string scenario;
-  std::optional<std::string> out;
-  std::uint64_t seed = 0;
-  CLI::Option* seed_option = nullptr;
-};
-
 nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
                                         const QuantityContext& context, double wall_s) {
   nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
@@ -44,12 +37,9 @@ nlohmann::ordered_json simulate_summary(const Scenario& scenario, const Simulati
   return summary;
 }
 
-int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
+int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Override> extra;
-  if (options.seed_option->count() > 0)
-    extra.push_back({"agents.seed", std::to_string(options.seed)});
-  const Scenario scenario = load_for_command(options.scenario, global, extra);
+  const Scenario scenario = load_for_command(options.scenario, global, options.seed_override());
   if (scenario.agents.method != "exact")
     throw InputError(InputLocation{scenario.source, 0, "agents.method"},
                      "simulate runs the exact method only (got '" + scenario.agents.method + "')");
@@ -79,13 +69,8 @@ int run_simulate(const SimulateOptions& options, const GlobalOptions& global) {
 const RegisterCommand registration{
     Command{"simulate", 30, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
               auto* sub = app.add_subcommand("simulate", "one exact stochastic run of N agents");
-              auto options = std::make_shared<SimulateOptions>();
-              sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
-              sub->add_option("--out", options->out, "output folder (default out/<name>/simulate)")
-                  ->type_name("DIR");
-              options->seed_option =
-                  sub->add_option("--seed", options->seed, "random seed (overrides agents.seed)")
-                      ->type_name("S");
+              auto options = std::make_shared<CommandOptions>();
+              add_command_options(sub, *options, "simulate", OptionSet::single_run);
               return [options, &global] { return run_simulate(*options, global); };
             }}};
 

@@ -1,5 +1,5 @@
 // popsim validate SCENARIO [--out DIR] [--N 1000,10000,...] [--replicates R] [--threads K]
-//                 [--seed S]
+//                 [--seed S] [--resume]
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
 // and the slope of log error against log N. Exit status 1 unless the slope lies in
@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
+#include "popsim/ensemble/distributed.hpp"
 #include "popsim/io/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -22,14 +23,8 @@
 namespace popsim::cli {
 namespace {
 
-struct ValidateOptions {
-  std::string scenario;
-  std::optional<std::string> out;
+struct ValidateOptions : CommandOptions {
   std::vector<Count> sizes;
-  std::optional<int> replicates;
-  std::optional<int> threads;
-  std::uint64_t seed = 0;
-  CLI::Option* seed_option = nullptr;
 };
 
 nlohmann::ordered_json validate_summary(const Scenario& scenario,
@@ -82,17 +77,14 @@ struct ValidatePlan {
 
 ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& global) {
   ValidatePlan plan;
-  std::vector<Override> extra;
-  if (options.seed_option->count() > 0)
-    extra.push_back({"agents.seed", std::to_string(options.seed)});
+  const std::vector<Override> extra = options.seed_override();
   plan.base = load_for_command(options.scenario, global, extra);
   plan.sizes =
       validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
   plan.replicates = options.replicates.value_or(plan.base.validate.replicates);
   check_validation_replicates(plan.replicates,
                               options.replicates ? "--replicates" : "validate.replicates");
-  plan.threads = options.threads.value_or(default_threads());
-  check_threads(plan.threads, "--threads");
+  plan.threads = options.thread_count();
   for (Count n : plan.sizes) {
     std::vector<Override> with_size = extra;
     with_size.push_back({"agents.N", std::to_string(n)});
@@ -101,28 +93,40 @@ ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& glob
   return plan;
 }
 
+// What decides the results of each size, for the checkpoint's plan.
+nlohmann::ordered_json plan_ensembles(const ValidatePlan& plan) {
+  nlohmann::ordered_json ensembles = nlohmann::ordered_json::array();
+  for (const Scenario& scenario : plan.scenarios)
+    ensembles.push_back({{"N", scenario.agents.N},
+                         {"seed", scenario.agents.seed},
+                         {"method", scenario.agents.method},
+                         {"replicates", plan.replicates}});
+  return ensembles;
+}
+
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const ValidatePlan plan = make_plan(options, global);
   const Trajectory meanfield = solve_meanfield(plan.base).path;
-  // A stop request throws Interrupted through here: main exits 130, nothing is written.
+  check_agent_ensembles(plan.scenarios);  // every input error before the checkpoint exists
+  const auto folder = output_folder(options.out, plan.base, "validate");
+  BatchCheckpoint checkpoint(folder, "validate", plan_ensembles(plan), options, global);
   const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
-  const auto progress = Progress::on_terminal(
-      global.quiet, "validate", static_cast<long>(plan.sizes.size()) * plan.replicates);
-  const AgentEnsembles run =
-      run_agent_ensembles(plan.scenarios, replicates, plan.threads, progress.get());
-  if (progress) progress->finish();
+  const std::optional<AgentEnsembles> run =
+      checkpoint.run(plan.scenarios, replicates, plan.threads, global.quiet);
+  if (!run) return kInterrupted;
+  if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   std::vector<ValidationRow> rows;
   for (std::size_t k = 0; k < plan.sizes.size(); ++k)
-    rows.push_back(validation_row(plan.sizes[k], run.stores[k], meanfield));
+    rows.push_back(validation_row(plan.sizes[k], run->stores[k], meanfield));
   const ValidationVerdict verdict = judge_validation(rows);
 
-  const auto folder = output_folder(options.out, plan.base, "validate");
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(folder / "validation.csv", validation_csv(rows));
   write_json_atomically(folder / "summary.json",
                         validate_summary(plan.base, rows, verdict, plan.threads, wall_s));
+  checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);
     fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads,
@@ -136,22 +140,13 @@ const RegisterCommand registration{Command{
       auto* sub = app.add_subcommand(
           "validate", "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not)");
       auto options = std::make_shared<ValidateOptions>();
-      sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
-      sub->add_option("--out", options->out, "output folder (default out/<name>/validate)")
-          ->type_name("DIR");
+      add_command_options(sub, *options, "validate", OptionSet::batch,
+                          "replicates per N (default: the scenario's validate.replicates)");
       sub->add_option("--N", options->sizes,
                       "population sizes, comma-separated (default: the scenario's validate.N)")
           ->type_name("N1,N2,...")
           ->delimiter(',')
           ->allow_extra_args(false);
-      sub->add_option("--replicates", options->replicates,
-                      "replicates per N (default: the scenario's validate.replicates)")
-          ->type_name("R");
-      sub->add_option("--threads", options->threads, "worker threads (default: all cores)")
-          ->type_name("K");
-      options->seed_option =
-          sub->add_option("--seed", options->seed, "master seed (overrides agents.seed)")
-              ->type_name("S");
       return [options, &global] { return run_validate(*options, global); };
     }}};
 

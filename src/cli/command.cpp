@@ -1,6 +1,13 @@
 #include "command.hpp"
 
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iterator>
+
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
+#include "popsim/ensemble/distributed.hpp"
 
 namespace popsim::cli {
 
@@ -32,6 +39,110 @@ std::filesystem::path output_folder(const std::optional<std::string>& out, const
                                     const std::string& command) {
   if (out) return *out;
   return std::filesystem::path("out") / scenario.name / command;
+}
+
+std::vector<Override> CommandOptions::seed_override() const {
+  if (seed_option == nullptr || seed_option->count() == 0) return {};
+  return {{"agents.seed", std::to_string(seed)}};
+}
+
+int CommandOptions::thread_count() const {
+  const int count = threads.value_or(default_threads());
+  check_threads(count, "--threads");
+  return count;
+}
+
+void add_command_options(CLI::App* sub, CommandOptions& options, const std::string& command,
+                         OptionSet set, const std::string& replicates_help) {
+  const bool batch = set == OptionSet::batch;
+  sub->add_option("SCENARIO", options.scenario, "scenario file (TOML)")->required();
+  sub->add_option("--out", options.out, "output folder (default out/<name>/" + command + ")")
+      ->type_name("DIR");
+  if (batch) {
+    sub->add_option("--replicates", options.replicates, replicates_help)->type_name("R");
+    sub->add_option("--threads", options.threads,
+                    "worker threads (per MPI rank; default: all cores)")
+        ->type_name("K");
+  }
+  options.seed_option =
+      sub->add_option("--seed", options.seed,
+                      std::string(batch ? "master" : "random") + " seed (overrides agents.seed)")
+          ->type_name("S");
+  if (batch)
+    sub->add_flag("--resume", options.resume,
+                  "continue an interrupted run from DIR/.checkpoint (the same command and "
+                  "options; only the missing replicates run)");
+}
+
+namespace {
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return fmt::format("{:016x}", fnv1a64(bytes));
+}
+}  // namespace
+
+BatchCheckpoint::BatchCheckpoint(const std::filesystem::path& folder, const std::string& command,
+                                 nlohmann::ordered_json ensembles, const CommandOptions& options,
+                                 const GlobalOptions& global)
+    : command_(command) {
+  if (!is_output_rank()) return;
+  nlohmann::ordered_json plan;
+  plan["command"] = command;
+  plan["version"] = POPSIM_VERSION;
+  plan["scenario_file_fnv1a"] = file_hash(options.scenario);
+  plan["set"] = global.sets;
+  plan["ensembles"] = std::move(ensembles);
+  log_ = std::make_unique<CheckpointLog>(folder, plan, options.resume);
+  if (log_->resumed_records() > 0 && !global.quiet)
+    fmt::print(stderr, "{}: resuming from {} ({} finished replicate{}{})\n", command,
+               log_->folder().string(), log_->resumed_records(),
+               log_->resumed_records() == 1 ? "" : "s",
+               log_->dropped_damaged_tail() ? "; a damaged last record was dropped" : "");
+}
+
+BatchOptions BatchCheckpoint::batch_options(Progress* progress) {
+  BatchOptions options;
+  options.progress = progress;
+  if (log_) {
+    options.finished = log_->take_finished();
+    options.on_finished = [log = log_.get()](const ReplicateRecord& record) {
+      log->append(record);
+    };
+  }
+  return options;
+}
+
+void BatchCheckpoint::remove() {
+  if (log_) log_->remove();
+}
+
+std::optional<AgentEnsembles> BatchCheckpoint::run(const std::vector<Scenario>& scenarios,
+                                                   const std::vector<int>& replicates, int threads,
+                                                   bool quiet) {
+  long total = 0;
+  for (int r : replicates) total += r;
+  const auto progress = Progress::on_terminal(quiet || !is_output_rank(), command_, total);
+  try {
+    AgentEnsembles run =
+        run_agent_ensembles(scenarios, replicates, threads, batch_options(progress.get()));
+    if (progress) progress->finish();
+    return run;
+  } catch (const Interrupted&) {
+    if (progress) progress->finish();
+    print_interrupted();
+    return std::nullopt;
+  }
+}
+
+void BatchCheckpoint::print_interrupted() const {
+  if (log_)
+    fmt::print(stderr,
+               "popsim: interrupted; {} finished replicate{} kept in {}: run the same command "
+               "with --resume to continue\n",
+               log_->resumed_records() + log_->records_written(),
+               log_->resumed_records() + log_->records_written() == 1 ? " is" : "s are",
+               log_->folder().string());
 }
 
 int run_popsim(const std::vector<std::string>& words) {

@@ -5,10 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "popsim/ensemble/agent_ensembles.hpp"
+#include "popsim/ensemble/checkpoint.hpp"
+#include "popsim/ensemble/ensemble.hpp"
 #include "popsim/io/scenario.hpp"
 
 namespace popsim::cli {
@@ -56,5 +60,55 @@ Scenario load_for_command(const std::string& path, const GlobalOptions& global,
 // DIR defaults to out/<name>/<command>.
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
                                     const std::string& command);
+
+// The options of the commands that simulate agents: SCENARIO, --out and --seed (simulate), plus
+// --replicates, --threads and --resume for the batch commands (ensemble, validate).
+struct CommandOptions {
+  std::string scenario;
+  std::optional<std::string> out;
+  std::uint64_t seed = 0;
+  CLI::Option* seed_option = nullptr;
+  std::optional<int> replicates;
+  std::optional<int> threads;
+  bool resume = false;
+
+  // {agents.seed = S} when --seed was given, else nothing: the override --seed stands for.
+  std::vector<Override> seed_override() const;
+  // --threads, or all cores; checked.
+  int thread_count() const;
+};
+
+enum class OptionSet { single_run, batch };
+
+// Adds the options above to `sub`; `command` names the default output folder in the help.
+void add_command_options(CLI::App* sub, CommandOptions& options, const std::string& command,
+                         OptionSet set, const std::string& replicates_help = "");
+
+// A batch command's checkpoint (checkpoint.hpp), on the output rank only: opened before the
+// replicates run, fed as they finish, removed once the final files are written. `ensembles`
+// describes what the command runs (seeds, replicates, sizes, sweep points); the scenario
+// file's bytes and the --set list are added here, and together they are the plan.
+class BatchCheckpoint {
+ public:
+  BatchCheckpoint(const std::filesystem::path& folder, const std::string& command,
+                  nlohmann::ordered_json ensembles, const CommandOptions& options,
+                  const GlobalOptions& global);
+
+  // run_agent_ensembles with the finished replicates kept, new ones appended, and a progress
+  // bar (rank 0, on a terminal, not --quiet). nullopt after SIGINT/SIGTERM: the message on
+  // how to resume is printed, and the command returns kInterrupted. Under MPI the stores are
+  // complete on rank 0 only.
+  std::optional<AgentEnsembles> run(const std::vector<Scenario>& scenarios,
+                                    const std::vector<int>& replicates, int threads, bool quiet);
+  // After the final files are written.
+  void remove();
+
+ private:
+  BatchOptions batch_options(Progress* progress);
+  void print_interrupted() const;
+
+  std::unique_ptr<CheckpointLog> log_;
+  std::string command_;
+};
 
 }  // namespace popsim::cli

@@ -1,9 +1,10 @@
-// The popsim program: signal handling, then the command line (dispatch.cpp); the work is in
-// popsim::core.
+// The popsim program: MPI when started by mpirun/srun in an MPI build (distributed.hpp),
+// signal handling, then the command line (dispatch.cpp); the work is in popsim::core.
 #include <csignal>
 
 #include "command.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/ensemble/distributed.hpp"
 
 namespace {
 
@@ -16,7 +17,8 @@ extern "C" void on_stop_signal(int signal_number) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  popsim::DistributedSession session(argc, argv);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  return popsim::cli::run_popsim(argc, argv);
+  return session.finish(popsim::cli::run_popsim(argc, argv));
 }

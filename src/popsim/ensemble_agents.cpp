@@ -16,27 +16,40 @@ void check_method(const Scenario& scenario) {
 
 }  // namespace
 
+void check_agent_ensembles(const std::vector<Scenario>& scenarios) {
+  for (const Scenario& scenario : scenarios) {
+    check_method(scenario);
+    check_simulation_inputs(scenario);
+  }
+}
+
 AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
                                    const std::vector<int>& replicates, int threads,
                                    Progress* progress) {
+  BatchOptions options;
+  options.progress = progress;
+  return run_agent_ensembles(scenarios, replicates, threads, std::move(options));
+}
+
+AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
+                                   const std::vector<int>& replicates, int threads,
+                                   BatchOptions options) {
+  check_agent_ensembles(scenarios);
   std::vector<EnsembleRequest> requests;
-  for (std::size_t k = 0; k < scenarios.size(); ++k) {
-    check_method(scenarios[k]);
-    check_simulation_inputs(scenarios[k]);
+  for (std::size_t k = 0; k < scenarios.size(); ++k)
     requests.push_back({replicates[k], scenarios[k].agents.seed});
-  }
-  std::atomic<std::uint64_t> events{0};
-  auto stores = run_ensembles(
+  BatchResult batch = run_batch(
       requests, threads,
       [&](int ensemble, int /*replicate*/, Engine& engine) {
         SimulationResult result =
             simulate_exact(scenarios[static_cast<std::size_t>(ensemble)], engine);
         if (result.interrupted) throw Interrupted();
-        events.fetch_add(result.events, std::memory_order_relaxed);
-        return std::move(result.path);
+        return ReplicateOutcome{std::move(result.path), result.events};
       },
-      progress);
-  return {std::move(stores), events.load()};
+      std::move(options));
+  std::uint64_t events = 0;
+  for (std::uint64_t e : batch.events) events += e;
+  return {std::move(batch.stores), events};
 }
 
 std::size_t agent_ensembles_bytes(const std::vector<Scenario>& scenarios,

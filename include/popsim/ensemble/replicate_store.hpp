@@ -35,6 +35,7 @@ class ReplicateStore {
 
   int replicates() const { return replicates_; }
   bool complete() const;
+  bool has(int replicate) const { return stored_[static_cast<std::size_t>(replicate)] != 0; }
   Index rows() const { return rows_; }
   Index strategies() const { return n_; }
   Time time(Index row) const { return times_[static_cast<std::size_t>(row)]; }
