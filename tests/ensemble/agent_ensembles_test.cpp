@@ -1,10 +1,12 @@
-// Ensembles of the real exact simulator: the stores do not depend on the thread count, each
-// replicate is simulate_exact on stream(seed, r), and bad scenarios fail before anything runs.
+// Ensembles of the real agent simulators: the stores do not depend on the thread count, each
+// replicate is simulate_exact (or simulate_tau_leap) on stream(seed, r), and bad scenarios fail
+// before anything runs.
 #include "popsim/ensemble/agent_ensembles.hpp"
 
 #include <gtest/gtest.h>
 
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 
 namespace popsim {
@@ -54,9 +56,17 @@ TEST(AgentEnsembles, ReplicateRIsTheSimulationOnStreamSeedR) {
   EXPECT_EQ(agent_ensembles_bytes({scenario}, {4}), ReplicateStore::bytes_needed(4, 7, 3));
 }
 
-TEST(AgentEnsembles, OnlyTheExactMethod) {
-  const Scenario tau = small_rps({{"agents.method", "\"tau-leap\""}});
-  EXPECT_THROW(run_agent_ensembles({tau}, {2}, 1), InputError);
+TEST(AgentEnsembles, TauLeapReplicateRIsTheLeapOnStreamSeedR) {
+  const Scenario tau = small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.01"}});
+  const AgentEnsembles run = run_agent_ensembles({tau}, {3}, 2);
+  Engine engine = stream(8, 2);
+  const Trajectory alone = simulate_tau_leap(tau, engine).path;
+  ASSERT_EQ(run.stores[0].rows(), alone.rows());
+  for (Index row = 0; row < alone.rows(); ++row)
+    EXPECT_EQ(run.stores[0].x(2, row)[1], alone.x(row)[1]);
+  // A tau that does not divide the output step fails before anything runs.
+  const Scenario bad = small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.3"}});
+  EXPECT_THROW(run_agent_ensembles({bad}, {2}, 1), InputError);
 }
 
 }  // namespace
