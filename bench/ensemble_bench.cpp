@@ -3,6 +3,7 @@
 // of a synthetic ensemble (exact quantiles over R replicates at every output time).
 //   build/popsim_bench --benchmark_filter=Ensemble
 #include <benchmark/benchmark.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <time.h>
 
