@@ -15,7 +15,7 @@ trap 'rm -rf "$work"' EXIT
 /usr/bin/python3 "$suite" --dry-run >"$work/plan"
 /usr/bin/python3 "$suite" --dry-run --quick >"$work/plan-quick"
 for needle in BM_SuiteFig1Reference/1000000/10 BM_RandomFloor "agents.N=100000000" \
-  BM_EnsembleFig1/2 "target >= 30" "target <= 32 B" "not yet"; do
+  BM_EnsembleFig1/2 "target >= 30" "target <= 32 B" BM_TauLeapFig1/12 "target <= 1.5"; do
   grep -qF -- "$needle" "$work/plan" || { echo "FAIL: plan lacks '$needle'" >&2; exit 1; }
 done
 if grep -qF "agents.N=100000000" "$work/plan-quick"; then
