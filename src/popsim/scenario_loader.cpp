@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
 #include "popsim/io/scenario.hpp"
@@ -27,7 +28,7 @@ constexpr double kMaxOutputRows = 1e6;
 // Bounds on the work and memory a scenario can ask for, so that a typo (a step of 1e-300, a
 // delay of 1e9) is an error now rather than a run that never ends or exhausts memory.
 constexpr Index kMaxStrategies = 1000;     // the analysis alone is O(n^3)
-constexpr double kMaxSteps = 1e9;          // mean-field steps, tau-leap steps
+constexpr double kMaxSteps = 1e9;          // mean-field steps
 constexpr double kMaxControlPoints = 1e8;  // as many as the agent simulators take
 // The mean-field solver's rounding tolerances are absolute (64 ulps of times of order 1, about
 // 1e-14): a step of 1e-300 made its grid search count to 1e286.
@@ -289,11 +290,15 @@ void check_agents_work(const Scenario& sc, TomlSection& root) {
   require(points < kMaxControlPoints, agents, "control_step",
           fmt::format("gives {:.3g} control points to time.horizon; fewer than 10^8 are allowed",
                       points));
-  const double steps = sc.time.horizon / sc.agents.tau;
-  if (sc.agents.method == "tau-leap")
-    require(steps <= kMaxSteps, agents, "tau",
-            fmt::format("gives {:.3g} tau-leap steps to time.horizon; at most 10^9 are allowed",
-                        steps));
+  if (sc.agents.method != "tau-leap") return;
+  // The simulator's own checks (tau divides the output and control steps, the number of leaps
+  // and bucket slots), reported here against the file's line of agents.tau.
+  try {
+    check_tau_leap_inputs(sc);
+  } catch (const InputError& e) {
+    agents.fail("tau",
+                e.where().key == "agents.tau" ? e.reason() : e.where().key + ": " + e.reason());
+  }
 }
 
 // Cross-section checks that need the whole scenario.

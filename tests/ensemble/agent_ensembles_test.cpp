@@ -64,8 +64,11 @@ TEST(AgentEnsembles, TauLeapReplicateRIsTheLeapOnStreamSeedR) {
   ASSERT_EQ(run.stores[0].rows(), alone.rows());
   for (Index row = 0; row < alone.rows(); ++row)
     EXPECT_EQ(run.stores[0].x(2, row)[1], alone.x(row)[1]);
-  // A tau that does not divide the output step fails before anything runs.
-  const Scenario bad = small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.3"}});
+  // A tau that does not divide the output step: the loader rejects it, and a scenario built in
+  // code fails before anything runs.
+  EXPECT_THROW(small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.3"}}), InputError);
+  Scenario bad = tau;
+  bad.agents.tau = 0.3;
   EXPECT_THROW(run_agent_ensembles({bad}, {2}, 1), InputError);
 }
 

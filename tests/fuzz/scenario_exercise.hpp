@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
 #include "popsim/io/scenario.hpp"
@@ -124,6 +125,10 @@ inline Scenario tiny(Scenario s) {
   s.agents.N = std::min<Count>(s.agents.N, 50);
   s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
   s.rate.lambda = std::min(s.rate.lambda, 10.0);
+  if (s.agents.method == "tau-leap") {  // leaps must divide the output and control steps
+    s.agents.control_step = s.time.output_step;
+    s.agents.tau = s.time.output_step / 10.0;
+  }
   return s;
 }
 
@@ -154,7 +159,7 @@ inline void check_runs(const Scenario& scenario) {
            std::string("mean field failed without saying where: ") + e.what());
   }
   Engine engine = stream(s.agents.seed, 0);
-  const SimulationResult run = simulate_exact(s, engine);
+  const SimulationResult run = simulate_agents(s, engine);  // the scenario's method
   check_path(run.path, s.strategies(), 1e-12, "simulation");
 }
 
