@@ -19,6 +19,7 @@ endif()
 # Reliability builds (CMakePresets.json: asan, fuzz). Sanitizers apply to every target.
 set(POPSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 option(POPSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(POPSIM_MPI "Distribute ensembles over MPI ranks (OpenMPI: tools/setup --mpi)" OFF)
 if(POPSIM_SANITIZE)
   add_compile_options(-fsanitize=${POPSIM_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
@@ -45,6 +46,13 @@ target_compile_options(popsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
                        -Wno-sign-conversion $<$<BOOL:${POPSIM_WERROR}>:-Werror>)
 
 file(GLOB_RECURSE POPSIM_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/popsim/*.cpp)
+# One implementation of include/popsim/ensemble/distributed.hpp: MPI ranks, or this process.
+if(POPSIM_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "ensemble_distributed_serial\\.cpp$")
+else()
+  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "ensemble_distributed_mpi\\.cpp$")
+endif()
 add_library(popsim_core STATIC ${POPSIM_CORE_SOURCES})
 add_library(popsim::core ALIAS popsim_core)
 target_include_directories(popsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -53,6 +61,10 @@ target_compile_definitions(popsim_core PUBLIC POPSIM_VERSION="${PROJECT_VERSION}
 target_link_libraries(popsim_core PUBLIC Eigen3::Eigen Boost::headers TBB::tbb fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::TOMLPP
                       PRIVATE popsim_warnings)
+if(POPSIM_MPI)
+  target_link_libraries(popsim_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(popsim_core PUBLIC POPSIM_MPI=1)
+endif()
 
 file(GLOB POPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(popsim ${POPSIM_CLI_SOURCES})
@@ -68,4 +80,10 @@ endif()
 if(POPSIM_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
+endif()
+# The MPI test runs 2 ranks (tests/mpi/, outside the tests/cli glob: only in MPI builds).
+if(POPSIM_MPI AND POPSIM_TESTS)
+  add_test(NAME mpi_ensemble COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_ensemble.sh
+                                     $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_ensemble PROPERTIES TIMEOUT 600)
 endif()

@@ -176,6 +176,29 @@ def benchmark_probe(key: str, bench: Path, name: str, min_time: float | None,
     return Probe(key, " ".join(argv), run, name)
 
 
+def ensemble_command_probe(key: str, popsim: Path, ranks: int, threads: int,
+                           timeout_s: float) -> Probe:
+    """`popsim ensemble` of fig1 (N = 10^4, 64 replicates) as a whole process, under mpirun
+    when ranks > 1: the wall time includes MPI's start-up, as a user would see it."""
+    launch = []
+    if ranks > 1:
+        launch = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(ranks)]
+        if os.geteuid() == 0:
+            launch.append("--allow-run-as-root")
+    base = launch + [str(popsim), "ensemble", str(FIG1.relative_to(ROOT)), "--set",
+                     "agents.N=10000", "--replicates", "64", "--threads", str(threads), "--quiet"]
+
+    def run() -> dict:
+        with tempfile.TemporaryDirectory(prefix="popsim-bench-") as folder:
+            child = checked(run_child(base + ["--out", folder], timeout_s))
+        return {"real_s": child.wall_s, "process_cpu_s": child.cpu_s}
+    return Probe(key, " ".join(base + ["--out", "TMP"]), run)
+
+
+def has_mpi(build: Path) -> bool:
+    return cmake_cache(build).get("POPSIM_MPI", "OFF").upper() in ("ON", "1", "TRUE", "YES")
+
+
 def parse_simulate_output(folder: Path, population: int) -> dict:
     """events and the loop's wall time from summary.json; peak share in transit (column y)."""
     try:
@@ -261,6 +284,9 @@ def make_probes(plan: Plan, build: Path) -> list:
     for threads in (1, 2):
         probes.append(benchmark_probe(f"ensemble/{threads}", bench, f"BM_EnsembleFig1/{threads}",
                                       None, t))
+    if has_mpi(build):
+        probes += [ensemble_command_probe("mpi/1x2", popsim, 1, 2, t),
+                   ensemble_command_probe("mpi/2x1", popsim, 2, 1, t)]
     return probes
 
 
@@ -286,7 +312,16 @@ class Row:
     errors: list = field(default_factory=list)
 
 
-def make_rows(plan: Plan, clock: str) -> list:
+def mpi_rows() -> list:
+    section = "Ensemble over MPI, fig1 N = 10^4, R = 64 (popsim ensemble process, wall clock)"
+    return [Row(section, "1 rank x 2 threads", "s", 1.0, lambda v: v["mpi/1x2"]["real_s"]),
+            Row(section, "2 ranks x 1 thread (mpirun, start-up included)", "s", 1.0,
+                lambda v: v["mpi/2x1"]["real_s"]),
+            Row(section, "time, 2 ranks x 1 thread / 1 rank x 2 threads", "x", 1.0,
+                lambda v: v["mpi/2x1"]["real_s"] / v["mpi/1x2"]["real_s"])]
+
+
+def make_rows(plan: Plan, clock: str, mpi: bool = False) -> list:
     def bench_time(r):  # seconds per iteration
         return r["cpu_s"] if clock == "cpu" else r["real_s"]
 
@@ -308,6 +343,8 @@ def make_rows(plan: Plan, clock: str) -> list:
              Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
                  "x", 1.0, lambda v: v["ensemble/2"]["process_cpu_s"]
                  / v["ensemble/1"]["process_cpu_s"])]
+    if mpi:
+        rows += mpi_rows()
     rows.append(Row("Tau-leaping", "tau-leaping simulator (not yet implemented)", "", 1.0, None))
     return rows
 
@@ -501,6 +538,8 @@ bench/results.json for the exact commands):
 - mean field: BM_MeanfieldFig1T100, BM_MeanfieldFourStrategyNonGridT100 (solve_meanfield only).
 - ensemble: BM_EnsembleFig1/1 and /2 (run_agent_ensembles, 64 replicates of fig1 N = 10^4,
   T = 30; median of its 3 internal repetitions per process), wall clock.
+- ensemble over MPI (MPI builds only): `popsim ensemble fig1.toml --set agents.N=10000
+  --replicates 64` as a whole process, `--threads 2` alone vs `mpirun -np 2 ... --threads 1`.
 - Status compares the median with the target; min and max show the spread."""
 
 
@@ -636,7 +675,8 @@ def check_build(build: Path) -> None:
 def measure(args: argparse.Namespace) -> dict:
     check_build(args.build)
     plan = make_plan(args.quick)
-    probes, rows = make_probes(plan, args.build), make_rows(plan, args.clock)
+    probes = make_probes(plan, args.build)
+    rows = make_rows(plan, args.clock, has_mpi(args.build))
     before, start = list(os.getloadavg()), time.perf_counter()
     commit = git_info()  # before the run writes results.json
     repetitions = run_probes(probes, args.repetitions,
@@ -664,7 +704,7 @@ def dry_run(args: argparse.Namespace) -> None:
     for probe in make_probes(plan, args.build):
         print(f"  {probe.key}: {probe.describe}")
     print("rows:")
-    for row in make_rows(plan, args.clock):
+    for row in make_rows(plan, args.clock, has_mpi(args.build)):
         target = f"  [target {row.target.text}]" if row.target else ""
         print(f"  {row.section} | {row.label} ({row.unit}){target}")
 

@@ -2,6 +2,7 @@
 #include <oneapi/tbb/task_group.h>
 
 #include <atomic>
+#include <mutex>
 
 #include "popsim/ensemble/distributed.hpp"
 
@@ -25,6 +26,20 @@ void run_local_tasks(const TaskSource& next, int threads, const TaskRunner& run,
       });
     group.wait();  // rethrows the first exception
   });
+}
+
+void run_task_list(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,
+                   const RecordSink& sink) {
+  std::mutex mutex;
+  std::size_t next_index = 0;
+  run_local_tasks(
+      [&](ReplicateTask& task) {
+        const std::lock_guard lock(mutex);
+        if (next_index == tasks.size()) return false;
+        task = tasks[next_index++];
+        return true;
+      },
+      threads, run, sink);
 }
 
 }  // namespace popsim

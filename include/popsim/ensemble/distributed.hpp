@@ -62,5 +62,8 @@ void execute_tasks(const std::vector<ReplicateTask>& tasks, int threads, const T
 using TaskSource = std::function<bool(ReplicateTask&)>;
 void run_local_tasks(const TaskSource& next, int threads, const TaskRunner& run,
                      const RecordSink& sink);
+// run_local_tasks over a fixed list, taken in list order: execute_tasks in one process.
+void run_task_list(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,
+                   const RecordSink& sink);
 
 }  // namespace popsim

@@ -10,6 +10,9 @@
 // they are and not run again, so a resumed batch gives the same bytes as an uninterrupted one.
 #pragma once
 
+// Replicates run inside a oneTBB arena: run_one may ask tbb::this_task_arena which thread it is.
+#include <oneapi/tbb/task_arena.h>
+
 #include <cstdint>
 #include <functional>
 #include <mutex>

@@ -1,0 +1,240 @@
+// The build with MPI (POPSIM_MPI=ON): rank 0 hands out tasks and gathers the results.
+//
+// Protocol (MPI_COMM_WORLD, only each rank's main thread calls MPI):
+//   worker -> 0  kResults: the records of its last chunk (replicate_record.hpp), empty at
+//                first; it asks for the next chunk by sending them
+//   0 -> worker  kTasks:   (ensemble, replicate) pairs as int32, at most `threads` of them;
+//                none: the worker is done
+//   worker -> 0  kFailed:  the message of an exception on the worker (it then leaves)
+// Rank 0 computes too: its own threads take tasks from the same list, on a thread of their
+// own, while the main thread serves the workers. Every record reaches rank 0's sink, which
+// stores it by index (and appends it to the checkpoint), so the outputs are the same bytes as
+// a single-process run. A failure anywhere stops the handing out; the running chunks finish
+// and are kept; then the failure is rethrown on rank 0 (Interrupted included).
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
+#include "popsim/ensemble/distributed.hpp"
+
+namespace popsim {
+namespace {
+
+constexpr int kResults = 1;
+constexpr int kTasks = 2;
+constexpr int kFailed = 3;
+
+enum class Exchange { never, open, closed };
+
+int g_rank = 0;
+int g_count = 1;
+bool g_initialized = false;
+Exchange g_exchange = Exchange::never;
+
+bool started_by_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
+
+std::string receive_bytes(const MPI_Status& probed) {
+  int length = 0;
+  MPI_Get_count(&probed, MPI_BYTE, &length);
+  std::string bytes(static_cast<std::size_t>(length), '\0');
+  MPI_Recv(bytes.data(), length, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+void send_bytes(const std::string& bytes, int destination, int tag) {
+  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag,
+           MPI_COMM_WORLD);
+}
+
+// Rank 0's list of tasks, shared by its own threads and the workers' requests.
+class TaskList {
+ public:
+  explicit TaskList(const std::vector<ReplicateTask>& tasks) : tasks_(tasks) {}
+  bool next(ReplicateTask& task) {
+    const std::lock_guard lock(mutex_);
+    if (stopped_ || next_ == tasks_.size()) return false;
+    task = tasks_[next_++];
+    return true;
+  }
+  std::vector<std::int32_t> chunk(int size) {
+    std::vector<std::int32_t> pairs;
+    ReplicateTask task;
+    while (static_cast<int>(pairs.size()) < 2 * size && next(task))
+      pairs.insert(pairs.end(), {task.ensemble, task.replicate});
+    return pairs;
+  }
+  void stop() {
+    const std::lock_guard lock(mutex_);
+    stopped_ = true;
+  }
+
+ private:
+  const std::vector<ReplicateTask>& tasks_;
+  std::mutex mutex_;
+  std::size_t next_ = 0;
+  bool stopped_ = false;
+};
+
+// Keeps the first failure; later ones are consequences.
+struct Failure {
+  std::mutex mutex;
+  std::exception_ptr first;
+  void set(std::exception_ptr error) {
+    const std::lock_guard lock(mutex);
+    if (!first) first = std::move(error);
+  }
+};
+
+// One message from a worker: its records go to the sink; returns false when it left.
+bool serve_message(const MPI_Status& probed, TaskList& list, int threads, const RecordSink& sink,
+                   Failure& failure) {
+  const std::string bytes = receive_bytes(probed);
+  if (probed.MPI_TAG == kFailed) {
+    list.stop();
+    failure.set(bytes == "interrupted"
+                    ? std::make_exception_ptr(Interrupted())
+                    : std::make_exception_ptr(RuntimeFailure(
+                          "rank " + std::to_string(probed.MPI_SOURCE) + " failed: " + bytes)));
+    return false;
+  }
+  try {
+    DecodedRecords decoded = decode_records(bytes);
+    if (decoded.damaged_tail)
+      throw RuntimeFailure("rank " + std::to_string(probed.MPI_SOURCE) + " sent a damaged record");
+    for (ReplicateRecord& record : decoded.records) sink(std::move(record));
+  } catch (...) {
+    list.stop();
+    failure.set(std::current_exception());
+  }
+  if (stop_requested()) list.stop();
+  const std::vector<std::int32_t> tasks = list.chunk(threads);
+  MPI_Send(tasks.data(), static_cast<int>(tasks.size()), MPI_INT32_T, probed.MPI_SOURCE, kTasks,
+           MPI_COMM_WORLD);
+  return !tasks.empty();
+}
+
+void serve_as_root(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,
+                   const RecordSink& sink) {
+  TaskList list(tasks);
+  Failure failure;
+  std::thread local([&] {
+    try {
+      run_local_tasks([&](ReplicateTask& task) { return list.next(task); }, threads, run, sink);
+    } catch (...) {
+      list.stop();
+      failure.set(std::current_exception());
+    }
+  });
+  int active = g_count - 1;
+  while (active > 0) {
+    int arrived = 0;
+    MPI_Status probed;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &probed);
+    if (!arrived) {  // poll gently: this thread must not take a core from the local workers
+      if (stop_requested()) list.stop();
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      continue;
+    }
+    if (!serve_message(probed, list, threads, sink, failure)) --active;
+  }
+  local.join();
+  if (failure.first) std::rethrow_exception(failure.first);
+}
+
+// A worker's chunk, run on its own threads; the records encoded in task order.
+std::string run_chunk(const std::vector<std::int32_t>& pairs, int threads, const TaskRunner& run) {
+  std::vector<ReplicateTask> tasks;
+  for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) tasks.push_back({pairs[k], pairs[k + 1]});
+  std::vector<ReplicateRecord> records(tasks.size());
+  run_task_list(tasks, threads, run, [&](ReplicateRecord&& record) {
+    for (std::size_t k = 0; k < tasks.size(); ++k)
+      if (tasks[k].ensemble == record.ensemble && tasks[k].replicate == record.replicate)
+        records[k] = std::move(record);
+  });
+  std::string bytes;
+  for (const ReplicateRecord& record : records) append_record(bytes, record);
+  return bytes;
+}
+
+void work_for_root(int threads, const TaskRunner& run) {
+  std::string results;
+  while (true) {
+    send_bytes(results, 0, kResults);
+    MPI_Status probed;
+    MPI_Probe(0, kTasks, MPI_COMM_WORLD, &probed);
+    int count = 0;
+    MPI_Get_count(&probed, MPI_INT32_T, &count);
+    std::vector<std::int32_t> pairs(static_cast<std::size_t>(count));
+    MPI_Recv(pairs.data(), count, MPI_INT32_T, 0, kTasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (pairs.empty()) return;
+    try {
+      results = run_chunk(pairs, threads, run);
+    } catch (const Interrupted&) {
+      send_bytes("interrupted", 0, kFailed);
+      throw;
+    } catch (const std::exception& e) {
+      send_bytes(e.what(), 0, kFailed);
+      throw;
+    }
+  }
+}
+
+}  // namespace
+
+DistributedSession::DistributedSession(int& argc, char**& argv) {
+  if (!started_by_launcher()) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  g_initialized = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &g_count);
+}
+
+int DistributedSession::finish(int status) {
+  if (!g_initialized) return status;
+  const bool others_may_wait =
+      g_exchange == Exchange::open ||
+      (g_exchange == Exchange::never && status != 0 && status != 1 && g_count > 1);
+  if (others_may_wait) MPI_Abort(MPI_COMM_WORLD, status);
+  MPI_Finalize();
+  return status;
+}
+
+int process_rank() {
+  return g_rank;
+}
+
+int process_count() {
+  return g_count;
+}
+
+void execute_tasks(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,
+                   const RecordSink& sink) {
+  if (g_count == 1) return run_task_list(tasks, threads, run, sink);
+  g_exchange = Exchange::open;
+  try {
+    if (g_rank == 0)
+      serve_as_root(tasks, threads, run, sink);
+    else
+      work_for_root(threads, run);
+  } catch (...) {
+    g_exchange = Exchange::closed;  // both sides throw only once the other ranks know
+    throw;
+  }
+  g_exchange = Exchange::closed;
+}
+
+}  // namespace popsim

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# MPI (issue 9): `mpirun -np 2` on loopback gives the same bytes as one process, for an
+# ensemble with a sweep and for a validation; a rank killed mid-way stops the job with a
+# message, and --resume continues from rank 0's checkpoint to the same bytes.
+# Registered by the root CMakeLists.txt only when POPSIM_MPI=ON.
+# Usage: mpi_ensemble.sh <popsim-binary> <repo-root> [mpirun]
+set -euo pipefail
+popsim=$1
+mpirun=${3:-mpirun}
+work=$(mktemp -d)
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done; rm -rf "$work"; }
+trap cleanup EXIT
+scenario="$2/tools/scenarios/paper/fig1.toml"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+launch=("$mpirun" --oversubscribe -np 2)
+[ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)  # CI runs as root
+# Loopback only, and no cross-process memory attach (often not permitted in containers).
+export OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
+
+ens=(--set agents.N=3000 --set time.horizon=10 --set time.output_step=0.5 --seed 8 --quiet)
+sweep=(--sweep rate.lambda=0.5,1 --replicates 9)
+"$popsim" ensemble "$scenario" "${ens[@]}" "${sweep[@]}" --out "$work/one" --threads 2
+"${launch[@]}" "$popsim" ensemble "$scenario" "${ens[@]}" "${sweep[@]}" --out "$work/mpi" --threads 1
+for f in sweep.csv rate.lambda=0.5/ensemble.csv rate.lambda=1/ensemble.csv; do
+  cmp "$work/one/$f" "$work/mpi/$f" || fail "2 ranks: $f differs from one process"
+done
+[ -e "$work/mpi/.checkpoint" ] && fail "checkpoint left after the MPI run"
+
+val=(--set time.horizon=10 --set time.output_step=0.5 --N 1000,4000 --replicates 8 --seed 9 --quiet)
+one_status=0; "$popsim" validate "$scenario" "${val[@]}" --out "$work/vone" || one_status=$?
+mpi_status=0; "${launch[@]}" "$popsim" validate "$scenario" "${val[@]}" --out "$work/vmpi" || mpi_status=$?
+[ "$one_status" -eq "$mpi_status" ] || fail "validate exit $mpi_status on 2 ranks, $one_status on one"
+cmp "$work/vone/validation.csv" "$work/vmpi/validation.csv" || fail "2 ranks: validation.csv differs"
+
+# A rank that dies: SIGKILL rank 1 once rank 0's checkpoint holds records; then resume.
+big=(--set agents.N=200000 --set time.horizon=20 --set time.output_step=0.5 --seed 5 --replicates 16 --quiet)
+"$popsim" ensemble "$scenario" "${big[@]}" --out "$work/ref" --threads 2
+"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 \
+  > "$work/dead.out" 2> "$work/dead.err" &
+job=$!; pids+=("$job")
+log="$work/dead/.checkpoint/replicates.log"
+for _ in $(seq 400); do [ -s "$log" ] && break; sleep 0.05; done
+[ -s "$log" ] || fail "no checkpoint records after 20 s"
+rank1=""
+for p in $(pgrep -P "$job"); do
+  grep -qz '^OMPI_COMM_WORLD_RANK=1$' "/proc/$p/environ" 2>/dev/null && rank1=$p
+done
+[ -n "$rank1" ] || fail "rank 1 not found among the children of mpirun"
+kill -9 "$rank1"
+status=0; wait "$job" || status=$?
+[ "$status" -ne 0 ] || fail "the job succeeded although rank 1 was killed"
+grep -qi "rank 1\|signal 9\|killed" "$work/dead.err" "$work/dead.out" ||
+  fail "no message about the dead rank: $(cat "$work/dead.err")"
+[ -e "$work/dead/ensemble.csv" ] && fail "a job with a dead rank wrote ensemble.csv"
+"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 --resume
+cmp "$work/ref/ensemble.csv" "$work/dead/ensemble.csv" || fail "resumed MPI run differs"
+echo "mpi ensemble: ok"
