@@ -1,4 +1,5 @@
-// popsim simulate SCENARIO [--out DIR] [--seed S]: one exact stochastic run of N agents,
+// popsim simulate SCENARIO [--out DIR] [--seed S]: one stochastic run of N agents (exact or
+// tau-leap, as agents.method says),
 // written as trajectory.csv and summary.json. The run draws from stream(seed, 0), so the same
 // seed gives the same trajectory.csv bytes (summary.json differs only in wall_s and
 // events_per_s). Ctrl-C stops the run within a few thousand events; nothing is written then.
@@ -12,6 +13,7 @@
 
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/game/analysis.hpp"
@@ -40,14 +42,11 @@ nlohmann::ordered_json simulate_summary(const Scenario& scenario, const Simulati
 int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario = load_for_command(options.scenario, global, options.seed_override());
-  if (scenario.agents.method != "exact")
-    throw InputError(InputLocation{scenario.source, 0, "agents.method"},
-                     "simulate runs the exact method only (got '" + scenario.agents.method + "')");
 
   Engine engine = stream(scenario.agents.seed, 0);
   // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes
   // main exit 130 with nothing written.
-  const SimulationResult result = simulate_exact(scenario, engine);
+  const SimulationResult result = simulate_agents(scenario, engine);  // agents.method
   if (result.interrupted) throw Interrupted();
 
   const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
@@ -68,7 +67,7 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
 
 const RegisterCommand registration{
     Command{"simulate", 30, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
-              auto* sub = app.add_subcommand("simulate", "one exact stochastic run of N agents");
+              auto* sub = app.add_subcommand("simulate", "one stochastic run of N agents");
               auto options = std::make_shared<CommandOptions>();
               add_command_options(sub, *options, "simulate", OptionSet::single_run);
               return [options, &global] { return run_simulate(*options, global); };

@@ -1,5 +1,5 @@
 // popsim validate SCENARIO [--out DIR] [--N 1000,10000,...] [--replicates R] [--threads K]
-//                 [--seed S] [--resume]
+//                 [--seed S] [--resume] [--method exact|tau-leap]
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
 // and the slope of log error against log N. Exit status 1 unless the slope lies in
@@ -25,6 +25,7 @@ namespace {
 
 struct ValidateOptions : CommandOptions {
   std::vector<Count> sizes;
+  std::optional<std::string> method;  // overrides agents.method
 };
 
 nlohmann::ordered_json validate_summary(const Scenario& scenario,
@@ -51,6 +52,7 @@ nlohmann::ordered_json validate_summary(const Scenario& scenario,
   summary["replicates"] = rows.front().replicates;
   summary["threads"] = threads;
   summary["seed"] = scenario.agents.seed;
+  summary["method"] = scenario.agents.method;
   return summary;
 }
 
@@ -77,7 +79,8 @@ struct ValidatePlan {
 
 ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& global) {
   ValidatePlan plan;
-  const std::vector<Override> extra = options.seed_override();
+  std::vector<Override> extra = options.seed_override();
+  if (options.method) extra.push_back({"agents.method", "\"" + *options.method + "\""});
   plan.base = load_for_command(options.scenario, global, extra);
   plan.sizes =
       validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
@@ -147,6 +150,10 @@ const RegisterCommand registration{Command{
           ->type_name("N1,N2,...")
           ->delimiter(',')
           ->allow_extra_args(false);
+      sub->add_option("--method", options->method,
+                      "agent simulator (overrides agents.method; tau-leap steps by agents.tau)")
+          ->type_name("exact|tau-leap")
+          ->check(CLI::IsMember({"exact", "tau-leap"}));
       return [options, &global] { return run_validate(*options, global); };
     }}};
 

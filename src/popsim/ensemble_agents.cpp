@@ -1,26 +1,15 @@
 #include <cmath>
 
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 
 namespace popsim {
-namespace {
-
-void check_method(const Scenario& scenario) {
-  if (scenario.agents.method != "exact")
-    throw InputError(InputLocation{scenario.source, 0, "agents.method"},
-                     "ensembles run the exact method only (got '" + scenario.agents.method + "')");
-}
-
-}  // namespace
 
 void check_agent_ensembles(const std::vector<Scenario>& scenarios) {
-  for (const Scenario& scenario : scenarios) {
-    check_method(scenario);
-    check_simulation_inputs(scenario);
-  }
+  for (const Scenario& scenario : scenarios) check_agent_inputs(scenario);
 }
 
 AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
@@ -42,7 +31,7 @@ AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
       requests, threads,
       [&](int ensemble, int /*replicate*/, Engine& engine) {
         SimulationResult result =
-            simulate_exact(scenarios[static_cast<std::size_t>(ensemble)], engine);
+            simulate_agents(scenarios[static_cast<std::size_t>(ensemble)], engine);
         if (result.interrupted) throw Interrupted();
         return ReplicateOutcome{std::move(result.path), result.events};
       },
