@@ -6,6 +6,9 @@
 //   DIR/validate/             when the scenario has a [validate] section
 //   DIR/figures/              tools/plot.py run DIR
 // Each part runs exactly as the command of the same name would, so their outputs are the same.
+// The ensemble and validation parts run with --resume: a run that was interrupted (SIGINT, a
+// killed job) continues from their checkpoints when started again, to the same bytes; a
+// checkpoint of a different plan is refused with a message saying which folder to delete.
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,12 +70,16 @@ class PartRunner {
     scenario_ = options.scenario;
   }
 
-  // popsim COMMAND SCENARIO --out DIR [--seed S] [--threads K] [--set ...] [--quiet]
+  // popsim COMMAND SCENARIO --out DIR [--seed S] [--threads K --resume] [--set ...] [--quiet]
+  // Seeded parts take --seed; batch parts (ensemble, validate) take --threads and --resume.
   int run(const std::string& command, const std::filesystem::path& out, bool seeded,
-          bool threaded) const {
+          bool batch) const {
     std::vector<std::string> words = {"popsim", command, scenario_, "--out", out.string()};
     if (seeded) words.insert(words.end(), seed_.begin(), seed_.end());
-    if (threaded) words.insert(words.end(), threads_.begin(), threads_.end());
+    if (batch) {
+      words.insert(words.end(), threads_.begin(), threads_.end());
+      words.push_back("--resume");
+    }
     words.insert(words.end(), common_.begin(), common_.end());
     return run_popsim(words);
   }
