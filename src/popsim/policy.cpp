@@ -6,9 +6,8 @@
 
 namespace popsim {
 
-bool Algorithm1::observe(const Observation& obs, double& lambda) {
-  // Tolerance of a few ulps: t comes from an integer step counter, t_last + 2 d_max may not.
-  if (obs.t < t_last + 2.0 * d_max - 1e-12 * (1.0 + std::abs(obs.t))) return false;
+bool algorithm1_rule(const Observation& obs, double M, double B, double rho, double delta,
+                     double& lambda) {
   const Vector grad = smith_storage_gradient(obs.p, rho);
   const Vector vbar = smith_vector_field(obs.x, obs.p, rho);
   const double f = M * (B * vbar.norm() + grad.norm());
@@ -19,6 +18,12 @@ bool Algorithm1::observe(const Observation& obs, double& lambda) {
   if (!(descent < 0.0)) return false;
   if (descent + lambda * f / (1.0 - delta) < 0.0) return false;
   lambda = -0.5 * descent / f;
+  return true;
+}
+
+bool Algorithm1::observe(const Observation& obs, double& lambda) {
+  if (!reached(obs.t, t_last + 2.0 * d_max)) return false;
+  if (!algorithm1_rule(obs, M, B, rho, delta, lambda)) return false;
   t_last = obs.t;
   return true;
 }
@@ -39,6 +44,11 @@ std::string RatePolicy::kind() const {
   struct Name {
     const char* operator()(const FixedRate&) const { return "fixed"; }
     const char* operator()(const Algorithm1&) const { return "algorithm1"; }
+    const char* operator()(const MeasuredAlgorithm1&) const { return "algorithm1-measured"; }
+    const char* operator()(const StepDown&) const { return "step-down"; }
+    const char* operator()(const TransitTarget&) const { return "transit-target"; }
+    const char* operator()(const PowerSchedule&) const { return "schedule"; }
+    const char* operator()(const RateTable&) const { return "table"; }
   };
   return std::visit(Name{}, model_);
 }

@@ -10,10 +10,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "policy_spec_reader.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
 #include "popsim/io/scenario.hpp"
-#include "popsim/rate/algorithm1_constants.hpp"
 #include "scenario_overrides.hpp"
 #include "toml_section.hpp"
 
@@ -144,27 +144,6 @@ Vector read_initial(TomlSection s, Index n) {
   require(std::abs(x.sum() - 1.0) <= 1e-9, s, "x",
           fmt::format("must lie on the simplex (sum to 1 within 1e-9), sums to {}", x.sum()));
   return x / x.sum();  // exactly on the simplex, so that mass is conserved from the start
-}
-
-RateSpec read_rate(TomlSection s) {
-  RateSpec rate;
-  rate.policy = s.string("policy", "fixed");
-  rate.lambda = positive(s, "lambda", 1.0);
-  if (rate.policy == "fixed") {
-    s.reject_unread("policy, lambda");
-  } else if (rate.policy == "algorithm1") {
-    rate.delta = s.number("delta", 0.25);
-    require(rate.delta > 0.0 && rate.delta < 0.5, s, "delta",
-            fmt::format("must satisfy 0 < delta < 1/2, got {}", rate.delta));
-    rate.M = s.optional_number("M");
-    rate.B = s.optional_number("B");
-    require(!rate.M || *rate.M > 0.0, s, "M", "must be > 0");
-    require(!rate.B || *rate.B > 0.0, s, "B", "must be > 0");
-    s.reject_unread("policy, lambda, delta, M, B");
-  } else {
-    s.fail("policy", fmt::format("unknown policy '{}' (allowed: fixed, algorithm1)", rate.policy));
-  }
-  return rate;
 }
 
 TimeSpec read_time(TomlSection s) {
@@ -310,15 +289,8 @@ void check_consistency(Scenario& sc, TomlSection& root) {
   TomlSection meanfield = root.section("meanfield");
   require(sc.meanfield.step <= sc.time.output_step, meanfield, "step",
           "must not exceed time.output_step");
-  if (sc.rate.policy == "algorithm1" && !sc.protocol.is_smith())
-    root.section("rate").fail(
-        "policy", "algorithm1 needs protocol.kind = \"smith\" (its storage function is Smith's)");
-  if (sc.rate.policy == "algorithm1" && !sc.rate.M) {
-    const double M = algorithm1_M(sc.strategies(), scale, jacobian_bound(sc.game), sc.delays);
-    TomlSection rate = root.section("rate");
-    require(std::isfinite(M), rate, "M",
-            "the paper's constant M overflows for this game, rho and delays; give rate.M");
-  }
+  TomlSection rate = root.section("rate");
+  detail::check_rate_consistency(sc, rate);
 }
 
 Scenario read_scenario(const toml::table& table, const detail::TomlSource& source,
@@ -339,7 +311,7 @@ Scenario read_scenario(const toml::table& table, const detail::TomlSource& sourc
   sc.protocol = read_protocol(root.section("protocol"));
   sc.delays = read_delays(root.section("delays"), n);
   sc.x0 = read_initial(root.section("initial"), n);
-  sc.rate = read_rate(root.section("rate"));
+  sc.rate = detail::read_rate_section(root.section("rate"));
   sc.time = read_time(root.section("time"));
   TomlSection meanfield = root.section("meanfield");
   sc.meanfield.step = positive(meanfield, "step", sc.meanfield.step);

@@ -11,16 +11,9 @@
 #include "popsim/delay/delays.hpp"
 #include "popsim/game/game.hpp"
 #include "popsim/protocol/protocol.hpp"
+#include "popsim/rate/rate_spec.hpp"
 
 namespace popsim {
-
-struct RateSpec {
-  std::string policy = "fixed";  // "fixed" | "algorithm1"
-  double lambda = 1.0;           // fixed: the rate; algorithm1: lambda_0
-  double delta = 0.25;           // algorithm1: 0 < delta < 1/2
-  std::optional<double> M;       // algorithm1: overrides of the paper's constants
-  std::optional<double> B;
-};
 
 struct TimeSpec {
   double horizon = 30.0;

@@ -15,8 +15,8 @@ double jacobian_bound(const Game& game);
 // M = (1 + 2 rho B sqrt(n)) n sqrt(sum_i d_i^2), d_i = sum_j d_ji (paper, proof of Lemma 1).
 double algorithm1_M(Index n, double rho, double B, const Delays& delays);
 
-// The scenario's [rate] section as a policy; algorithm1 takes the paper's constants unless
-// M or B are given.
+// The scenario's [rate] section as a policy (docs/scenario.md, "Rate policies"); algorithm1
+// takes the paper's constants unless M or B are given.
 RatePolicy make_rate_policy(const Scenario& scenario);
 
 }  // namespace popsim

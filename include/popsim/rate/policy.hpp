@@ -1,4 +1,5 @@
-// Revision-rate policies: lambda(t) and how it is tuned. One small interface shared by the
+// Revision-rate policies: lambda(t) and how it is tuned (rules: docs/scenario.md, "Rate
+// policies"; each policy's header states its rule). One small interface shared by the
 // mean-field solver (which observes x(t) after every step) and the agent simulators (which
 // observe the empirical in-game shares every control_step). A policy only ever changes lambda
 // inside observe(); between observations lambda is constant.
@@ -9,22 +10,12 @@
 #include <vector>
 
 #include "popsim/core/types.hpp"
+#include "popsim/rate/heuristic_policies.hpp"
+#include "popsim/rate/measured_algorithm1.hpp"
+#include "popsim/rate/observation.hpp"
+#include "popsim/rate/schedule_policies.hpp"
 
 namespace popsim {
-
-// What a policy may look at: the in-game shares x (of the whole population), the payoffs
-// p = F(x), and the share of the population in transit.
-struct Observation {
-  Time t;
-  const Vector& x;
-  const Vector& p;
-  double in_transit;
-};
-
-struct RateUpdate {
-  Time t;
-  double lambda;
-};
 
 struct FixedRate {
   double lambda = 1.0;
@@ -53,7 +44,8 @@ struct Algorithm1 {
 
 class RatePolicy {
  public:
-  using Model = std::variant<FixedRate, Algorithm1>;
+  using Model = std::variant<FixedRate, Algorithm1, MeasuredAlgorithm1, StepDown, TransitTarget,
+                             PowerSchedule, RateTable>;
 
   explicit RatePolicy(Model model);
 

@@ -1,0 +1,42 @@
+// Running a tune-bench: every case in the mean field and as an ensemble of agents, and the
+// tables and curves written from the results.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "popsim/ensemble/progress.hpp"
+#include "popsim/tuning/bench_metrics.hpp"
+#include "popsim/tuning/bench_spec.hpp"
+
+namespace popsim {
+
+struct BenchOutcome {
+  PathMetrics meanfield;
+  BenchPath meanfield_path;
+  bool has_agents = false;
+  // The ensemble-mean path: x and the transit share averaged over the replicates at every
+  // output time, its distance to the equilibria; lambda averaged likewise.
+  PathMetrics agents;
+  BenchPath agents_path;
+  int replicates_reached = 0;  // replicates whose own path reaches the neighbourhood
+  double mean_wall_s = 0.0;    // mean-field solve time
+};
+
+struct BenchResults {
+  std::vector<BenchOutcome> outcomes;  // one per spec.cases entry
+  std::uint64_t events = 0;            // agent events over every replicate
+};
+
+// Mean fields in parallel over the cases, then one pool of agent ensembles (replicate r of a
+// case draws from stream(seed, r)); results do not depend on `threads`.
+BenchResults run_bench(const BenchSpec& spec, int threads, Progress* progress);
+
+// tune_bench.csv: one row per game, policy and mode (meanfield | agents).
+std::string bench_csv(const BenchSpec& spec, const BenchResults& results);
+// tune_bench.md: the same as a markdown table, "> T" where the neighbourhood was not reached.
+std::string bench_markdown(const BenchSpec& spec, const BenchResults& results);
+// curves.csv (game,policy,mode,t,distance,transit,lambda) on a log-thinned grid, for the figure.
+std::string bench_curves_csv(const BenchSpec& spec, const BenchResults& results);
+
+}  // namespace popsim

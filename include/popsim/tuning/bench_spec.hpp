@@ -1,0 +1,50 @@
+// A tune-bench file: which rate policies to compare on which games, with what thresholds,
+// horizon and agent ensemble (docs/tuning.md, "Bench files"). Plain data, checked when read.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "popsim/core/types.hpp"
+#include "popsim/io/scenario.hpp"
+
+namespace popsim {
+
+// The epsilon-neighbourhood of the Nash equilibria: distance to the nearest one and the share
+// in transit, both at most these.
+struct BenchThresholds {
+  double distance = 0.01;
+  double transit = 1e-3;
+};
+
+struct BenchAgents {
+  bool enabled = true;
+  Count N = 100000;
+  int replicates = 4;
+  std::uint64_t seed = 1;
+};
+
+// One run: a game (its scenario file, with the bench's horizon, grid and agents) under one
+// policy (the bench's [rate] table in place of the file's own).
+struct BenchCase {
+  std::string game;    // the game's scenario name
+  std::string policy;  // the policy's name in the bench file
+  Scenario scenario;
+};
+
+struct BenchSpec {
+  std::string name;
+  std::string source;
+  BenchThresholds thresholds;
+  BenchAgents agents;
+  std::vector<std::string> games;     // in file order
+  std::vector<std::string> policies;  // in file order
+  std::vector<BenchCase> cases;       // game-major: every policy on games[0], then games[1], ...
+};
+
+// Reads and checks a bench file; game files are relative to it. Throws InputError naming the
+// file, line and key (of the bench file, or of a game file).
+BenchSpec load_bench(const std::string& path);
+
+}  // namespace popsim

@@ -1,0 +1,59 @@
+#include <nlohmann/json.hpp>
+
+#include "popsim/tuning/bench_run.hpp"
+#include "popsim/tuning/bench_summary.hpp"
+
+namespace popsim {
+namespace {
+
+nlohmann::ordered_json metrics_json(const PathMetrics& m) {
+  return {{"reached", m.reached},
+          {"t_reach", m.t_reach},
+          {"t_reach_is_lower_bound", !m.reached},
+          {"transit_integral", m.transit_integral},
+          {"final_lambda", m.final_lambda},
+          {"final_distance", m.final_distance},
+          {"final_transit", m.final_transit}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResults& results,
+                                          int threads, double wall_s) {
+  nlohmann::ordered_json json;
+  json["command"] = "tune-bench";
+  json["bench"] = spec.source;
+  json["name"] = spec.name;
+  json["version"] = POPSIM_VERSION;
+  json["wall_s"] = wall_s;
+  json["threads"] = threads;
+  json["thresholds"] = {{"distance", spec.thresholds.distance},
+                        {"transit", spec.thresholds.transit}};
+  json["agents"] = {{"enabled", spec.agents.enabled},
+                    {"N", spec.agents.N},
+                    {"replicates", spec.agents.replicates},
+                    {"seed", spec.agents.seed},
+                    {"events", results.events},
+                    {"metrics_of", "the ensemble-mean path (x and transit averaged)"}};
+  json["games"] = spec.games;
+  json["policies"] = spec.policies;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < spec.cases.size(); ++k) {
+    const BenchCase& c = spec.cases[k];
+    const BenchOutcome& o = results.outcomes[k];
+    nlohmann::ordered_json row = {{"game", c.game},
+                                  {"policy", c.policy},
+                                  {"horizon", c.scenario.time.horizon},
+                                  {"meanfield", metrics_json(o.meanfield)},
+                                  {"meanfield_wall_s", o.mean_wall_s}};
+    if (o.has_agents) {
+      row["agents"] = metrics_json(o.agents);
+      row["agents"]["replicates_reached"] = o.replicates_reached;
+    }
+    rows.push_back(row);
+  }
+  json["results"] = rows;
+  return json;
+}
+
+}  // namespace popsim
