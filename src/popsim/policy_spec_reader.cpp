@@ -45,7 +45,9 @@ void read_lambda_min(TomlSection& s, RateSpec& rate) {
 }
 
 void read_algorithm1(TomlSection& s, RateSpec& rate, bool measured) {
-  rate.delta = between(s, "delta", 0.25, 0.0, 0.5);
+  rate.delta = s.number("delta", 0.25);
+  require(rate.delta > 0.0 && rate.delta < 0.5, s, "delta",
+          fmt::format("must satisfy 0 < delta < 1/2, got {}", rate.delta));
   rate.B = optional_positive(s, "B");
   if (!measured) {
     rate.M = optional_positive(s, "M");
