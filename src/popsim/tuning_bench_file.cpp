@@ -68,7 +68,8 @@ BenchAgents read_agents(TomlSection s, GridOverrides& grid) {
   require(seed >= 0, s, "seed", fmt::format("must be >= 0, got {}", seed));
   agents.seed = static_cast<std::uint64_t>(seed);
   grid.control_step = optional_positive(s, "control_step", grid.control_step);
-  s.reject_unread("N, replicates, seed, control_step");
+  agents.method = s.optional_string("method");  // checked by the scenario loader
+  s.reject_unread("N, replicates, seed, control_step, method");
   return agents;
 }
 
@@ -83,6 +84,7 @@ std::vector<Override> overrides_for(const GridOverrides& grid, const BenchAgents
   add("agents.control_step", grid.control_step);
   out.push_back({"agents.N", std::to_string(agents.N)});
   out.push_back({"agents.seed", std::to_string(agents.seed)});
+  if (agents.method) out.push_back({"agents.method", "\"" + *agents.method + "\""});
   return out;
 }
 

@@ -33,6 +33,7 @@ nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResu
                     {"N", spec.agents.N},
                     {"replicates", spec.agents.replicates},
                     {"seed", spec.agents.seed},
+                    {"method", spec.agents.method.value_or("each game file's agents.method")},
                     {"events", results.events},
                     {"metrics_of", "the ensemble-mean path (x and transit averaged)"}};
   json["games"] = spec.games;

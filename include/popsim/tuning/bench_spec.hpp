@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct BenchAgents {
   Count N = 100000;
   int replicates = 4;
   std::uint64_t seed = 1;
+  std::optional<std::string> method;  // agents.method of every game (default: each file's)
 };
 
 // One run: a game (its scenario file, with the bench's horizon, grid and agents) under one
