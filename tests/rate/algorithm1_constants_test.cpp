@@ -64,7 +64,8 @@ TEST(MakeRatePolicy, OverridesWin) {
   Scenario scenario = paper_scenario();
   scenario.rate.M = 10.0;
   scenario.rate.B = 3.0;
-  const auto& a = std::get<Algorithm1>(make_rate_policy(scenario).model());
+  const RatePolicy policy = make_rate_policy(scenario);  // a named policy: `a` refers into it
+  const auto& a = std::get<Algorithm1>(policy.model());
   EXPECT_EQ(a.M, 10.0);
   EXPECT_EQ(a.B, 3.0);
 }
