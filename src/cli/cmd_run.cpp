@@ -65,6 +65,7 @@ class PartRunner {
   PartRunner(const RunOptions& options, const GlobalOptions& global) {
     for (const std::string& set : global.sets) common_.insert(common_.end(), {"--set", set});
     if (global.quiet) common_.push_back("--quiet");
+    if (global.force) common_.push_back("--force");
     if (options.seed) seed_ = {"--seed", std::to_string(*options.seed)};
     if (options.threads) threads_ = {"--threads", std::to_string(*options.threads)};
     scenario_ = options.scenario;

@@ -32,7 +32,7 @@ Scenario load_for_command(const std::string& path, const GlobalOptions& global,
                           const std::vector<Override>& extra) {
   std::vector<Override> overrides = parse_overrides(global.sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return load_scenario(path, overrides);
+  return load_scenario(path, overrides, global.force ? ScenarioLimits::forced() : ScenarioLimits{});
 }
 
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,

@@ -27,6 +27,7 @@ inline constexpr int kInterrupted = 130;
 struct GlobalOptions {
   std::vector<std::string> sets;  // --set KEY=VALUE, repeatable
   bool quiet = false;
+  bool force = false;  // --force: lift the limits of ScenarioLimits (absurdly many rows)
 };
 
 using CommandRunner = std::function<int()>;

@@ -27,6 +27,9 @@ int run_popsim(int argc, const char* const* argv) {
   app.add_option("--set", global.sets, "override a scenario key, KEY=VALUE (repeatable)")
       ->type_name("KEY=VALUE");
   app.add_flag("--quiet", global.quiet, "print nothing but errors");
+  app.add_flag("--force", global.force,
+               "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "
+               "10^6)");
   app.footer(
       "Exit status: 0 success; 1 a validation did not pass; 2 bad input or usage; 130 "
       "interrupted.");

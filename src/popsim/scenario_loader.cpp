@@ -24,7 +24,6 @@ namespace {
 using detail::TomlSection;
 
 constexpr Count kMaxAgents = 1'000'000'000'000;  // 10^12
-constexpr double kMaxOutputRows = 1e6;
 // Bounds on the work and memory a scenario can ask for, so that a typo (a step of 1e-300, a
 // delay of 1e9) is an error now rather than a run that never ends or exhausts memory.
 constexpr Index kMaxStrategies = 1000;     // the analysis alone is O(n^3)
@@ -147,15 +146,18 @@ Vector read_initial(TomlSection s, Index n) {
   return x / x.sum();  // exactly on the simplex, so that mass is conserved from the start
 }
 
-TimeSpec read_time(TomlSection s) {
+TimeSpec read_time(TomlSection s, const ScenarioLimits& limits) {
   TimeSpec time;
   time.horizon = positive(s, "horizon", time.horizon);
   time.output_step = positive(s, "output_step", time.output_step);
   s.reject_unread("horizon, output_step");
   require(time.output_step <= time.horizon, s, "output_step", "must not exceed time.horizon");
-  require(time.horizon / time.output_step <= kMaxOutputRows, s, "output_step",
-          fmt::format("gives {:.0f} output rows; at most {:.0f} are allowed",
-                      time.horizon / time.output_step, kMaxOutputRows));
+  const double rows = time.horizon / time.output_step;
+  const bool forced = limits.max_output_rows > ScenarioLimits::kDefaultOutputRows;
+  require(rows <= limits.max_output_rows, s, "output_step",
+          fmt::format("gives {:.0f} output rows; at most {:.0f} are allowed{}", rows,
+                      limits.max_output_rows,
+                      forced ? "" : " (--force allows up to 10^8; every row is kept in memory)"));
   return time;
 }
 
@@ -299,7 +301,7 @@ void check_consistency(Scenario& sc, TomlSection& root) {
 }
 
 Scenario read_scenario(const toml::table& table, const detail::TomlSource& source,
-                       const std::string& path) {
+                       const std::string& path, const ScenarioLimits& limits) {
   TomlSection root(&table, "", source);
   Scenario sc;
   sc.source = path;
@@ -317,7 +319,7 @@ Scenario read_scenario(const toml::table& table, const detail::TomlSource& sourc
   sc.delays = read_delays(root.section("delays"), n);
   sc.x0 = read_initial(root.section("initial"), n);
   sc.rate = detail::read_rate_section(root.section("rate"));
-  sc.time = read_time(root.section("time"));
+  sc.time = read_time(root.section("time"), limits);
   TomlSection meanfield = root.section("meanfield");
   sc.meanfield.step = positive(meanfield, "step", sc.meanfield.step);
   meanfield.reject_unread("step");
@@ -336,7 +338,7 @@ Scenario read_scenario(const toml::table& table, const detail::TomlSource& sourc
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<Override>& overrides) {
+                        const std::vector<Override>& overrides, const ScenarioLimits& limits) {
   toml::table table;
   try {
     table = toml::parse(text, source);
@@ -346,10 +348,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
   detail::TomlSource origin{source, {}};
   detail::apply_overrides(table, overrides, origin.overridden);
-  return read_scenario(table, origin, source);
+  return read_scenario(table, origin, source, limits);
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                       const ScenarioLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(InputLocation{path, 0, ""}, "no such scenario file");
@@ -357,7 +360,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (!in) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
-  return parse_scenario(buffer.str(), path, overrides);
+  return parse_scenario(buffer.str(), path, overrides, limits);
 }
 
 }  // namespace popsim

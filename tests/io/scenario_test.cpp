@@ -102,6 +102,24 @@ TEST(Scenario, OverridesWinAndAreTyped) {
   EXPECT_DOUBLE_EQ(s.rate.lambda, 0.5);
 }
 
+// 2 * 10^6 output rows: refused by default (the message names --force), accepted with the
+// forced limits; 2 * 10^8 is refused even then.
+TEST(Scenario, ForceLiftsTheOutputRowLimit) {
+  const std::string text = kMinimal + "[time]\nhorizon = 20000.0\noutput_step = 0.01\n";
+  try {
+    parse_scenario(text, "rows.toml");
+    ADD_FAILURE() << "2e6 rows were accepted without --force";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "time.output_step");
+    EXPECT_NE(e.reason().find("--force allows up to 10^8"), std::string::npos) << e.reason();
+  }
+  const Scenario forced = parse_scenario(text, "rows.toml", {}, ScenarioLimits::forced());
+  EXPECT_DOUBLE_EQ(forced.time.horizon / forced.time.output_step, 2e6);
+  EXPECT_THROW(
+      parse_scenario(text, "rows.toml", {{"time.horizon", "2000000.0"}}, ScenarioLimits::forced()),
+      InputError);
+}
+
 struct BadCase {
   const char* name;
   std::string text;

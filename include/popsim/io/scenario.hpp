@@ -68,10 +68,20 @@ struct Override {
   std::string value;
 };
 
+// Limits that protect users from typos with absurd consequences; `popsim --force` raises them.
+struct ScenarioLimits {
+  static constexpr double kDefaultOutputRows = 1e6;
+  static constexpr double kForcedOutputRows = 1e8;
+  double max_output_rows = kDefaultOutputRows;  // time.horizon / time.output_step
+  static ScenarioLimits forced() { return {kForcedOutputRows}; }
+};
+
 // Reads and validates a scenario; throws InputError naming file, line and key.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {},
+                       const ScenarioLimits& limits = {});
 // The same from text already in memory (`source` labels the messages).
 Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<Override>& overrides = {});
+                        const std::vector<Override>& overrides = {},
+                        const ScenarioLimits& limits = {});
 
 }  // namespace popsim
