@@ -10,8 +10,6 @@
 // killed job) continues from their checkpoints when started again, to the same bytes; a
 // checkpoint of a different plan is refused with a message saying which folder to delete.
 #include <fmt/format.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -40,24 +38,6 @@ struct RunOptions {
 std::string plot_script() {
   if (const char* path = std::getenv("POPSIM_PLOT")) return path;
   return std::string(POPSIM_SOURCE_DIR) + "/tools/plot.py";
-}
-
-// Runs a program without a shell (no quoting problems) and returns its exit status.
-int run_program(const std::vector<std::string>& words) {
-  std::vector<char*> argv;
-  for (const std::string& word : words) argv.push_back(const_cast<char*>(word.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(nullptr);  // our own output first, then the child's
-  const pid_t child = ::fork();
-  if (child < 0) return kBadInput;
-  if (child == 0) {
-    ::execv(argv[0], argv.data());
-    std::_Exit(127);
-  }
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : kBadInput;
 }
 
 class PartRunner {

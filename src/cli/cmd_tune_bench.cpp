@@ -3,8 +3,6 @@
 // Writes DIR/tune_bench.csv, tune_bench.md, summary.json, curves.csv, then the figure
 // DIR/tune_bench.<format> with tools/plot_tune_bench.py (docs/tuning.md).
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -20,8 +18,6 @@
 #include "popsim/io/atomic_file.hpp"
 #include "popsim/tuning/bench_run.hpp"
 #include "popsim/tuning/bench_summary.hpp"
-
-extern char** environ;
 
 namespace popsim::cli {
 namespace {
@@ -45,16 +41,7 @@ bool draw_figure(const std::filesystem::path& dir, const std::string& format, bo
   std::vector<std::string> words = {"/usr/bin/python3", plot_script(), dir.string(), "--format",
                                     format};
   if (quiet) words.push_back("--quiet");
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  std::fflush(nullptr);
-  pid_t child = 0;
-  if (::posix_spawn(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return false;
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return run_program(words) == 0;
 }
 
 int run_tune_bench(const TuneBenchOptions& options, const GlobalOptions& global) {

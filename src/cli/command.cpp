@@ -1,13 +1,15 @@
 #include "command.hpp"
 
 #include <fmt/format.h>
-
-#include <fstream>
-#include <iterator>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/io/file_bytes.hpp"
+
+extern char** environ;
 
 namespace popsim::cli {
 
@@ -33,6 +35,20 @@ Scenario load_for_command(const std::string& path, const GlobalOptions& global,
   std::vector<Override> overrides = parse_overrides(global.sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return load_scenario(path, overrides, global.force ? ScenarioLimits::forced() : ScenarioLimits{});
+}
+
+int run_program(const std::vector<std::string>& words) {
+  std::vector<std::string> copy = words;  // posix_spawn takes char* const*
+  std::vector<char*> argv;
+  for (std::string& word : copy) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);  // our own output first, then the child's
+  pid_t child = 0;
+  if (::posix_spawn(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
@@ -76,9 +92,7 @@ void add_command_options(CLI::App* sub, CommandOptions& options, const std::stri
 
 namespace {
 std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return fmt::format("{:016x}", fnv1a64(bytes));
+  return fmt::format("{:016x}", fnv1a64(read_file_bytes(path).value_or("")));
 }
 }  // namespace
 

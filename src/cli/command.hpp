@@ -58,6 +58,10 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
 Scenario load_for_command(const std::string& path, const GlobalOptions& global,
                           const std::vector<Override>& extra = {});
 
+// Runs a program (words[0] an absolute path) without a shell, so no quoting problems, and
+// waits for it: its exit status, or -1 when it could not start or did not exit normally.
+int run_program(const std::vector<std::string>& words);
+
 // DIR defaults to out/<name>/<command>.
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
                                     const std::string& command);

@@ -40,27 +40,31 @@ double smith_rho(const Scenario& scenario) {
   return smith->rho;
 }
 
-RatePolicy paper_algorithm1(const Scenario& scenario) {
+// What both forms of Algorithm 1 take from the scenario: lambda_0, delta, Smith's rho, B and
+// d_max (M is the paper's bound in one and measured in the other).
+template <class Policy>
+Policy algorithm1_basics(const Scenario& scenario) {
   const RateSpec& rate = scenario.rate;
-  Algorithm1 policy;
+  Policy policy;
   policy.lambda0 = rate.lambda;
   policy.delta = rate.delta;
   policy.rho = smith_rho(scenario);
   policy.B = rate.B ? *rate.B : jacobian_bound(scenario.game);
-  policy.M =
-      rate.M ? *rate.M : algorithm1_M(scenario.strategies(), policy.rho, policy.B, scenario.delays);
   policy.d_max = scenario.delays.max();
+  return policy;
+}
+
+RatePolicy paper_algorithm1(const Scenario& scenario) {
+  auto policy = algorithm1_basics<Algorithm1>(scenario);
+  policy.M = scenario.rate.M
+                 ? *scenario.rate.M
+                 : algorithm1_M(scenario.strategies(), policy.rho, policy.B, scenario.delays);
   return RatePolicy(policy);
 }
 
 RatePolicy measured_algorithm1(const Scenario& scenario) {
   const RateSpec& rate = scenario.rate;
-  MeasuredAlgorithm1 policy;
-  policy.lambda0 = rate.lambda;
-  policy.delta = rate.delta;
-  policy.rho = smith_rho(scenario);
-  policy.B = rate.B ? *rate.B : jacobian_bound(scenario.game);
-  policy.d_max = scenario.delays.max();
+  auto policy = algorithm1_basics<MeasuredAlgorithm1>(scenario);
   policy.safety = rate.safety;
   policy.window = rate.window ? *rate.window : policy.d_max;
   if (!(policy.window > 0.0))

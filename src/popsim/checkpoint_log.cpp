@@ -4,13 +4,12 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/checkpoint.hpp"
 #include "popsim/io/atomic_file.hpp"
+#include "popsim/io/file_bytes.hpp"
 
 namespace popsim {
 namespace {
@@ -18,15 +17,11 @@ namespace {
 constexpr const char* kFormat = "popsim checkpoint 1";
 const InputLocation kResumeOption{"command line", 0, "--resume"};
 
-std::string read_whole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The manifest's plan, or a RuntimeFailure when it is not one of ours.
 nlohmann::ordered_json read_manifest(const std::filesystem::path& path) {
   try {
-    nlohmann::ordered_json manifest = nlohmann::ordered_json::parse(read_whole(path));
+    nlohmann::ordered_json manifest =
+        nlohmann::ordered_json::parse(read_file_bytes(path).value_or(""));
     if (manifest.value("format", "") == kFormat && manifest.contains("plan_hash")) return manifest;
   } catch (const nlohmann::json::exception&) {
   }
@@ -39,7 +34,7 @@ void check_same_plan(const std::filesystem::path& folder, const nlohmann::ordere
                      const nlohmann::ordered_json& plan) {
   if (manifest["plan_hash"] == CheckpointLog::plan_hash(plan)) return;
   std::string differs;
-  const nlohmann::ordered_json& old = manifest.contains("plan") ? manifest["plan"] : manifest;
+  const nlohmann::ordered_json& old = manifest["plan"];  // the constructor always writes it
   for (const auto& [key, value] : plan.items())
     if (!old.contains(key) || old[key] != value) differs += (differs.empty() ? "" : ", ") + key;
   throw InputError(
@@ -73,7 +68,7 @@ CheckpointLog::CheckpointLog(const std::filesystem::path& out, const nlohmann::o
                                    "{} to start over",
                                    out.string(), folder_.string()));
     check_same_plan(folder_, read_manifest(manifest_path), plan);
-    const std::string bytes = read_whole(log_path);
+    const std::string bytes = read_file_bytes(log_path).value_or("");
     DecodedRecords decoded = decode_records(bytes);
     finished_ = std::move(decoded.records);
     resumed_ = finished_.size();

@@ -15,7 +15,7 @@ std::vector<ReplicateTask> missing_tasks(const std::vector<EnsembleRequest>& req
 }
 
 BatchResult start_batch(const std::vector<EnsembleRequest>& requests,
-                        std::vector<ReplicateRecord>& finished) {
+                        const std::vector<ReplicateRecord>& finished) {
   BatchResult result;
   for (const EnsembleRequest& request : requests) result.stores.emplace_back(request.replicates);
   result.events.assign(requests.size(), 0);

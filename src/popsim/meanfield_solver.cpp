@@ -28,6 +28,14 @@ void check_input(const Game& game, const Delays& delays, const Vector& x0,
     throw InputError(InputLocation{"", 0, "meanfield.breakpoint_order"}, "allowed: 1 to 4");
   // Steps never exceed the smallest positive delay: refuse what would run for hours.
   const double step = std::min(options.step, TransitPairs(delays).min_delay());
+  // The solver's rounding tolerances are absolute: below this, steps stop advancing time (a
+  // denormal step hung it; the loader reports the same limit against the file's line).
+  constexpr double kMinStep = 1e-9;
+  if (step < kMinStep)
+    throw InputError(InputLocation{"", 0, step < options.step ? "delays" : "meanfield.step"},
+                     fmt::format("the step (or the smallest positive delay) is {}; at least "
+                                 "1e-9 is needed",
+                                 step));
   constexpr double kMaxSteps = 1e9;
   if (options.horizon / step > kMaxSteps)
     throw InputError(

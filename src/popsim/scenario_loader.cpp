@@ -7,13 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "policy_spec_reader.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/game/analysis.hpp"
+#include "popsim/io/file_bytes.hpp"
 #include "popsim/io/scenario.hpp"
 #include "scenario_overrides.hpp"
 #include "toml_section.hpp"
@@ -356,11 +355,9 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(InputLocation{path, 0, ""}, "no such scenario file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (!in) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
-  return parse_scenario(buffer.str(), path, overrides, limits);
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
+  return parse_scenario(*text, path, overrides, limits);
 }
 
 }  // namespace popsim

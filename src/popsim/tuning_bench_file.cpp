@@ -4,12 +4,11 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "policy_spec_reader.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/io/file_bytes.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 #include "popsim/tuning/bench_spec.hpp"
 #include "toml_section.hpp"
@@ -127,12 +126,11 @@ BenchSpec load_bench(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(InputLocation{path, 0, ""}, "no such bench file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the bench file");
   toml::table table;
   try {
-    table = toml::parse(text.str(), path);
+    table = toml::parse(*text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(InputLocation{path, static_cast<long>(e.source().begin.line), ""},
                      fmt::format("not valid TOML: {}", e.description()));

@@ -31,9 +31,8 @@ std::string time_cell(const PathMetrics& m) {
 // missed it (no claim).
 std::string speedup_cell(const PathMetrics& m, const PathMetrics& baseline) {
   if (!m.reached) return "-";
-  const double ratio = baseline.t_reach / std::max(m.t_reach, 1e-300);
   if (m.t_reach == 0.0) return baseline.reached && baseline.t_reach == 0.0 ? "1" : "inf";
-  return fmt::format("{}{:.3g}", baseline.reached ? "" : ">= ", ratio);
+  return fmt::format("{}{:.3g}", baseline.reached ? "" : ">= ", baseline.t_reach / m.t_reach);
 }
 
 std::size_t baseline_index(const BenchSpec& spec, std::size_t k) {

@@ -25,8 +25,8 @@ class EarliestFront {
 
   // `queue` was empty and now has `time` at its front.
   void insert(int queue, double time) {
-    front_[static_cast<std::size_t>(queue)] = time;
     if (scan_) {
+      front_[static_cast<std::size_t>(queue)] = time;  // only the scan reads the fronts
       if (earlier(time, queue, best_time_, best_queue_)) set_best(time, queue);
     } else {
       heap_push({time, queue});
@@ -35,8 +35,8 @@ class EarliestFront {
   }
   // The earliest queue's front left; `next` is its new front, +infinity when it is now empty.
   void advance_top(double next) {
-    front_[static_cast<std::size_t>(best_queue_)] = next;
     if (scan_) {
+      front_[static_cast<std::size_t>(best_queue_)] = next;
       rescan();
     } else {
       if (next < kNever)
@@ -108,7 +108,7 @@ class EarliestFront {
   }
 
   bool scan_;
-  std::vector<double> front_;  // per queue; +infinity when empty
+  std::vector<double> front_;  // per queue, +infinity when empty (scan mode only)
   std::vector<Head> heap_;     // the non-empty queues (heap mode only)
   double best_time_ = kNever;
   int best_queue_ = 0;

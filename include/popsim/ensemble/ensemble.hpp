@@ -72,7 +72,7 @@ std::vector<ReplicateTask> missing_tasks(const std::vector<EnsembleRequest>& req
 // Stores the finished records into fresh stores; a record outside the requests is a
 // RuntimeFailure, a repeated one is ignored (it holds the same path).
 BatchResult start_batch(const std::vector<EnsembleRequest>& requests,
-                        std::vector<ReplicateRecord>& finished);
+                        const std::vector<ReplicateRecord>& finished);
 
 // Runs, for every ensemble e and replicate r < requests[e].replicates not yet finished,
 // run_one(e, r, engine) with engine = stream(requests[e].seed, r), on `threads` threads (per
@@ -83,8 +83,11 @@ BatchResult start_batch(const std::vector<EnsembleRequest>& requests,
 template <class Replicate>
 BatchResult run_batch(const std::vector<EnsembleRequest>& requests, int threads,
                       Replicate&& run_one, BatchOptions options = {}) {
-  BatchResult result = start_batch(requests, options.finished);
-  if (options.progress) options.progress->advance(static_cast<long>(options.finished.size()));
+  // The finished paths are copied into the stores; release the records right away rather than
+  // hold every resumed path twice for the whole batch.
+  const auto resumed = static_cast<long>(options.finished.size());
+  BatchResult result = start_batch(requests, std::exchange(options.finished, {}));
+  if (options.progress) options.progress->advance(resumed);
   std::mutex events_mutex;
   const TaskRunner runner = [&](const ReplicateTask& task) {
     throw_if_stop_requested();
