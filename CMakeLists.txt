@@ -49,9 +49,9 @@ file(GLOB_RECURSE POPSIM_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sr
 # One implementation of include/popsim/ensemble/distributed.hpp: MPI ranks, or this process.
 if(POPSIM_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
-  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "ensemble_distributed_serial\\.cpp$")
+  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "/distributed_serial\\.cpp$")
 else()
-  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "ensemble_distributed_mpi\\.cpp$")
+  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "/distributed_mpi\\.cpp$")
 endif()
 add_library(popsim_core STATIC ${POPSIM_CORE_SOURCES})
 add_library(popsim::core ALIAS popsim_core)

@@ -13,7 +13,7 @@
 #include <limits>
 
 #include "../tests/agents/test_scenarios.hpp"
-#include "popsim/agents/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 
 namespace popsim {

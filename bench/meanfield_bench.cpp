@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "popsim/io/scenario.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "popsim/agents/simulate.hpp"
-#include "popsim/io/scenario.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 namespace {

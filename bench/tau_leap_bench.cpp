@@ -10,8 +10,8 @@
 #include <cstdint>
 
 #include "../tests/agents/test_scenarios.hpp"
+#include "popsim/agents/detail/tau_leap_engine.hpp"
 #include "popsim/agents/tau_leap.hpp"
-#include "popsim/agents/tau_leap_engine.hpp"
 
 namespace popsim {
 namespace {

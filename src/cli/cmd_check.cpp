@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "popsim/game/analysis.hpp"
+#include "popsim/analysis/analysis.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 
 namespace popsim::cli {

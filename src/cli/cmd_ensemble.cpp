@@ -15,14 +15,14 @@
 #include <vector>
 
 #include "command.hpp"
+#include "popsim/analysis/analysis.hpp"
+#include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/statistics.hpp"
-#include "popsim/ensemble/sweep_table.hpp"
-#include "popsim/game/analysis.hpp"
-#include "popsim/io/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
+#include "popsim/io/sweep_table.hpp"
 
 namespace popsim::cli {
 namespace {

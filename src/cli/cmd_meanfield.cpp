@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "popsim/game/analysis.hpp"
-#include "popsim/io/atomic_file.hpp"
+#include "popsim/analysis/analysis.hpp"
+#include "popsim/core/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 #include "popsim/meanfield/solver.hpp"

@@ -14,13 +14,13 @@
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
+#include "popsim/analysis/analysis.hpp"
+#include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
-#include "popsim/game/analysis.hpp"
-#include "popsim/io/atomic_file.hpp"
+#include "popsim/core/random.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
-#include "popsim/random/rng.hpp"
 
 namespace popsim::cli {
 namespace {

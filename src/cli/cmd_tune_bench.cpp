@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "command.hpp"
+#include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
-#include "popsim/io/atomic_file.hpp"
 #include "popsim/tuning/bench_run.hpp"
 #include "popsim/tuning/bench_summary.hpp"
 

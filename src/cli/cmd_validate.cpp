@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "command.hpp"
+#include "popsim/core/atomic_file.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
-#include "popsim/io/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/validate/meanfield_check.hpp"

@@ -5,9 +5,9 @@
 #include <sys/wait.h>
 
 #include "popsim/core/error.hpp"
+#include "popsim/core/file_bytes.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/distributed.hpp"
-#include "popsim/io/file_bytes.hpp"
 
 extern char** environ;
 

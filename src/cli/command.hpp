@@ -13,7 +13,7 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/checkpoint.hpp"
 #include "popsim/ensemble/ensemble.hpp"
-#include "popsim/io/scenario.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim::cli {
 

@@ -1,6 +1,6 @@
 // The exact simulator step by step: conservation after every event, the one-FIFO-per-pair
 // transit, zero-delay switches, determinism and the output grid.
-#include "popsim/agents/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "popsim/agents/reference_engine.hpp"
+#include "popsim/agents/detail/reference_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"

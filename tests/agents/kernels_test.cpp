@@ -5,9 +5,9 @@
 #include <variant>
 #include <vector>
 
-#include "popsim/agents/payoff_kernels.hpp"
-#include "popsim/agents/rate_kernels.hpp"
-#include "popsim/random/rng.hpp"
+#include "popsim/agents/detail/payoff_kernels.hpp"
+#include "popsim/agents/detail/rate_kernels.hpp"
+#include "popsim/core/random.hpp"
 
 namespace popsim {
 namespace {

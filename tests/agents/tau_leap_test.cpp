@@ -10,9 +10,9 @@
 #include <limits>
 #include <string>
 
-#include "popsim/agents/tau_leap_binomial.hpp"
-#include "popsim/agents/tau_leap_buckets.hpp"
-#include "popsim/agents/tau_leap_engine.hpp"
+#include "popsim/agents/detail/tau_leap_binomial.hpp"
+#include "popsim/agents/detail/tau_leap_buckets.hpp"
+#include "popsim/agents/detail/tau_leap_engine.hpp"
 #include "popsim/core/error.hpp"
 #include "test_scenarios.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "popsim/io/scenario.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim::testing {
 

@@ -1,4 +1,4 @@
-#include "popsim/agents/transit_queues.hpp"
+#include "popsim/agents/detail/transit_queues.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "popsim/random/rng.hpp"
+#include "popsim/core/random.hpp"
 
 namespace popsim {
 namespace {

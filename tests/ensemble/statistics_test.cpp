@@ -2,7 +2,7 @@
 // so the only error is double rounding in a handful of operations.
 #include "popsim/ensemble/statistics.hpp"
 
-#include "popsim/random/rng.hpp"
+#include "popsim/core/random.hpp"
 
 #include <gtest/gtest.h>
 

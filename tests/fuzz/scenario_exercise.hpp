@@ -18,11 +18,11 @@
 
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
+#include "popsim/analysis/analysis.hpp"
 #include "popsim/core/error.hpp"
-#include "popsim/game/analysis.hpp"
-#include "popsim/io/scenario.hpp"
+#include "popsim/core/random.hpp"
 #include "popsim/meanfield/solver.hpp"
-#include "popsim/random/rng.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim::fuzz {
 

@@ -1,8 +1,8 @@
-#include "popsim/meanfield/flux_field.hpp"
+#include "popsim/meanfield/detail/flux_field.hpp"
 
 #include <gtest/gtest.h>
 
-#include "popsim/meanfield/transit_pairs.hpp"
+#include "popsim/meanfield/detail/transit_pairs.hpp"
 
 namespace popsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "popsim/meanfield/history.hpp"
+#include "popsim/meanfield/detail/history.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/meanfield/solver.hpp"
-#include "popsim/protocol/storage.hpp"
+#include "popsim/model/storage.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {

@@ -1,4 +1,4 @@
-#include "popsim/meanfield/step_planner.hpp"
+#include "popsim/meanfield/detail/step_planner.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "popsim/io/scenario.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim::testing {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../agents/test_scenarios.hpp"
-#include "popsim/agents/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 
 namespace popsim {

@@ -14,10 +14,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "popsim/core/random.hpp"
 #include "popsim/core/trajectory.hpp"
-#include "popsim/io/scenario.hpp"
-#include "popsim/random/rng.hpp"
-#include "popsim/rate/policy.hpp"
+#include "popsim/model/rate/policy.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

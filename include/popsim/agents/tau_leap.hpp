@@ -13,8 +13,8 @@
 #pragma once
 
 #include "popsim/agents/simulate.hpp"
-#include "popsim/io/scenario.hpp"
-#include "popsim/random/rng.hpp"
+#include "popsim/core/random.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "popsim/ensemble/ensemble.hpp"
-#include "popsim/io/scenario.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "popsim/core/interrupt.hpp"
+#include "popsim/core/random.hpp"
 #include "popsim/core/trajectory.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/progress.hpp"
 #include "popsim/ensemble/replicate_record.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
-#include "popsim/random/rng.hpp"
 
 namespace popsim {
 

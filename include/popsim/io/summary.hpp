@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "popsim/core/trajectory.hpp"
-#include "popsim/io/scenario.hpp"
 #include "popsim/io/trajectory_csv.hpp"
-#include "popsim/rate/policy.hpp"
+#include "popsim/model/rate/policy.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

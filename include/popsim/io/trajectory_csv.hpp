@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "popsim/core/trajectory.hpp"
-#include "popsim/game/game.hpp"
-#include "popsim/protocol/protocol.hpp"
+#include "popsim/model/game.hpp"
+#include "popsim/model/protocol.hpp"
 
 namespace popsim {
 

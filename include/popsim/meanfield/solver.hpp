@@ -22,11 +22,11 @@
 
 #include "popsim/core/trajectory.hpp"
 #include "popsim/core/types.hpp"
-#include "popsim/delay/delays.hpp"
-#include "popsim/game/game.hpp"
-#include "popsim/io/scenario.hpp"
-#include "popsim/protocol/protocol.hpp"
-#include "popsim/rate/policy.hpp"
+#include "popsim/model/delays.hpp"
+#include "popsim/model/game.hpp"
+#include "popsim/model/protocol.hpp"
+#include "popsim/model/rate/policy.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "popsim/core/types.hpp"
-#include "popsim/io/scenario.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 

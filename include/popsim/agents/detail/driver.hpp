@@ -1,0 +1,99 @@
+// The loop both agent simulators share: run events up to the next checkpoint (an output time
+// k * output_step or a control time k * control_step, whichever comes first), then let the
+// policy observe and record the row. Events at a checkpoint's very time are processed before
+// it, so a row is the state in force at its time; a control tick at the same time as an
+// output is applied first, so the row shows the rate in force from that time on.
+//
+// A simulator provides advance(limit) -> AgentEvent, resync(), set_lambda(l), lambda(),
+// counts(), in_transit(), in_transit_to(CountVector&) and population().
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+
+#include "popsim/agents/detail/event.hpp"
+#include "popsim/agents/detail/time_grid.hpp"
+#include "popsim/agents/simulate.hpp"
+#include "popsim/core/interrupt.hpp"
+#include "popsim/model/rate/policy.hpp"
+
+namespace popsim {
+
+namespace driver_detail {
+
+// How many events run between two looks at the stop flag.
+inline constexpr int kStopCheckInterval = 4096;
+
+// The caller's flag, or the process-wide request (SIGINT, SIGTERM: core/interrupt.hpp).
+inline bool stop_requested(const std::atomic<bool>* stop) {
+  return (stop != nullptr && stop->load(std::memory_order_relaxed)) || popsim::stop_requested();
+}
+
+// Runs every event up to and including time t; false when stopped first. The flag is looked
+// at here on entry (every checkpoint) and every kStopCheckInterval events.
+template <class Simulator>
+bool run_until(Simulator& sim, Time t, std::uint64_t& events, const std::atomic<bool>* stop) {
+  if (stop_requested(stop)) return false;
+  for (;;) {
+    for (int k = 0; k < kStopCheckInterval; ++k) {
+      const AgentEvent event = sim.advance(t);
+      if (event == AgentEvent::kNone) return true;
+      events += counts_as_event(event) ? 1 : 0;
+    }
+    if (stop_requested(stop)) return false;
+  }
+}
+
+template <class Simulator>
+void shares_of(const Simulator& sim, Vector& x) {
+  const double population = static_cast<double>(sim.population());
+  for (Index i = 0; i < x.size(); ++i) x[i] = static_cast<double>(sim.counts()[i]) / population;
+}
+
+}  // namespace driver_detail
+
+template <class Simulator>
+SimulationResult run_on_grid(Simulator& sim, const Scenario& scenario, RatePolicy& policy,
+                             const SimulationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Index n = scenario.strategies();
+  const TimeGrid outputs(scenario.time.output_step, scenario.time.horizon);
+  const TimeGrid controls(scenario.agents.control_step, scenario.time.horizon);
+  const double population = static_cast<double>(sim.population());
+  SimulationResult result;
+  result.path = Trajectory(n);
+  result.path.reserve(outputs.points());
+  Vector x(n), p(n), y(n);
+  CountVector transit_to(n);
+  std::int64_t next_output = 0, next_control = 0;
+  while (next_output < outputs.points()) {
+    const Time t_output = outputs.time(next_output);
+    const Time t_control = controls.time(next_control);  // ticks after the last output: unused
+    const Time t = std::min(t_output, t_control);
+    if (!driver_detail::run_until(sim, t, result.events, options.stop)) {
+      result.interrupted = true;
+      break;
+    }
+    sim.resync();
+    driver_detail::shares_of(sim, x);
+    if (t_control == t) {
+      scenario.game.payoff(x, p);
+      const double in_transit = static_cast<double>(sim.in_transit()) / population;
+      if (policy.observe(Observation{t, x, p, in_transit})) sim.set_lambda(policy.lambda());
+      ++next_control;
+    }
+    if (t_output == t) {
+      sim.in_transit_to(transit_to);
+      for (Index i = 0; i < n; ++i) y[i] = static_cast<double>(transit_to[i]) / population;
+      result.path.append(t, x, y, sim.lambda());
+      ++next_output;
+    }
+  }
+  result.lambda_updates = policy.updates();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace popsim

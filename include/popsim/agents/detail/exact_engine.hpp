@@ -1,0 +1,239 @@
+// The exact simulator's state and its one-event step, templated on the payoff and protocol
+// kernels (chosen once, by with_exact_engine, with std::visit).
+//
+// Between two events the counts, hence the payoffs, hence the total switch rate
+// R = lambda sum_i c_i r_i, are constant, so the next switch comes after an exponential time of
+// rate R. The simulator keeps that time as a residual unit exponential E (the integrated hazard
+// still to run): an arrival or a checkpoint at time s consumes R (s - t) of it, and the next
+// switch is at t + E / R with the *current* R. By memorylessness this is exact whenever R
+// changes (after an arrival, or when the policy changes lambda), and it costs one exponential
+// per switch and none per arrival. Null revisions never need to be simulated.
+//
+// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) for
+// the next arrival; no allocation once the transit storage has grown to its peak.
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "popsim/agents/detail/event.hpp"
+#include "popsim/agents/detail/payoff_kernels.hpp"
+#include "popsim/agents/detail/rate_kernels.hpp"
+#include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/core/error.hpp"
+#include "popsim/core/random.hpp"
+#include "popsim/core/types.hpp"
+#include "popsim/model/delays.hpp"
+#include "popsim/scenario/scenario.hpp"
+
+namespace popsim {
+
+// Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n.
+template <class Payoffs, class Rates, int Size = -1>
+class ExactEngine {
+ public:
+  using Counts = Eigen::Matrix<Count, Size, 1>;
+
+  ExactEngine(Payoffs payoffs, Rates rates, const Delays& delays, const CountVector& initial,
+              double lambda, Engine& rng)
+      : payoffs_(std::move(payoffs)),
+        rates_(std::move(rates)),
+        queues_(delays),
+        rng_(&rng),
+        counts_(initial),
+        n_(initial.size()),
+        population_(initial.sum()),
+        shares_(initial.size()),
+        r_(initial.size()),
+        weight_(initial.size()),
+        lambda_(lambda),
+        residual_(exponential1(rng)) {
+    resync();
+  }
+
+  // Processes the next event if it happens at or before `limit`; otherwise moves the clock to
+  // `limit` (when finite) and returns kNone. The switch-or-not decision compares hazards
+  // (E against R times the time to the next arrival or limit) so that no division sits on the
+  // path of arrivals.
+  [[gnu::flatten]] AgentEvent advance(Time limit) {
+    const double rate = lambda_ * rates_.scale() * total_weight_;
+    const Time t_arrival = queues_.next_time();
+    const bool arrival_due = t_arrival <= limit;
+    const Time until = arrival_due ? t_arrival : limit;
+    const double hazard = rate * (until - t_);  // NaN when rate = 0 and until = infinity
+    if (residual_ < hazard) {
+      t_ = std::min(t_ + residual_ / rate, until);  // min: rounding must not pass `until`
+      residual_ = exponential1(*rng_);
+      switch_one();
+      return AgentEvent::kSwitch;
+    }
+    if (!(until < kInfinity)) return AgentEvent::kNone;  // nothing will ever happen
+    residual_ = std::max(0.0, residual_ - hazard);
+    t_ = until;
+    if (!arrival_due) return AgentEvent::kNone;
+    arrive();
+    return AgentEvent::kArrival;
+  }
+
+  // The policy's new rate, in force from now on (the residual E carries over: exact).
+  void set_lambda(double lambda) { lambda_ = lambda; }
+  // Recomputes payoffs and rates from the counts, discarding incremental rounding. Throws
+  // RuntimeFailure when they are not finite (a NaN rate would silently stop all switching).
+  void resync() {
+    for (Index k = 0; k < n(); ++k) shares_[k] = share_of(k);
+    payoffs_.reset(n(), counts_.data());
+    refresh_rates();
+    if (!std::isfinite(total_weight_) || !std::isfinite(rates_.scale()))
+      throw RuntimeFailure("agent simulation: the switch rates are not finite at t = " +
+                           std::to_string(t_) + " (check the payoff map)");
+  }
+
+  Time time() const { return t_; }
+  double lambda() const { return lambda_; }
+  Count population() const { return population_; }
+  const Counts& counts() const { return counts_; }
+  Count in_transit() const { return queues_.total(); }
+  void in_transit_to(CountVector& out) const { queues_.in_transit_to(out); }
+  const Vector& payoffs() const { return payoffs_.p(); }
+  double switch_rate() const { return lambda_ * rates_.scale() * total_weight_; }
+  std::uint64_t switches() const { return switches_; }
+  std::uint64_t arrivals() const { return arrivals_; }
+  // The last switch, from -> to.
+  Index last_from() const { return last_from_; }
+  Index last_to() const { return last_to_; }
+  std::uint64_t transit_bytes() const { return queues_.storage_bytes(); }
+  // In-game plus in-transit agents equal N.
+  bool conserved() const { return counts_.sum() + queues_.total() == population_; }
+
+ private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
+  using Doubles = Eigen::Matrix<double, Size, 1>;
+
+  Index n() const {
+    if constexpr (Size > 0)
+      return Size;
+    else
+      return n_;
+  }
+
+  double share_of(Index k) const {
+    return static_cast<double>(counts_[k]) / static_cast<double>(population_);
+  }
+
+  void change_count(Index k, int delta) {
+    counts_[k] += delta;
+    if constexpr (Rates::kUsesShares) shares_[k] = share_of(k);
+    payoffs_.change(n(), k, counts_[k], delta);
+  }
+
+  void refresh_rates() {
+    rates_.compute(n(), shares_, payoffs_.p(), r_.data());
+    double total = 0.0;
+    for (Index i = 0; i < n(); ++i) {
+      weight_[i] = static_cast<double>(counts_[i]) * r_[i];
+      total += weight_[i];
+    }
+    total_weight_ = total;
+  }
+
+  void arrive() {
+    const int queue = queues_.arrive();
+    change_count(queues_.to(queue), +1);
+    refresh_rates();
+    ++arrivals_;
+    assert(conserved());
+  }
+
+  // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both. `from` is
+  // the number of cumulative weights at or below u, counted without branches (conditional
+  // moves): which strategy switches is random, so a branch per strategy would be mispredicted
+  // about half the time.
+  void switch_one() {
+    const double u = uniform01(*rng_) * total_weight_;
+    Index from = 0;
+    double below = 0.0, cumulative = 0.0;  // below: the cumulative weight before `from`
+    for (Index i = 0; i + 1 < n(); ++i) {
+      cumulative += weight_[i];
+      const bool past = u >= cumulative;
+      from += past ? 1 : 0;
+      below = past ? cumulative : below;
+    }
+    // Zero weights are skipped by construction; only rounding (u at the total) can land past
+    // the last positive weight, and then that one is taken.
+    if (!(weight_[from] > 0.0)) from = last_positive_weight(below);
+    const double within =
+        std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
+    const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
+    last_from_ = from;
+    last_to_ = to;
+    change_count(from, -1);
+    const int queue = queues_.queue_of(from, to);
+    if (queue == TransitQueues::kNoQueue)
+      change_count(to, +1);
+    else
+      queues_.depart(queue, t_);
+    refresh_rates();
+    ++switches_;
+    assert(conserved());
+  }
+
+  // The last strategy with a positive weight, and the cumulative weight before it.
+  Index last_positive_weight(double& below) const {
+    Index last = 0;
+    for (Index i = 0; i < n(); ++i)
+      if (weight_[i] > 0.0) last = i;
+    below = 0.0;
+    for (Index i = 0; i < last; ++i) below += weight_[i];
+    return last;
+  }
+
+  Payoffs payoffs_;
+  Rates rates_;
+  TransitQueues queues_;
+  Engine* rng_;
+  Counts counts_;
+  Index n_;
+  Count population_;
+  Vector shares_;   // c / N (current only at resync unless Rates::kUsesShares)
+  Doubles r_;       // raw weights: r_i = rates_.scale() * r_[i]
+  Doubles weight_;  // c_i r_[i]
+  double total_weight_ = 0.0;
+  double lambda_;
+  Time t_ = 0.0;
+  double residual_;  // unit exponential still to run before the next switch
+  std::uint64_t switches_ = 0;
+  std::uint64_t arrivals_ = 0;
+  Index last_from_ = -1;
+  Index last_to_ = -1;
+};
+
+// Builds the engine for the scenario's game and protocol (the one std::visit; three strategies,
+// the paper's case, get a fixed-size engine) and calls f(engine); returns what f returns.
+template <class F>
+decltype(auto) with_exact_engine(const Scenario& scenario, const CountVector& initial,
+                                 double lambda, Engine& rng, F&& f) {
+  return std::visit(
+      [&](const auto& game, const auto& protocol) -> decltype(auto) {
+        auto payoffs = make_payoff_kernel(game, initial.sum());
+        auto rates = make_rate_kernel(protocol, scenario.strategies());
+        using P = decltype(payoffs);
+        using R = decltype(rates);
+        if (scenario.strategies() == 3) {
+          ExactEngine<P, R, 3> engine(payoffs, rates, scenario.delays, initial, lambda, rng);
+          return f(engine);
+        }
+        ExactEngine<P, R> engine(payoffs, rates, scenario.delays, initial, lambda, rng);
+        return f(engine);
+      },
+      scenario.game.model(), scenario.protocol.model());
+}
+
+}  // namespace popsim

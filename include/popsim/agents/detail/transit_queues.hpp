@@ -1,0 +1,73 @@
+// The agents in transit, as arrival times. A switch j -> i with d_ji > 0 takes exactly d_ji,
+// so the arrivals of one ordered pair leave in departure order: one FIFO per pair suffices
+// (arrival_queue.hpp: 8 bytes per agent in pooled blocks). EarliestFront tracks which pair
+// arrives next (a scan of the fronts for few pairs, a binary heap for many: O(log n^2)).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "popsim/agents/detail/arrival_queue.hpp"
+#include "popsim/agents/detail/earliest_front.hpp"
+#include "popsim/core/types.hpp"
+#include "popsim/model/delays.hpp"
+
+namespace popsim {
+
+class TransitQueues {
+ public:
+  // One queue per ordered pair (j, i), j != i, with d(j, i) > 0.
+  explicit TransitQueues(const Delays& delays);
+
+  static constexpr int kNoQueue = -1;
+  // The queue of switches j -> i, or kNoQueue when d(j, i) == 0 (the agent joins at once).
+  int queue_of(Index from, Index to) const { return queue_of_[from * n_ + to]; }
+  Index from(int queue) const { return from_[queue]; }
+  Index to(int queue) const { return to_[queue]; }
+  double delay(int queue) const { return delay_[queue]; }
+  int queues() const { return static_cast<int>(fifos_.size()); }
+
+  // Earliest pending arrival, +infinity when nobody is in transit.
+  double next_time() const { return earliest_.time(); }
+  // Queue holding the earliest arrival; only when next_time() is finite.
+  int next_queue() const { return earliest_.queue(); }
+
+  // A departure on `queue` at time t: arrives at t + delay. Times pushed on one queue must not
+  // decrease (they do not: departures are processed in time order).
+  void depart(int queue, double t) {
+    ArrivalQueue& fifo = fifos_[queue];
+    const double arrival = t + delay_[queue];
+    fifo.push_back(arrival, pool_);
+    ++total_;
+    if (fifo.size() == 1) earliest_.insert(queue, arrival);
+  }
+  // Removes the earliest arrival and returns its queue.
+  int arrive() {
+    const int queue = earliest_.queue();
+    ArrivalQueue& fifo = fifos_[queue];
+    fifo.pop_front(pool_);
+    --total_;
+    earliest_.advance_top(fifo.empty() ? std::numeric_limits<double>::infinity() : fifo.front());
+    return queue;
+  }
+
+  Count total() const { return total_; }
+  Count size(int queue) const { return static_cast<Count>(fifos_[queue].size()); }
+  // Agents in transit to each strategy.
+  void in_transit_to(CountVector& out) const;
+  // Bytes of arrival-time storage allocated (the pool, used or free).
+  std::uint64_t storage_bytes() const { return pool_.bytes(); }
+
+ private:
+  Index n_;
+  std::vector<int> queue_of_;
+  std::vector<Index> from_, to_;
+  std::vector<double> delay_;
+  BlockPool pool_;  // before fifos_: they hand their blocks back to it
+  std::vector<ArrivalQueue> fifos_;
+  EarliestFront earliest_;
+  Count total_ = 0;
+};
+
+}  // namespace popsim

@@ -1,0 +1,96 @@
+// The right-hand side of the mean field at one state: payoffs, switch probabilities and the
+// rate-free departure flux q_ji = x_j rho_ji(F(x)) of every pair (phi = lambda q). Templated on
+// the concrete game and protocol so that the solver's inner loop has no dispatch.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "popsim/core/error.hpp"
+#include "popsim/core/types.hpp"
+#include "popsim/meanfield/detail/transit_pairs.hpp"
+#include "popsim/model/game.hpp"
+#include "popsim/model/protocol.hpp"
+
+namespace popsim {
+
+struct FluxEvaluation {
+  Vector x;  // the state (input)
+  Vector p;  // F(x)
+  Matrix R;  // R(i, j) = probability i -> j
+  Vector q;  // per pair, rate-free departure flux
+
+  void resize(Index n, Index pairs) {
+    x.resize(n);
+    p.resize(n);
+    R.resize(n, n);
+    q.resize(pairs);
+  }
+};
+
+template <class GameT, class ProtocolT>
+class FluxField {
+ public:
+  FluxField(const GameT& game, const ProtocolT& protocol, const TransitPairs& pairs)
+      : game_(game), protocol_(protocol), pairs_(pairs) {}
+
+  // Fills e.p, e.R, e.q from e.x; t only labels the error when F(x) is not finite.
+  void evaluate(FluxEvaluation& e, Time t) const {
+    payoff(e.x, e.p, t);
+    if constexpr (std::is_same_v<ProtocolT, Smith>) {
+      // The paper's protocol, written out per pair: no n x n probability matrix in the loop.
+      for (Index k = 0; k < pairs_.size(); ++k) {
+        const TransitPair& pair = pairs_[k];
+        e.q[k] = e.x[pair.from] * protocol_.rho * positive_part(e.p[pair.to] - e.p[pair.from]);
+      }
+    } else {
+      protocol_.switch_probabilities(e.x, e.p, e.R);
+      for (Index k = 0; k < pairs_.size(); ++k) {
+        const TransitPair& pair = pairs_[k];
+        e.q[k] = e.x[pair.from] * e.R(pair.from, pair.to);
+      }
+    }
+  }
+
+  void payoff(const Vector& x, Vector& p, Time t) const {
+    if constexpr (std::is_same_v<GameT, LinearGame>)
+      p.noalias() = game_.A.lazyProduct(x) + game_.c;  // coefficient-wise: no GEMV set-up
+    else
+      game_.payoff(x, p);
+    // One test for all entries: a NaN or an infinity anywhere makes the sum non-finite.
+    double sum = 0.0;
+    for (Index i = 0; i < p.size(); ++i) sum += p[i];
+    if (!std::isfinite(sum)) fail(x, t);
+  }
+
+  // dx/dt at e: departures at `lambda`, instant pairs arrive at once, delayed pairs arrive at
+  // the given rates (already including the rate in force at their departure).
+  void derivative(const FluxEvaluation& e, double lambda, const double* arrivals,
+                  Vector& dx) const {
+    dx.setZero();
+    const Index delayed = pairs_.delayed();
+    for (Index k = 0; k < pairs_.size(); ++k) {
+      const TransitPair& pair = pairs_[k];
+      const double out = lambda * e.q[k];
+      dx[pair.from] -= out;
+      dx[pair.to] += k < delayed ? arrivals[k] : out;
+    }
+  }
+
+ private:
+  [[noreturn]] static void fail(const Vector& x, Time t) {
+    std::string state;
+    for (Index i = 0; i < x.size(); ++i) state += fmt::format("{}{}", i ? ", " : "", x[i]);
+    throw RuntimeFailure(
+        fmt::format("the payoff map produced a non-finite value at t = {} for x = ({})", t, state));
+  }
+
+  const GameT& game_;
+  const ProtocolT& protocol_;
+  const TransitPairs& pairs_;
+};
+
+}  // namespace popsim

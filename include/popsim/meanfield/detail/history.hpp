@@ -1,0 +1,81 @@
+// The history of departure fluxes that the delayed arrivals read from.
+//
+// Every accepted step [t0, t1] stores, for each delayed pair, the mass D that left during the
+// step (the Runge-Kutta quadrature the state update used) and a quartic rate profile r(theta),
+// theta = (s - t0) / (t1 - t0): the cubic through the flux at theta = 0, 1/3, 2/3, 1 plus the
+// multiple of theta (theta - 1/3)(theta - 2/3)(theta - 1) that makes its integral exactly D.
+// Arrivals are delivered from these profiles: every departed mass arrives once, whole, so
+// sum x + sum y is conserved to rounding error whether or not the delays sit on the step grid.
+//
+// Positions are times s - d_ji. A position within the snap tolerance of a step boundary is that
+// boundary, and a side says which limit is meant there: the flux jumps at s = 0 and wherever the
+// rate changed, and those jumps are step boundaries.
+#pragma once
+
+#include <vector>
+
+#include "popsim/core/types.hpp"
+#include "popsim/meanfield/detail/transit_pairs.hpp"
+
+namespace popsim {
+
+enum class Side { left, right };
+
+// A position in the history: step index and theta in [0, 1]; step -1 is before time 0, where
+// nothing departs.
+struct HistoryPoint {
+  Index step = -1;
+  double theta = 0.0;
+};
+
+// The fluxes of one step for every delayed pair (arrays of length pairs.delayed()), each
+// multiplied by `rate` (the revision rate in force during the step, 1 if already included).
+struct StepFluxes {
+  const double* start;       // theta = 0 (right limit)
+  const double* third;       // theta = 1/3
+  const double* two_thirds;  // theta = 2/3
+  const double* end;         // theta = 1 (left limit)
+  const double* mass;        // departed during the step (rate included)
+  double rate = 1.0;
+};
+
+class FluxHistory {
+ public:
+  FluxHistory(const TransitPairs& pairs, double snap_tolerance);
+
+  void append(Time t0, Time t1, const StepFluxes& fluxes);
+  Index steps() const { return count_; }
+
+  // Where u lies, searching forward from step `from` (a point at or before u).
+  HistoryPoint locate(Time u, Side side, HistoryPoint from) const;
+  // Departure rates of group g's pairs at `at`; writes out[k] for k in the group's range.
+  void rates(Index group, HistoryPoint at, double* out) const;
+  // Mass of group g's pairs that departed between `from` and `to`; writes out[k] likewise.
+  void delivered(Index group, HistoryPoint from, HistoryPoint to, double* out) const;
+  // Lets the steps before `step` go (every reader has passed them).
+  void forget_before(Index step);
+
+ private:
+  static constexpr Index kStride = 6;  // c0..c4 of r(theta), then D
+  // Steps live in a ring buffer of power-of-two capacity: memory follows the longest delay,
+  // not the horizon, and stays warm in cache.
+  std::size_t slot(Index step) const { return static_cast<std::size_t>(step) & mask_; }
+  const double* profile(Index step, Index pair) const {
+    return profiles_.data() + (slot(step) * stride_ + static_cast<std::size_t>(pair) * kStride);
+  }
+  double cumulative(Index step, Index pair, double theta) const;
+  Time begin(Index step) const { return begin_[slot(step)]; }
+  Time end(Index step) const { return end_[slot(step)]; }
+  void grow();
+
+  const TransitPairs& pairs_;
+  double tolerance_;
+  std::size_t stride_;  // numbers per step
+  std::size_t mask_ = 0;
+  Index base_ = 0;   // oldest step kept
+  Index count_ = 0;  // steps appended so far
+  std::vector<Time> begin_, end_;
+  std::vector<double> profiles_;  // per slot, per delayed pair, kStride numbers
+};
+
+}  // namespace popsim

@@ -1,0 +1,107 @@
+// The mean-field integrator for one concrete game and protocol type (see solver.hpp for the
+// method). Internal: solver.cpp instantiates it once per (game, protocol) alternative.
+#pragma once
+
+#include <vector>
+
+#include "popsim/meanfield/detail/flux_field.hpp"
+#include "popsim/meanfield/detail/history.hpp"
+#include "popsim/meanfield/detail/step_planner.hpp"
+#include "popsim/meanfield/detail/switching.hpp"
+#include "popsim/meanfield/detail/transit_pairs.hpp"
+#include "popsim/meanfield/solver.hpp"
+
+namespace popsim::meanfield_detail {
+
+// Time tolerances of one run, from the step and the size of the times involved.
+struct Tolerances {
+  double merge;  // shortest step; breakpoints closer than this are one
+  double snap;   // history positions this close to a step boundary are that boundary
+  double kink;   // a kink this close to a step end counts as landed on
+};
+Tolerances tolerances(const MeanfieldOptions& options, double max_delay);
+
+// Sums of 1..count of the given delays (with repetition), sorted and deduplicated.
+std::vector<double> delay_sums(const std::vector<double>& delays, int min_terms, int max_terms);
+
+// Everything the integrator needs that does not depend on the game and protocol types.
+struct KernelSetup {
+  KernelSetup(const Protocol& protocol, const Delays& delays, const MeanfieldOptions& options);
+
+  TransitPairs pairs;
+  Tolerances tol;
+  std::vector<SwitchingFunction> switches;
+  bool uses_average = false;                      // some switching function involves pbar
+  std::vector<double> jump_offsets;               // breakpoints after a jump of the flux
+  std::vector<std::vector<double>> kink_offsets;  // per switching function
+};
+
+// The Hermite basis at theta, for x0, h x0', x1, h x1'.
+struct HermiteWeights {
+  double a, b, c, d;
+  explicit HermiteWeights(double t)
+      : a(2 * t * t * t - 3 * t * t + 1),
+        b(t * t * t - 2 * t * t + t),
+        c(-2 * t * t * t + 3 * t * t),
+        d(t * t * t - t * t) {}
+};
+
+template <class GameT, class ProtocolT>
+class Kernel {
+ public:
+  Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
+         RatePolicy& policy, const MeanfieldOptions& options, SampleSink sink);
+  MeanfieldStats run();
+
+ private:
+  struct Crossing {
+    Index function = -1;
+    double theta = 1.0;
+  };
+
+  Time step_from(Time t0, Time planned, Index& kink);
+  void read_arrival_rates(Time t0, Time mid, Time t1);
+  void attempt(Time t0, Time t1);
+  void stage(const Vector& slope, double fraction, double h, FluxEvaluation& e, Time t);
+  Crossing earliest_crossing(Time t0, Time t1);
+  void remember_signs();
+  double crossing_theta(Index m, double lo, double g_lo, double hi, double g_hi, double h);
+  void dense_state(double theta, double h, Vector& out) const;
+  void switching(const FluxEvaluation& e, Vector& g) const;
+  void accept(Time t0, Time t1);
+  void store_history(Time t0, Time t1);
+  void after_step(Time t1, Index kink);
+  void check_state(Time t) const;  // RuntimeFailure when the solution left the state space
+  void note_kink(Index m, Time t);
+  void register_offsets(Time t, const std::vector<double>& offsets);
+  void emit(Time t);
+
+  FluxField<GameT, ProtocolT> field_;
+  const KernelSetup& setup_;
+  const TransitPairs& pairs_;
+  RatePolicy& policy_;
+  MeanfieldOptions options_;
+  SampleSink sink_;
+  FluxHistory history_;
+  StepPlanner planner_;
+  MeanfieldStats stats_;
+
+  double lambda_;
+  Vector x_, x_new_, y_, y_carry_, y_to_;
+  bool interior_;  // evaluate the dense output at theta = 1/3, 2/3 of every step
+  FluxEvaluation cur_, s2_, s3_, s4_, end_, third_, two_thirds_, dense_;
+  Vector k1_, k2_, k3_, k4_, k_end_;
+  Vector r1_, r2_, r4_, mass_, arrived_;
+  Vector g_cur_, g_end_, g_third_, g_two_thirds_;
+  // Switching values within band_ of 0 are rounding, not sign: 1e-12 of the largest payoff
+  // (ignoring a crossing inside the band costs a local error of order band * h).
+  static constexpr double kSwitchingBand = 1e-12;
+  double band_ = 0.0;
+  std::vector<int> sign_;  // per function, the last sign outside the band
+  std::vector<HistoryPoint> cursor_, target_;
+  std::vector<Time> last_kink_;
+};
+
+}  // namespace popsim::meanfield_detail
+
+#include "popsim/meanfield/detail/kernel_impl.hpp"

@@ -1,0 +1,115 @@
+#include "popsim/agents/detail/reference_engine.hpp"
+
+#include <limits>
+
+#include "popsim/agents/detail/driver.hpp"
+#include "popsim/agents/simulate.hpp"
+#include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/core/error.hpp"
+
+namespace popsim {
+
+ReferenceEngine::ReferenceEngine(const Scenario& scenario, const CountVector& initial,
+                                 double lambda, Engine& rng)
+    : scenario_(scenario),
+      rng_(&rng),
+      counts_(initial),
+      x_(initial.size()),
+      p_(initial.size()),
+      lambda_(lambda) {
+  const Count population = initial.sum();
+  if (population >= static_cast<Count>(std::numeric_limits<std::uint32_t>::max()))
+    throw InputError(InputLocation{scenario.source, 0, "agents.N"},
+                     "the per-agent reference simulator handles fewer than 2^32 agents");
+  agents_.reserve(static_cast<std::size_t>(population));
+  for (Index i = 0; i < initial.size(); ++i)
+    for (Count k = 0; k < initial[i]; ++k)
+      agents_.push_back({static_cast<std::int32_t>(i), epoch_, false});
+  for (std::uint32_t a = 0; a < agents_.size(); ++a) schedule_revision(a);
+}
+
+void ReferenceEngine::schedule_revision(std::uint32_t agent) {
+  agents_[agent].epoch = epoch_;
+  if (lambda_ > 0.0) heap_.push({t_ + exponential1(*rng_) / lambda_, agent, epoch_});
+}
+
+AgentEvent ReferenceEngine::advance(Time limit) {
+  for (;;) {
+    if (heap_.empty() || heap_.top().time > limit) {
+      if (limit < std::numeric_limits<double>::infinity()) t_ = limit;
+      return AgentEvent::kNone;
+    }
+    const Pending next = heap_.top();
+    heap_.pop();
+    if (next.epoch != kArrival && next.epoch != agents_[next.agent].epoch) continue;  // stale
+    t_ = next.time;
+    if (next.epoch == kArrival) {
+      arrive(next.agent);
+      return AgentEvent::kArrival;
+    }
+    return revise(next.agent);
+  }
+}
+
+AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
+  Agent& a = agents_[agent];
+  const Index from = a.strategy;
+  const double population = static_cast<double>(agents_.size());
+  for (Index k = 0; k < x_.size(); ++k) x_[k] = static_cast<double>(counts_[k]) / population;
+  scenario_.game.payoff(x_, p_);
+  scenario_.protocol.switch_probabilities(x_, p_, switch_probabilities_);
+  double u = uniform01(*rng_);
+  Index to = -1;
+  for (Index j = 0; j < x_.size() && to < 0; ++j) {
+    if (u < switch_probabilities_(from, j)) to = j;
+    u -= switch_probabilities_(from, j);
+  }
+  if (to < 0) {
+    schedule_revision(agent);
+    return AgentEvent::kNullRevision;
+  }
+  --counts_[from];
+  a.strategy = static_cast<std::int32_t>(to);
+  const double delay = scenario_.delays.d(from, to);
+  if (delay > 0.0) {
+    a.in_transit = true;
+    ++in_transit_;
+    heap_.push({t_ + delay, agent, kArrival});
+  } else {
+    ++counts_[to];
+    schedule_revision(agent);
+  }
+  return AgentEvent::kSwitch;
+}
+
+void ReferenceEngine::arrive(std::uint32_t agent) {
+  Agent& a = agents_[agent];
+  a.in_transit = false;
+  --in_transit_;
+  ++counts_[a.strategy];
+  schedule_revision(agent);
+}
+
+void ReferenceEngine::set_lambda(double lambda) {
+  lambda_ = lambda;
+  ++epoch_;
+  for (std::uint32_t a = 0; a < agents_.size(); ++a)
+    if (!agents_[a].in_transit) schedule_revision(a);
+}
+
+void ReferenceEngine::in_transit_to(CountVector& out) const {
+  out.setZero(counts_.size());
+  for (const Agent& a : agents_)
+    if (a.in_transit) ++out[a.strategy];
+}
+
+SimulationResult simulate_reference(const Scenario& scenario, Engine& engine,
+                                    const SimulationOptions& options) {
+  check_simulation_inputs(scenario);
+  RatePolicy policy = make_rate_policy(scenario);
+  const CountVector initial = initial_counts(scenario.x0, scenario.agents.N);
+  ReferenceEngine simulator(scenario, initial, policy.lambda(), engine);
+  return run_on_grid(simulator, scenario, policy, options);
+}
+
+}  // namespace popsim

@@ -1,0 +1,89 @@
+// Contractivity (paper Definition 1, in the differential form of eq. 4): z^T DF(x) z <= 0 for
+// every x and every tangent direction z (sum z = 0). The number reported is the largest
+// eigenvalue of the symmetric part of DF compressed to the tangent space.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/analysis/analysis.hpp"
+#include "popsim/core/error.hpp"
+#include "sampling.hpp"
+
+namespace popsim {
+namespace {
+
+constexpr double kContractiveTolerance = 1e-12;
+
+// An orthonormal basis of {z : sum z = 0} (the Helmert basis): column k - 1 is
+// (1, ..., 1, -k, 0, ..., 0) / sqrt(k (k + 1)) with k ones. Compressing with it avoids the
+// spurious zero eigenvalue that P S P (P = I - 11^T / n) has along 1.
+Matrix tangent_basis(Index n) {
+  Matrix Q = Matrix::Zero(n, std::max<Index>(n - 1, 0));
+  for (Index k = 1; k < n; ++k) {
+    const double norm = std::sqrt(static_cast<double>(k) * static_cast<double>(k + 1));
+    Q.col(k - 1).head(k).setConstant(1.0 / norm);
+    Q(k, k - 1) = -static_cast<double>(k) / norm;
+  }
+  return Q;
+}
+
+double largest_tangent_eigenvalue(const Matrix& jacobian, const Matrix& Q) {
+  if (!jacobian.allFinite())
+    throw RuntimeFailure("DF is not finite somewhere on X_ext (contractivity analysis)");
+  const Matrix symmetric = 0.5 * (jacobian + jacobian.transpose());
+  const Matrix compressed = Q.transpose() * symmetric * Q;
+  Eigen::SelfAdjointEigenSolver<Matrix> solver(compressed, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().maxCoeff();  // ascending; maxCoeff is robust to NaN ordering
+}
+
+// DF is the same at every state: linear games, and congestion games with exponent 1.
+bool jacobian_is_constant(const Game& game) {
+  if (const auto* congestion = std::get_if<CongestionGame>(&game.model()))
+    return congestion->exponent == 1.0;
+  return true;
+}
+
+// Enough states for a fine sample in small dimensions while keeping the total work (one
+// (n-1)-dimensional eigenproblem per state) to about 10^8 flops.
+std::size_t sample_budget(Index n) {
+  const double cube = std::pow(static_cast<double>(n), 3.0);
+  return static_cast<std::size_t>(std::clamp(1e8 / cube, 3.0, 5000.0));
+}
+
+}  // namespace
+
+Contractivity contractivity(const Game& game) {
+  const Index n = game.size();
+  Contractivity result;
+  if (n <= 1) {
+    // The tangent space is {0}: the quadratic form vanishes identically.
+    result.contractive = true;
+    result.exact = true;
+    result.sample_size = 1;
+    return result;
+  }
+  const Matrix Q = tangent_basis(n);
+  if (jacobian_is_constant(game)) {
+    // One evaluation is exact.
+    result.eigenvalue = largest_tangent_eigenvalue(game.jacobian(Vector::Zero(n)), Q);
+    result.exact = true;
+    result.sample_size = 1;
+  } else {
+    // Nonlinear maps: the maximum over the lattice sample of X_ext (analysis_sampling.hpp),
+    // which always contains 0, the vertices (budget permitting) and the barycenter.
+    const auto sample = detail::extended_state_sample(n, sample_budget(n));
+    result.eigenvalue = -std::numeric_limits<double>::infinity();
+    for (const Vector& x : sample)
+      result.eigenvalue =
+          std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
+    result.sample_size = static_cast<Index>(sample.size());
+  }
+  // Rounding in the eigenvalue is relative to the size of DF (a zero-sum game with payoffs of
+  // order 10^6 must still come out contractive).
+  result.contractive =
+      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
+  return result;
+}
+
+}  // namespace popsim

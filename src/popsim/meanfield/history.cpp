@@ -1,0 +1,128 @@
+#include <algorithm>
+
+#include "popsim/meanfield/detail/history.hpp"
+
+namespace popsim {
+namespace {
+
+// Quartic r(theta) = c0 + c1 theta + ... + c4 theta^4 through f(0), f(1/3), f(2/3), f(1) with
+// integral over [0, 1] equal to `mean`. The cubic through the four values comes from Newton's
+// forward differences in s = 3 theta; w(theta) = theta (theta - 1/3)(theta - 2/3)(theta - 1)
+// vanishes at the four nodes and has integral -1/270, so adding beta * w fixes the integral.
+// For a smooth flux the correction is of the size of the interpolation error, O(h^4).
+void fit_profile(double f0, double fa, double fb, double f1, double mean, double* c) {
+  const double d1 = fa - f0;
+  const double d2 = fb - 2.0 * fa + f0;
+  const double d3 = f1 - 3.0 * fb + 3.0 * fa - f0;
+  const double a1 = 3.0 * d1 - 1.5 * d2 + d3;
+  const double a2 = 4.5 * d2 - 4.5 * d3;
+  const double a3 = 4.5 * d3;
+  const double cubic_mean = (f0 + 3.0 * fa + 3.0 * fb + f1) / 8.0;
+  const double beta = -270.0 * (mean - cubic_mean);
+  c[0] = f0;
+  c[1] = a1 - (2.0 / 9.0) * beta;
+  c[2] = a2 + (11.0 / 9.0) * beta;
+  c[3] = a3 - 2.0 * beta;
+  c[4] = beta;
+}
+
+}  // namespace
+
+FluxHistory::FluxHistory(const TransitPairs& pairs, double snap_tolerance)
+    : pairs_(pairs),
+      tolerance_(snap_tolerance),
+      stride_(static_cast<std::size_t>(pairs.delayed() * kStride)) {}
+
+void FluxHistory::grow() {
+  const std::size_t old_capacity = begin_.size();
+  const std::size_t capacity = std::max<std::size_t>(64, 2 * old_capacity);
+  std::vector<Time> begin(capacity), end(capacity);
+  std::vector<double> profiles(capacity * stride_);
+  const std::size_t new_mask = capacity - 1;
+  for (Index q = base_; q < count_; ++q) {
+    const std::size_t from = slot(q), to = static_cast<std::size_t>(q) & new_mask;
+    begin[to] = begin_[from];
+    end[to] = end_[from];
+    std::copy_n(profiles_.begin() + static_cast<std::ptrdiff_t>(from * stride_), stride_,
+                profiles.begin() + static_cast<std::ptrdiff_t>(to * stride_));
+  }
+  begin_.swap(begin);
+  end_.swap(end);
+  profiles_.swap(profiles);
+  mask_ = new_mask;
+}
+
+void FluxHistory::append(Time t0, Time t1, const StepFluxes& f) {
+  if (static_cast<std::size_t>(count_ - base_) == begin_.size()) grow();
+  const std::size_t at = slot(count_++);
+  begin_[at] = t0;
+  end_[at] = t1;
+  const double h = t1 - t0;
+  double* out = profiles_.data() + at * stride_;
+  for (Index k = 0; k < pairs_.delayed(); ++k, out += kStride) {
+    fit_profile(f.rate * f.start[k], f.rate * f.third[k], f.rate * f.two_thirds[k],
+                f.rate * f.end[k], f.mass[k] / h, out);
+    out[5] = f.mass[k];
+  }
+}
+
+HistoryPoint FluxHistory::locate(Time u, Side side, HistoryPoint from) const {
+  if (count_ == base_) return {};
+  const Time origin = begin(std::max(base_, from.step));
+  if (from.step < 0 &&
+      (u < origin - tolerance_ || (u <= origin + tolerance_ && side == Side::left)))
+    return {};
+  Index q = std::max(from.step, base_);
+  const Index last = steps() - 1;
+  while (q < last && (u > end(q) + tolerance_ || (side == Side::right && u >= end(q) - tolerance_)))
+    ++q;
+  const Time t0 = begin(q), t1 = end(q);
+  double theta = (u - t0) / (t1 - t0);
+  if (u <= t0 + tolerance_) theta = 0.0;
+  if (u >= t1 - tolerance_) theta = 1.0;
+  return {q, std::clamp(theta, 0.0, 1.0)};
+}
+
+double FluxHistory::cumulative(Index step, Index pair, double theta) const {
+  const double* c = profile(step, pair);
+  if (theta <= 0.0) return 0.0;
+  if (theta >= 1.0) return c[5];  // exactly the departed mass: every bit arrives once
+  const double h = end(step) - begin(step);
+  const double t = theta;
+  return h * t * (c[0] + t * (c[1] / 2.0 + t * (c[2] / 3.0 + t * (c[3] / 4.0 + t * c[4] / 5.0))));
+}
+
+void FluxHistory::rates(Index group, HistoryPoint at, double* out) const {
+  const Index first = pairs_.group_begin(group), last = pairs_.group_end(group);
+  if (at.step < 0) {
+    std::fill(out + first, out + last, 0.0);
+    return;
+  }
+  const double t = at.theta;
+  for (Index k = first; k < last; ++k) {
+    const double* c = profile(at.step, k);
+    out[k] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
+  }
+}
+
+void FluxHistory::delivered(Index group, HistoryPoint from, HistoryPoint to, double* out) const {
+  const Index first = pairs_.group_begin(group), last = pairs_.group_end(group);
+  if (from.step < 0) from = {0, 0.0};  // steps are only forgotten once every reader is past them
+  for (Index k = first; k < last; ++k) {
+    if (to.step < 0) {
+      out[k] = 0.0;
+    } else if (from.step == to.step) {
+      out[k] = cumulative(to.step, k, to.theta) - cumulative(from.step, k, from.theta);
+    } else {
+      double mass = profile(from.step, k)[5] - cumulative(from.step, k, from.theta);
+      for (Index q = from.step + 1; q < to.step; ++q) mass += profile(q, k)[5];
+      out[k] = mass + cumulative(to.step, k, to.theta);
+    }
+  }
+}
+
+void FluxHistory::forget_before(Index step) {
+  base_ = std::clamp(step, base_, count_);
+}
+
+}  // namespace popsim

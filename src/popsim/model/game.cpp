@@ -1,0 +1,60 @@
+#include "popsim/model/game.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace popsim {
+
+void CongestionGame::payoff(const Vector& x, Vector& p) const {
+  p.resize(size());
+  for (Index i = 0; i < size(); ++i)
+    p[i] = -(alpha[i] + beta[i] * std::pow(std::max(x[i], 0.0), exponent));
+}
+
+Matrix CongestionGame::jacobian(const Vector& x) const {
+  Matrix J = Matrix::Zero(size(), size());
+  for (Index i = 0; i < size(); ++i) {
+    // d/dx x^e = e x^(e-1); written so that exponent == 1 gives beta exactly, also at x = 0.
+    const double slope =
+        exponent == 1.0 ? 1.0 : exponent * std::pow(std::max(x[i], 0.0), exponent - 1.0);
+    J(i, i) = -beta[i] * slope;
+  }
+  return J;
+}
+
+Game Game::rps(double a, double b) {
+  Matrix A(3, 3);
+  A << 0.0, -a, b,  //
+      b, 0.0, -a,   //
+      -a, b, 0.0;
+  return Game("rps", LinearGame{std::move(A), Vector::Zero(3)});
+}
+
+Game Game::matrix(Matrix A, Vector c) {
+  if (c.size() == 0) c = Vector::Zero(A.rows());
+  return Game("matrix", LinearGame{std::move(A), std::move(c)});
+}
+
+Game Game::congestion(Vector alpha, Vector beta, double exponent) {
+  return Game("congestion", CongestionGame{std::move(alpha), std::move(beta), exponent});
+}
+
+Index Game::size() const {
+  return std::visit([](const auto& g) { return g.size(); }, model_);
+}
+
+void Game::payoff(const Vector& x, Vector& p) const {
+  std::visit([&](const auto& g) { g.payoff(x, p); }, model_);
+}
+
+Vector Game::payoff(const Vector& x) const {
+  Vector p(size());
+  payoff(x, p);
+  return p;
+}
+
+Matrix Game::jacobian(const Vector& x) const {
+  return std::visit([&](const auto& g) { return g.jacobian(x); }, model_);
+}
+
+}  // namespace popsim

@@ -1,0 +1,176 @@
+// Bench files (docs/tuning.md, "Bench files"): top-level keys, [thresholds], [agents], then
+// [[games]] and [[policies]] arrays of tables, read in file order.
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "popsim/core/error.hpp"
+#include "popsim/core/file_bytes.hpp"
+#include "popsim/io/trajectory_csv.hpp"
+#include "popsim/tuning/bench_spec.hpp"
+#include "rate_reader.hpp"
+#include "toml_section.hpp"
+
+namespace popsim {
+namespace {
+
+using detail::TomlSection;
+using detail::TomlSource;
+
+// Per-game settings the bench imposes on a game's scenario file (absent: the file's own).
+struct GridOverrides {
+  std::optional<double> horizon, output_step, meanfield_step, control_step;
+};
+
+void require(bool ok, TomlSection& s, const std::string& key, const std::string& what) {
+  if (!ok) s.fail(key, what);
+}
+
+std::optional<double> optional_positive(TomlSection& s, const std::string& key,
+                                        std::optional<double> fallback) {
+  const auto v = s.optional_number(key);
+  require(!v || *v > 0.0, s, key, fmt::format("must be > 0, got {}", v ? *v : 0.0));
+  return v ? v : fallback;
+}
+
+GridOverrides read_grid(TomlSection& s, const GridOverrides& fallback) {
+  return {optional_positive(s, "horizon", fallback.horizon),
+          optional_positive(s, "output_step", fallback.output_step),
+          optional_positive(s, "meanfield_step", fallback.meanfield_step),
+          optional_positive(s, "control_step", fallback.control_step)};
+}
+
+BenchThresholds read_thresholds(TomlSection s) {
+  BenchThresholds th;
+  th.distance = s.number("distance", th.distance);
+  th.transit = s.number("transit", th.transit);
+  require(th.distance > 0.0, s, "distance", fmt::format("must be > 0, got {}", th.distance));
+  require(th.transit > 0.0, s, "transit", fmt::format("must be > 0, got {}", th.transit));
+  s.reject_unread("distance, transit");
+  return th;
+}
+
+BenchAgents read_agents(TomlSection s, GridOverrides& grid) {
+  BenchAgents agents;
+  const long long N = s.integer("N", static_cast<long long>(agents.N));
+  require(N >= 1 && N <= 1'000'000'000'000, s, "N",
+          fmt::format("must be in [1, 10^12], got {}", N));
+  agents.N = static_cast<Count>(N);
+  const long long replicates = s.integer("replicates", agents.replicates);
+  require(replicates >= 0 && replicates <= 100000, s, "replicates",
+          fmt::format("must be in [0, 100000] (0: no agents), got {}", replicates));
+  agents.replicates = static_cast<int>(replicates);
+  agents.enabled = replicates > 0;
+  const long long seed = s.integer("seed", 1);
+  require(seed >= 0, s, "seed", fmt::format("must be >= 0, got {}", seed));
+  agents.seed = static_cast<std::uint64_t>(seed);
+  grid.control_step = optional_positive(s, "control_step", grid.control_step);
+  agents.method = s.optional_string("method");  // checked by the scenario loader
+  s.reject_unread("N, replicates, seed, control_step, method");
+  return agents;
+}
+
+std::vector<Override> overrides_for(const GridOverrides& grid, const BenchAgents& agents) {
+  std::vector<Override> out;
+  const auto add = [&](const char* key, std::optional<double> v) {
+    if (v) out.push_back({key, fmt::format("{:e}", *v)});
+  };
+  add("time.horizon", grid.horizon);
+  add("time.output_step", grid.output_step);
+  add("meanfield.step", grid.meanfield_step);
+  add("agents.control_step", grid.control_step);
+  out.push_back({"agents.N", std::to_string(agents.N)});
+  out.push_back({"agents.seed", std::to_string(agents.seed)});
+  if (agents.method) out.push_back({"agents.method", "\"" + *agents.method + "\""});
+  return out;
+}
+
+// Each element of the array `key` of `root` as a section "key[i]".
+template <class Visit>
+void for_each_table(const toml::table& root, const std::string& key, const TomlSource& source,
+                    Visit&& visit) {
+  const toml::array* array = root[key].as_array();
+  if (array == nullptr || array->empty() || !array->is_array_of_tables())
+    throw InputError(InputLocation{source.file, static_cast<long>(root.source().begin.line), key},
+                     fmt::format("needs one or more [[{}]] tables", key));
+  for (std::size_t i = 0; i < array->size(); ++i)
+    visit(TomlSection((*array)[i].as_table(), fmt::format("{}[{}]", key, i + 1), source));
+}
+
+struct GameEntry {
+  Scenario scenario;  // the game's file with the bench's grid and agents
+};
+
+std::vector<GameEntry> read_games(const toml::table& root, const TomlSource& source,
+                                  const GridOverrides& grid, const BenchAgents& agents) {
+  std::vector<GameEntry> games;
+  const std::filesystem::path base = std::filesystem::path(source.file).parent_path();
+  for_each_table(root, "games", source, [&](TomlSection s) {
+    const auto file = s.optional_string("file");
+    if (!file) s.fail("file", "is required: the game's scenario file, relative to the bench file");
+    const GridOverrides mine = read_grid(s, grid);
+    s.reject_unread("file, horizon, output_step, meanfield_step, control_step");
+    games.push_back({load_scenario((base / *file).string(), overrides_for(mine, agents))});
+    for (std::size_t k = 0; k + 1 < games.size(); ++k)
+      require(games[k].scenario.name != games.back().scenario.name, s, "file",
+              fmt::format("two games are named '{}' (scenario name)", games.back().scenario.name));
+  });
+  return games;
+}
+
+}  // namespace
+
+BenchSpec load_bench(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(InputLocation{path, 0, ""}, "no such bench file");
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the bench file");
+  toml::table table;
+  try {
+    table = toml::parse(*text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(InputLocation{path, static_cast<long>(e.source().begin.line), ""},
+                     fmt::format("not valid TOML: {}", e.description()));
+  }
+  const TomlSource source{path, {}};
+  toml::table top = table;  // the arrays of tables are read separately
+  top.erase("games");
+  top.erase("policies");
+  TomlSection root(&top, "", source);
+
+  BenchSpec spec;
+  spec.source = path;
+  spec.name = root.string("name", std::filesystem::path(path).stem().string());
+  GridOverrides grid = read_grid(root, {});
+  spec.thresholds = read_thresholds(root.section("thresholds"));
+  spec.agents = read_agents(root.section("agents"), grid);
+  root.reject_unread(
+      "name, horizon, output_step, meanfield_step, control_step, [thresholds], [agents], "
+      "[[games]], "
+      "[[policies]]");
+
+  const std::vector<GameEntry> games = read_games(table, source, grid, spec.agents);
+  std::vector<std::pair<std::string, TomlSection>> policies;
+  for_each_table(table, "policies", source, [&](TomlSection s) {
+    const auto name = s.optional_string("name");
+    if (!name || name->empty()) s.fail("name", "is required: the policy's label in the tables");
+    for (const auto& [other, unused] : policies)
+      require(other != *name, s, "name", fmt::format("two policies are named '{}'", *name));
+    policies.emplace_back(*name, s);
+  });
+  for (const GameEntry& game : games) spec.games.push_back(game.scenario.name);
+  for (auto& [name, section] : policies) spec.policies.push_back(name);
+  for (const GameEntry& game : games)
+    for (auto& [name, section] : policies) {
+      BenchCase c{game.scenario.name, name, game.scenario};
+      c.scenario.rate = detail::read_rate_section(section);
+      detail::check_rate_consistency(c.scenario, section);
+      spec.cases.push_back(std::move(c));
+    }
+  return spec;
+}
+
+}  // namespace popsim
