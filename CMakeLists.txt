@@ -44,31 +44,79 @@ find_package(CLI11 REQUIRED CONFIG)
 add_library(popsim_warnings INTERFACE)
 target_compile_options(popsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${POPSIM_WERROR}>:-Werror>)
-
-file(GLOB_RECURSE POPSIM_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/popsim/*.cpp)
-# One implementation of include/popsim/ensemble/distributed.hpp: MPI ranks, or this process.
 if(POPSIM_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
-  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "/distributed_serial\\.cpp$")
-else()
-  list(FILTER POPSIM_CORE_SOURCES EXCLUDE REGEX "/distributed_mpi\\.cpp$")
 endif()
-add_library(popsim_core STATIC ${POPSIM_CORE_SOURCES})
-add_library(popsim::core ALIAS popsim_core)
-target_include_directories(popsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_definitions(popsim_core PUBLIC POPSIM_VERSION="${PROJECT_VERSION}"
-                           POPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(popsim_core PUBLIC Eigen3::Eigen Boost::headers TBB::tbb fmt::fmt
-                      nlohmann_json::nlohmann_json PkgConfig::TOMLPP
-                      PRIVATE popsim_warnings)
+
+# One static library per layer (docs/architecture.md), src/popsim/<layer>/*.cpp, each linking
+# only what it uses: PUBLIC where its public headers need it, PRIVATE otherwise. The include
+# order between layers is checked by the ctest `layers` (tools/check_layers.py).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the layers also go into the Python module
+function(popsim_layer name)
+  cmake_parse_arguments(LAYER "" "" "PUBLIC;PRIVATE;EXCLUDE" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/popsim/${name}/*.cpp)
+  foreach(pattern ${LAYER_EXCLUDE})
+    list(FILTER sources EXCLUDE REGEX "${pattern}")
+  endforeach()
+  add_library(popsim_${name} STATIC ${sources})
+  add_library(popsim::${name} ALIAS popsim_${name})
+  target_include_directories(popsim_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:include>)
+  target_link_libraries(popsim_${name} PUBLIC ${LAYER_PUBLIC}
+                        PRIVATE ${LAYER_PRIVATE} $<BUILD_INTERFACE:popsim_warnings>)
+  set_property(GLOBAL APPEND PROPERTY POPSIM_LAYERS popsim_${name})
+endfunction()
+
+popsim_layer(core PUBLIC Eigen3::Eigen Boost::headers PRIVATE fmt::fmt)
+target_compile_definitions(popsim_core PRIVATE POPSIM_VERSION="${PROJECT_VERSION}")
+popsim_layer(model PUBLIC popsim::core PRIVATE fmt::fmt)
+popsim_layer(analysis PUBLIC popsim::model PRIVATE fmt::fmt)
+popsim_layer(meanfield PUBLIC popsim::analysis PRIVATE fmt::fmt)
+popsim_layer(agents PUBLIC popsim::analysis PRIVATE fmt::fmt)
+# One implementation of include/popsim/ensemble/distributed.hpp: MPI ranks, or this process.
 if(POPSIM_MPI)
-  target_link_libraries(popsim_core PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(popsim_core PUBLIC POPSIM_MPI=1)
+  popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
+               PRIVATE fmt::fmt MPI::MPI_CXX EXCLUDE "/distributed_serial\\.cpp$")
+else()
+  popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
+               PRIVATE fmt::fmt EXCLUDE "/distributed_mpi\\.cpp$")
 endif()
+popsim_layer(validate PUBLIC popsim::ensemble popsim::meanfield PRIVATE fmt::fmt)
+popsim_layer(tuning PUBLIC popsim::validate PRIVATE fmt::fmt)
+popsim_layer(scenario PUBLIC popsim::tuning PRIVATE fmt::fmt PkgConfig::TOMLPP)
+popsim_layer(io PUBLIC popsim::scenario nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+# Everything at once, for programs built on the library (tests, benchmarks, the Python module).
+add_library(popsim_library INTERFACE)
+add_library(popsim::popsim ALIAS popsim_library)
+target_link_libraries(popsim_library INTERFACE popsim::io)
 
 file(GLOB POPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(popsim ${POPSIM_CLI_SOURCES})
-target_link_libraries(popsim PRIVATE popsim::core CLI11::CLI11 popsim_warnings)
+target_link_libraries(popsim PRIVATE popsim::io CLI11::CLI11 fmt::fmt popsim_warnings)
+
+# `popsim run` and `tune-bench` draw figures with the plotting scripts, which they look for next
+# to the program: PREFIX/share/popsim/ when installed, build/share/popsim/ (links to the source
+# tree) in a build folder.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/popsim)
+foreach(folder tools python)
+  if(NOT EXISTS ${PROJECT_BINARY_DIR}/share/popsim/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${PROJECT_BINARY_DIR}/share/popsim/${folder}
+         SYMBOLIC)
+  endif()
+endforeach()
+
+include(GNUInstallDirs)
+get_property(POPSIM_LAYER_TARGETS GLOBAL PROPERTY POPSIM_LAYERS)
+install(TARGETS popsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${POPSIM_LAYER_TARGETS} popsim_library EXPORT popsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/popsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(PROGRAMS tools/plot.py tools/plot_tune_bench.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/popsim/tools)
+install(DIRECTORY python/popsim_plot DESTINATION ${CMAKE_INSTALL_DATADIR}/popsim/python
+        PATTERN __pycache__ EXCLUDE)
+install(EXPORT popsimTargets NAMESPACE popsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/popsim)
+install(FILES cmake/popsimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/popsim)
 
 if(POPSIM_TESTS)
   enable_testing()

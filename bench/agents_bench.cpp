@@ -92,12 +92,13 @@ void run_fig1(benchmark::State& state, Simulate&& simulate) {
 }
 
 void BM_Fig1Exact(benchmark::State& state) {
-  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_exact(s, rng); });
+  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_exact(s, s.agents, rng); });
 }
 BENCHMARK(BM_Fig1Exact)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_Fig1Reference(benchmark::State& state) {
-  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_reference(s, rng); });
+  run_fig1(state,
+           [](const Scenario& s, Engine& rng) { return simulate_reference(s, s.agents, rng); });
 }
 BENCHMARK(BM_Fig1Reference)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -15,6 +15,7 @@
 #include "popsim/agents/simulate.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/scenario/load.hpp"
 
 namespace popsim {
 namespace {
@@ -39,7 +40,7 @@ void BM_EnsembleFig1(benchmark::State& state) {
   const Scenario& scenario = *loaded;
   std::uint64_t events = 0;
   for (auto _ : state) {
-    const AgentEnsembles run = run_agent_ensembles({scenario}, {replicates}, threads);
+    const AgentEnsembles run = run_agent_ensembles({scenario.agent_run()}, {replicates}, threads);
     events += run.events;
     benchmark::DoNotOptimize(run.stores.front().x(0, 0));
   }
@@ -76,7 +77,7 @@ void BM_EnsembleFig1Busy(benchmark::State& state) {
     const auto stores =
         run_ensembles({{64, scenario.agents.seed}}, threads, [&](int, int, Engine& e) {
           const double start = thread_cpu_s();
-          Trajectory path = simulate_exact(scenario, e).path;
+          Trajectory path = simulate_exact(scenario, scenario.agents, e).path;
           busy[static_cast<std::size_t>(tbb::this_task_arena::current_thread_index())] +=
               thread_cpu_s() - start;
           return path;

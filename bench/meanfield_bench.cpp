@@ -6,6 +6,8 @@
 #include <string>
 
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/load.hpp"
+#include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "popsim/agents/simulate.hpp"
+#include "popsim/scenario/load.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
@@ -44,11 +45,12 @@ void run_fig1(benchmark::State& state, Simulate&& simulate) {
 }
 
 void BM_SuiteFig1Exact(benchmark::State& state) {
-  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_exact(s, rng); });
+  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_exact(s, s.agents, rng); });
 }
 
 void BM_SuiteFig1Reference(benchmark::State& state) {
-  run_fig1(state, [](const Scenario& s, Engine& rng) { return simulate_reference(s, rng); });
+  run_fig1(state,
+           [](const Scenario& s, Engine& rng) { return simulate_reference(s, s.agents, rng); });
 }
 
 // N = 10^3 .. 10^6 at T = 10 (the suite's --quick mode takes the small ones).

@@ -19,7 +19,7 @@ namespace {
 Scenario tau_leap_fig1(Count population) {
   Scenario s = testing::paper_fig1(population, 30.0);
   s.source = "bench";
-  s.agents.method = "tau-leap";
+  s.agents.method = AgentMethod::kTauLeap;
   s.agents.tau = 0.002;
   return s;
 }
@@ -35,7 +35,7 @@ void BM_TauLeapFig1(benchmark::State& state) {
   std::uint64_t replicate = 0, events = 0;
   for (auto _ : state) {
     Engine rng = stream(1, replicate++);
-    const SimulationResult result = simulate_tau_leap(s, rng);
+    const SimulationResult result = simulate_tau_leap(s, s.agents, rng);
     events = result.events;
     benchmark::DoNotOptimize(result.path.rows());
   }
@@ -69,8 +69,8 @@ Scenario cyclic(Index n) {
 void BM_TauLeapLeap(benchmark::State& state) {
   const Scenario s = cyclic(state.range(0));
   Engine rng = stream(1, 0);
-  with_tau_leap_engine(s, initial_counts(s.x0, s.agents.N), 1.0, TauLeapScheme::kMidpoint, rng,
-                       [&](auto& sim) {
+  with_tau_leap_engine(s, initial_counts(s.x0, s.agents.N), 1.0, s.agents.tau,
+                       TauLeapScheme::kMidpoint, rng, [&](auto& sim) {
                          double limit = 0.0;
                          for (auto _ : state) {
                            limit += s.agents.tau;

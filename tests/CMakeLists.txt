@@ -3,9 +3,11 @@ include(GoogleTest)
 
 file(GLOB_RECURSE POPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(popsim_tests ${POPSIM_TEST_SOURCES})
-target_link_libraries(popsim_tests PRIVATE popsim::core GTest::gtest_main popsim_warnings)
+target_link_libraries(popsim_tests PRIVATE popsim::popsim fmt::fmt GTest::gtest_main
+                      popsim_warnings)
 target_compile_definitions(popsim_tests PRIVATE
   POPSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  POPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POPSIM_BINARY="$<TARGET_FILE:popsim>")
 add_dependencies(popsim_tests popsim)
 gtest_discover_tests(popsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -17,6 +19,10 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 endif()
+
+# The include direction between the layers, and that its check fails on a back-edge.
+add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.sh
+                             ${PROJECT_SOURCE_DIR})
 
 # Command-line tests: shell scripts in tests/cli/, each run with the popsim binary.
 file(GLOB POPSIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -1,5 +1,7 @@
-// popsim check SCENARIO [--json]: the game analysis a user runs before simulating. Prints a
-// readable report, or with --json one JSON object (INTERFACE.md lists the keys). Writes no files.
+// popsim check SCENARIO [--json]: the game analysis a user runs before simulating. Checks every
+// section of the scenario (so that a scenario check accepts runs with every command), then
+// prints a readable report, or with --json one JSON object (docs/outputs.md lists the keys).
+// Writes no files.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,7 +27,15 @@ Json finite_or_null(double value) {
 }
 
 std::string scale_name(const Protocol& protocol) {
-  return std::holds_alternative<Logit>(protocol.model()) ? "eta" : "rho";
+  return protocol.scale_key();
+}
+
+// The rate spec overrides the paper's constants of Algorithm 1.
+bool overrides_constants(const RateSpec& rate) {
+  if (const auto* paper = std::get_if<Algorithm1Spec>(&rate)) return paper->M || paper->B;
+  if (const auto* measured = std::get_if<MeasuredAlgorithm1Spec>(&rate))
+    return measured->B.has_value();
+  return false;
 }
 
 // Why a number is what it is, wherever it is not simply exact.
@@ -46,7 +56,7 @@ std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnal
         fmt::format("Nash equilibria found by {}; the list may be incomplete", a.nash_method));
   if (a.nash_equilibria.empty())
     notes.emplace_back("no Nash equilibrium passed the check (Nash inequality to 1e-9)");
-  if (std::holds_alternative<Logit>(protocol.model()))
+  if (protocol.always_admissible())
     notes.emplace_back(
         "logit probabilities are a distribution for every eta: rho_max is null "
         "(unbounded) and every eta is admissible");
@@ -65,7 +75,7 @@ std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnal
         scale_name(protocol), format_number(protocol.scale()), format_number(a.rho_max)));
   if (!a.algorithm1_applies)
     notes.emplace_back("Algorithm 1 needs the smith protocol: algorithm1.M is null");
-  if (scenario.rate.M || scenario.rate.B)
+  if (overrides_constants(scenario.rate))
     notes.emplace_back(
         "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
         "paper's formula");
@@ -148,7 +158,7 @@ CommandRunner install_check(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("SCENARIO", *path, "scenario file (TOML)")->required();
   sub->add_flag("--json", *as_json, "print one JSON object (also with --quiet)");
   return [path, as_json, &global] {
-    const Scenario scenario = load_for_command(*path, global);
+    const Scenario scenario = load_for_command(*path, global, Uses::kEverything);
     const GameAnalysis analysis = analyze(scenario.game, scenario.protocol, scenario.delays);
     if (*as_json)
       fmt::print("{}\n", check_json(scenario, analysis).dump(2));

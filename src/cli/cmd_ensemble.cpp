@@ -15,14 +15,16 @@
 #include <vector>
 
 #include "command.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/sweep_table.hpp"
+#include "popsim/scenario/plan.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -31,103 +33,85 @@ struct EnsembleOptions : CommandOptions {
   std::vector<std::string> sweeps;
 };
 
-// One loaded scenario per sweep point (the sweep's overrides win over --set and
-// --seed).
+// The plan of the batch and the threads it runs on.
 struct Plan {
   Scenario base;
-  std::vector<SweepAxis> axes;
-  std::vector<SweepPoint> points;
-  std::vector<Scenario> scenarios;
-  std::vector<int> replicates;
+  EnsemblePlan batch;
   int threads = 1;
 };
 
-// A sweep point's scenario; a bad swept key or value is reported against
-// --sweep.
-Scenario load_point(const std::string& path, const GlobalOptions& global,
-                    const std::vector<Override>& overrides, const SweepPoint& point) {
-  if (point.overrides.empty()) return load_for_command(path, global, overrides);
-  try {
-    return load_for_command(path, global, overrides);
-  } catch (const InputError& e) {
-    throw InputError(InputLocation{"command line", 0, "--sweep"},
-                     "sweep point " + point.folder + ": " + e.what());
-  }
-}
-
 Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   Plan plan;
-  const std::vector<Override> extra = options.seed_override();
-  plan.base = load_for_command(options.scenario, global, extra);
-  for (const std::string& sweep : options.sweeps) plan.axes.push_back(parse_sweep(sweep));
-  plan.points = expand_sweep(plan.axes);
-  for (const SweepPoint& point : plan.points) {
-    std::vector<Override> overrides = extra;
-    overrides.insert(overrides.end(), point.overrides.begin(), point.overrides.end());
-    plan.scenarios.push_back(load_point(options.scenario, global, overrides, point));
-    const int replicates = options.replicates.value_or(plan.scenarios.back().ensemble.replicates);
-    check_replicates(replicates, options.replicates ? "--replicates" : "ensemble.replicates");
-    plan.replicates.push_back(replicates);
-  }
+  const ScenarioDocument document =
+      document_for_command(options.scenario, global, options.seed_override());
+  const ScenarioLimits limits = limits_for(global);
+  plan.base = document.scenario(Uses::kAgents | Uses::kEnsemble, limits);
+  std::vector<SweepAxis> axes;
+  for (const std::string& sweep : options.sweeps) axes.push_back(parse_sweep(sweep));
+  plan.batch = plan_ensembles(document, axes, options.replicates, limits);
   plan.threads = options.thread_count();
   return plan;
 }
 
 // What decides the results of each point, for the checkpoint's plan.
-nlohmann::ordered_json plan_ensembles(const Plan& plan) {
+nlohmann::ordered_json checkpoint_plan(const Plan& plan) {
   nlohmann::ordered_json ensembles = nlohmann::ordered_json::array();
-  for (std::size_t k = 0; k < plan.scenarios.size(); ++k)
-    ensembles.push_back({{"folder", plan.points[k].folder},
-                         {"seed", plan.scenarios[k].agents.seed},
-                         {"N", plan.scenarios[k].agents.N},
-                         {"method", plan.scenarios[k].agents.method},
-                         {"replicates", plan.replicates[k]}});
+  for (const PlannedEnsemble& e : plan.batch.ensembles)
+    ensembles.push_back({{"folder", e.point.folder},
+                         {"seed", e.scenario.agents.seed},
+                         {"N", e.scenario.agents.N},
+                         {"method", method_name(e.scenario.agents.method)},
+                         {"replicates", e.replicates}});
   return ensembles;
 }
 
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
                                      const AgentEnsembles& run) {
-  const Scenario& scenario = plan.scenarios[k];
+  const PlannedEnsemble& e = plan.batch.ensembles[k];
+  const Scenario& scenario = e.scenario;
   nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
-  summary["replicates"] = plan.replicates[k];
+  summary["replicates"] = e.replicates;
   summary["threads"] = plan.threads;
   summary["seed"] = scenario.agents.seed;
   summary["N"] = scenario.agents.N;
   summary["store_bytes"] = run.stores[k].bytes();
   nlohmann::ordered_json sweep = nlohmann::ordered_json::object();
-  for (const Override& o : plan.points[k].overrides) sweep[o.key] = o.value;
-  if (!plan.axes.empty()) summary["sweep"] = sweep;
+  for (const Override& o : e.point.overrides) sweep[o.key] = o.value;
+  if (!plan.batch.axes.empty()) summary["sweep"] = sweep;
   return summary;
 }
 
 nlohmann::ordered_json sweep_summary(const Plan& plan, double wall_s, const AgentEnsembles& run) {
   nlohmann::ordered_json summary = summary_header("ensemble", plan.base, wall_s);
-  summary["replicates"] = plan.replicates;
+  summary["replicates"] = plan.batch.replicates();
   summary["threads"] = plan.threads;
   summary["seed"] = plan.base.agents.seed;
   summary["events"] = run.events;
   summary["points"] = nlohmann::ordered_json::array();
-  for (const SweepPoint& point : plan.points) summary["points"].push_back(point.folder);
+  for (const PlannedEnsemble& e : plan.batch.ensembles) summary["points"].push_back(e.point.folder);
   return summary;
 }
 
 void write_outputs(const Plan& plan, const std::filesystem::path& folder, const AgentEnsembles& run,
                    double wall_s) {
+  const std::vector<PlannedEnsemble>& ensembles = plan.batch.ensembles;
   std::vector<EnsembleStatistics> statistics;
-  for (std::size_t k = 0; k < plan.scenarios.size(); ++k) {
-    const Scenario& scenario = plan.scenarios[k];
+  std::vector<SweepPoint> points;
+  for (std::size_t k = 0; k < ensembles.size(); ++k) {
+    const Scenario& scenario = ensembles[k].scenario;
+    points.push_back(ensembles[k].point);
     const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
     statistics.push_back(ensemble_statistics(
         run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
         plan.threads));
   }
-  for (std::size_t k = 0; k < plan.scenarios.size(); ++k) {
-    const auto point_folder = folder / plan.points[k].folder;
+  for (std::size_t k = 0; k < ensembles.size(); ++k) {
+    const auto point_folder = folder / ensembles[k].point.folder;
     write_file_atomically(point_folder / "ensemble.csv", ensemble_csv(statistics[k]));
     write_json_atomically(point_folder / "summary.json", point_summary(plan, k, wall_s, run));
   }
-  if (!plan.axes.empty()) {
-    write_file_atomically(folder / "sweep.csv", sweep_csv(plan.axes, plan.points, statistics));
+  if (!plan.batch.axes.empty()) {
+    write_file_atomically(folder / "sweep.csv", sweep_csv(plan.batch.axes, points, statistics));
     write_json_atomically(folder / "summary.json", sweep_summary(plan, wall_s, run));
   }
 }
@@ -135,11 +119,12 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
 int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const Plan plan = make_plan(options, global);
-  check_agent_ensembles(plan.scenarios);  // every input error before the checkpoint exists
+  const std::vector<AgentRun> runs = plan.batch.runs();
+  check_agent_ensembles(runs);  // every input error before the checkpoint exists
   const auto folder = output_folder(options.out, plan.base, "ensemble");
-  BatchCheckpoint checkpoint(folder, "ensemble", plan_ensembles(plan), options, global);
+  BatchCheckpoint checkpoint(folder, "ensemble", checkpoint_plan(plan), options, global);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(plan.scenarios, plan.replicates, plan.threads, global.quiet);
+      checkpoint.run(runs, plan.batch.replicates(), plan.threads, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   const double wall_s =
@@ -147,14 +132,15 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
   write_outputs(plan, folder, *run, wall_s);
   checkpoint.remove();
   long total = 0;
-  for (int r : plan.replicates) total += r;
+  for (int r : plan.batch.replicates()) total += r;
   if (!global.quiet)
-    fmt::print("ensemble: {} replicates{} on {} thread{}{}, {} events in {:.3f} s; wrote {}\n",
-               total,
-               plan.axes.empty() ? "" : fmt::format(" over {} sweep points", plan.points.size()),
-               plan.threads, plan.threads == 1 ? "" : "s",
-               process_count() > 1 ? fmt::format(" x {} ranks", process_count()) : "", run->events,
-               wall_s, folder.string());
+    fmt::print(
+        "ensemble: {} replicates{} on {} thread{}{}, {} events in {:.3f} s; wrote {}\n", total,
+        plan.batch.axes.empty() ? ""
+                                : fmt::format(" over {} sweep points", plan.batch.ensembles.size()),
+        plan.threads, plan.threads == 1 ? "" : "s",
+        process_count() > 1 ? fmt::format(" x {} ranks", process_count()) : "", run->events, wall_s,
+        folder.string());
   return kSuccess;
 }
 

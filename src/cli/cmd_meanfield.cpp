@@ -1,5 +1,5 @@
 // popsim meanfield SCENARIO [--out DIR]: the mean-field delay differential equation on the
-// scenario's output grid. Writes DIR/trajectory.csv and DIR/summary.json (INTERFACE.md).
+// scenario's output grid. Writes DIR/trajectory.csv and DIR/summary.json (docs/outputs.md).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
@@ -26,7 +26,7 @@ nlohmann::ordered_json meanfield_summary(const Scenario& scenario, const Meanfie
   json["steps"] = result.steps;
   json["lambda_updates"] = rate_updates_json(result.lambda_updates);
   json["final"] = final_row_json(result.path, context);
-  const MeanfieldOptions options = meanfield_options(scenario);
+  const MeanfieldOptions options = meanfield_options(scenario, scenario.meanfield);
   json["method"] = {{"scheme", "rk4 method of steps, conservative flux history"},
                     {"step", options.step},
                     {"output_step", options.output_step},
@@ -44,8 +44,8 @@ CommandRunner install_meanfield(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--out", *out, "output folder (default out/<name>/meanfield)");
   return [path, out, &global] {
     const auto start = std::chrono::steady_clock::now();
-    const Scenario scenario = load_for_command(*path, global);
-    const MeanfieldResult result = solve_meanfield(scenario);
+    const Scenario scenario = load_for_command(*path, global, Uses::kMeanfield);
+    const MeanfieldResult result = solve_meanfield(scenario, scenario.meanfield);
     const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
     const QuantityContext context{scenario.game, scenario.protocol, equilibria};
     const std::string csv = trajectory_csv(result.path, context);

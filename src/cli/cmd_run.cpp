@@ -4,7 +4,7 @@
 //   DIR/ensemble/             when the scenario has an [ensemble] section, with
 //   DIR/ensemble/replicate0/  replicate 0 on its own (the same stream), for the simplex plot
 //   DIR/validate/             when the scenario has a [validate] section
-//   DIR/figures/              tools/plot.py run DIR
+//   DIR/figures/              plot.py run DIR (share/popsim/tools/plot.py next to the program)
 // Each part runs exactly as the command of the same name would, so their outputs are the same.
 // The ensemble and validation parts run with --resume: a run that was interrupted (SIGINT, a
 // killed job) continues from their checkpoints when started again, to the same bytes; a
@@ -33,12 +33,6 @@ struct RunOptions {
   std::string format = "png";
   bool figures = true;
 };
-
-// Where tools/plot.py is: $POPSIM_PLOT, else the source tree popsim was built from.
-std::string plot_script() {
-  if (const char* path = std::getenv("POPSIM_PLOT")) return path;
-  return std::string(POPSIM_SOURCE_DIR) + "/tools/plot.py";
-}
 
 class PartRunner {
  public:
@@ -74,7 +68,8 @@ int run_all(const RunOptions& options, const GlobalOptions& global) {
   std::vector<Override> extra;
   if (options.seed) extra.push_back({"agents.seed", std::to_string(*options.seed)});
   // Load once up front: a bad scenario stops here, before any folder is made.
-  const Scenario scenario = load_for_command(options.scenario, global, extra);
+  const Scenario scenario = document_for_command(options.scenario, global, extra).read();
+  require_valid(scenario, uses_of_run(scenario), limits_for(global));
   const std::filesystem::path dir = output_folder(options.out, scenario, "run");
   const PartRunner parts(options, global);
   int status = parts.run("meanfield", dir / "meanfield", false, false);
@@ -90,8 +85,12 @@ int run_all(const RunOptions& options, const GlobalOptions& global) {
     if (verdict != kSuccess && verdict != kValidationFailed) return verdict;
   }
   if (options.figures) {
-    std::vector<std::string> words = {"/usr/bin/python3", plot_script(), "run",
-                                      dir.string(),       "--format",    options.format};
+    std::vector<std::string> words = {"/usr/bin/python3",
+                                      plotting_script("plot.py", "POPSIM_PLOT"),
+                                      "run",
+                                      dir.string(),
+                                      "--format",
+                                      options.format};
     if (global.quiet) words.push_back("--quiet");
     if (run_program(words) != 0)
       throw RuntimeFailure(

@@ -13,8 +13,7 @@
 
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
-#include "popsim/agents/tau_leap.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
@@ -30,7 +29,7 @@ nlohmann::ordered_json simulate_summary(const Scenario& scenario, const Simulati
   nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
   summary["seed"] = scenario.agents.seed;
   summary["N"] = scenario.agents.N;
-  summary["method"] = scenario.agents.method;
+  summary["method"] = method_name(scenario.agents.method);
   summary["events"] = result.events;
   summary["events_per_s"] =
       result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
@@ -41,12 +40,13 @@ nlohmann::ordered_json simulate_summary(const Scenario& scenario, const Simulati
 
 int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
-  const Scenario scenario = load_for_command(options.scenario, global, options.seed_override());
+  const Scenario scenario =
+      load_for_command(options.scenario, global, Uses::kAgents, options.seed_override());
 
   Engine engine = stream(scenario.agents.seed, 0);
   // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes
   // main exit 130 with nothing written.
-  const SimulationResult result = simulate_agents(scenario, engine);  // agents.method
+  const SimulationResult result = simulate_agents(scenario, scenario.agents, engine);
   if (result.interrupted) throw Interrupted();
 
   const std::vector<Vector> equilibria = nash_equilibria(scenario.game);

@@ -16,8 +16,11 @@
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
+#include "popsim/io/bench_report.hpp"
+#include "popsim/io/bench_summary.hpp"
+#include "popsim/io/summary.hpp"
+#include "popsim/scenario/bench_file.hpp"
 #include "popsim/tuning/bench_run.hpp"
-#include "popsim/tuning/bench_summary.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -30,16 +33,11 @@ struct TuneBenchOptions {
   bool figures = true;
 };
 
-// tools/plot_tune_bench.py: $POPSIM_PLOT_TUNE_BENCH, else the source tree popsim was built from.
-std::string plot_script() {
-  if (const char* path = std::getenv("POPSIM_PLOT_TUNE_BENCH")) return path;
-  return std::string(POPSIM_SOURCE_DIR) + "/tools/plot_tune_bench.py";
-}
-
 // Draws the figure; false when the plotting program could not run or failed.
 bool draw_figure(const std::filesystem::path& dir, const std::string& format, bool quiet) {
-  std::vector<std::string> words = {"/usr/bin/python3", plot_script(), dir.string(), "--format",
-                                    format};
+  std::vector<std::string> words = {"/usr/bin/python3",
+                                    plotting_script("plot_tune_bench.py", "POPSIM_PLOT_TUNE_BENCH"),
+                                    dir.string(), "--format", format};
   if (quiet) words.push_back("--quiet");
   return run_program(words) == 0;
 }

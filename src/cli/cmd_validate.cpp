@@ -3,7 +3,7 @@
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
 // and the slope of log error against log N. Exit status 1 unless the slope lies in
-// [-0.65, -0.35] and the errors decrease with N (the N^(-1/2) law of DESIGN.md section 1).
+// [-0.65, -0.35] and the errors decrease with N (the mean field's N^(-1/2) law).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -17,7 +17,9 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/io/summary.hpp"
+#include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/plan.hpp"
 #include "popsim/validate/meanfield_check.hpp"
 
 namespace popsim::cli {
@@ -52,7 +54,7 @@ nlohmann::ordered_json validate_summary(const Scenario& scenario,
   summary["replicates"] = rows.front().replicates;
   summary["threads"] = threads;
   summary["seed"] = scenario.agents.seed;
-  summary["method"] = scenario.agents.method;
+  summary["method"] = method_name(scenario.agents.method);
   return summary;
 }
 
@@ -81,18 +83,16 @@ ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& glob
   ValidatePlan plan;
   std::vector<Override> extra = options.seed_override();
   if (options.method) extra.push_back({"agents.method", "\"" + *options.method + "\""});
-  plan.base = load_for_command(options.scenario, global, extra);
+  const ScenarioDocument document = document_for_command(options.scenario, global, extra);
+  const ScenarioLimits limits = limits_for(global);
+  plan.base = document.scenario(Uses::kMeanfield | Uses::kAgents | Uses::kValidation, limits);
   plan.sizes =
       validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
   plan.replicates = options.replicates.value_or(plan.base.validate.replicates);
   check_validation_replicates(plan.replicates,
                               options.replicates ? "--replicates" : "validate.replicates");
   plan.threads = options.thread_count();
-  for (Count n : plan.sizes) {
-    std::vector<Override> with_size = extra;
-    with_size.push_back({"agents.N", std::to_string(n)});
-    plan.scenarios.push_back(load_for_command(options.scenario, global, with_size));
-  }
+  plan.scenarios = plan_validation(document, plan.sizes, limits);
   return plan;
 }
 
@@ -102,7 +102,7 @@ nlohmann::ordered_json plan_ensembles(const ValidatePlan& plan) {
   for (const Scenario& scenario : plan.scenarios)
     ensembles.push_back({{"N", scenario.agents.N},
                          {"seed", scenario.agents.seed},
-                         {"method", scenario.agents.method},
+                         {"method", method_name(scenario.agents.method)},
                          {"replicates", plan.replicates}});
   return ensembles;
 }
@@ -110,13 +110,15 @@ nlohmann::ordered_json plan_ensembles(const ValidatePlan& plan) {
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const ValidatePlan plan = make_plan(options, global);
-  const Trajectory meanfield = solve_meanfield(plan.base).path;
-  check_agent_ensembles(plan.scenarios);  // every input error before the checkpoint exists
+  const Trajectory meanfield = solve_meanfield(plan.base, plan.base.meanfield).path;
+  std::vector<AgentRun> runs;
+  for (const Scenario& scenario : plan.scenarios) runs.push_back(scenario.agent_run());
+  check_agent_ensembles(runs);  // every input error before the checkpoint exists
   const auto folder = output_folder(options.out, plan.base, "validate");
   BatchCheckpoint checkpoint(folder, "validate", plan_ensembles(plan), options, global);
   const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(plan.scenarios, replicates, plan.threads, global.quiet);
+      checkpoint.run(runs, replicates, plan.threads, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   std::vector<ValidationRow> rows;

@@ -4,9 +4,12 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cstdlib>
+
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/core/version.hpp"
 #include "popsim/ensemble/distributed.hpp"
 
 extern char** environ;
@@ -30,11 +33,22 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
   return overrides;
 }
 
-Scenario load_for_command(const std::string& path, const GlobalOptions& global,
-                          const std::vector<Override>& extra) {
+ScenarioDocument document_for_command(const std::string& path, const GlobalOptions& global,
+                                      const std::vector<Override>& extra) {
   std::vector<Override> overrides = parse_overrides(global.sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return load_scenario(path, overrides, global.force ? ScenarioLimits::forced() : ScenarioLimits{});
+  ScenarioDocument document = ScenarioDocument::from_file(path);
+  document.set(overrides);
+  return document;
+}
+
+ScenarioLimits limits_for(const GlobalOptions& global) {
+  return global.force ? ScenarioLimits::forced() : ScenarioLimits{};
+}
+
+Scenario load_for_command(const std::string& path, const GlobalOptions& global, Uses uses,
+                          const std::vector<Override>& extra) {
+  return document_for_command(path, global, extra).scenario(uses, limits_for(global));
 }
 
 int run_program(const std::vector<std::string>& words) {
@@ -49,6 +63,21 @@ int run_program(const std::vector<std::string>& words) {
   while (::waitpid(child, &status, 0) < 0) {
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string plotting_script(const std::string& name, const char* override_variable) {
+  if (const char* path = std::getenv(override_variable)) return path;
+  std::error_code ec;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path here = program.parent_path();
+  const std::filesystem::path tools = std::filesystem::path("share") / "popsim" / "tools" / name;
+  std::vector<std::filesystem::path> candidates = {here.parent_path() / tools, here / tools};
+  for (const auto& candidate : candidates)
+    if (!ec && std::filesystem::is_regular_file(candidate)) return candidate.string();
+  throw RuntimeFailure(fmt::format(
+      "the plotting script {} is not installed next to this program (looked for {} and {}); set "
+      "{} to its path",
+      name, candidates[0].string(), candidates[1].string(), override_variable));
 }
 
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
@@ -103,7 +132,7 @@ BatchCheckpoint::BatchCheckpoint(const std::filesystem::path& folder, const std:
   if (!is_output_rank()) return;
   nlohmann::ordered_json plan;
   plan["command"] = command;
-  plan["version"] = POPSIM_VERSION;
+  plan["version"] = version();
   plan["scenario_file_fnv1a"] = file_hash(options.scenario);
   plan["set"] = global.sets;
   plan["ensembles"] = std::move(ensembles);
@@ -131,7 +160,7 @@ void BatchCheckpoint::remove() {
   if (log_) log_->remove();
 }
 
-std::optional<AgentEnsembles> BatchCheckpoint::run(const std::vector<Scenario>& scenarios,
+std::optional<AgentEnsembles> BatchCheckpoint::run(const std::vector<AgentRun>& runs,
                                                    const std::vector<int>& replicates, int threads,
                                                    bool quiet) {
   long total = 0;
@@ -139,7 +168,7 @@ std::optional<AgentEnsembles> BatchCheckpoint::run(const std::vector<Scenario>& 
   const auto progress = Progress::on_terminal(quiet || !is_output_rank(), command_, total);
   try {
     AgentEnsembles run =
-        run_agent_ensembles(scenarios, replicates, threads, batch_options(progress.get()));
+        run_agent_ensembles(runs, replicates, threads, batch_options(progress.get()));
     if (progress) progress->finish();
     return run;
   } catch (const Interrupted&) {

@@ -13,11 +13,13 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/checkpoint.hpp"
 #include "popsim/ensemble/ensemble.hpp"
+#include "popsim/scenario/check.hpp"
+#include "popsim/scenario/document.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim::cli {
 
-// Exit statuses of the contract (INTERFACE.md).
+// Exit statuses (README.md, "Commands").
 inline constexpr int kSuccess = 0;
 inline constexpr int kValidationFailed = 1;
 inline constexpr int kBadInput = 2;
@@ -54,13 +56,24 @@ struct RegisterCommand {
 // throws InputError naming the option when one has no '='.
 std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
 
-// Loads the scenario with the --set overrides applied, then `extra` (which wins).
-Scenario load_for_command(const std::string& path, const GlobalOptions& global,
+// The scenario file as a document with the --set overrides applied, then `extra` (which wins).
+ScenarioDocument document_for_command(const std::string& path, const GlobalOptions& global,
+                                      const std::vector<Override>& extra = {});
+// The limits of the scenario checks (--force lifts them).
+ScenarioLimits limits_for(const GlobalOptions& global);
+// The document's scenario, checked for what the command uses.
+Scenario load_for_command(const std::string& path, const GlobalOptions& global, Uses uses,
                           const std::vector<Override>& extra = {});
 
 // Runs a program (words[0] an absolute path) without a shell, so no quoting problems, and
 // waits for it: its exit status, or -1 when it could not start or did not exit normally.
 int run_program(const std::vector<std::string>& words);
+
+// A plotting script of share/popsim/tools/ (plot.py, plot_tune_bench.py): the path in the
+// environment variable `override_variable` when set, else the one next to this program
+// (PREFIX/share/popsim/tools/ when installed in PREFIX/bin, build/share/popsim/tools/ in a build
+// folder). Throws RuntimeFailure naming where it looked when there is none.
+std::string plotting_script(const std::string& name, const char* override_variable);
 
 // DIR defaults to out/<name>/<command>.
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
@@ -103,7 +116,7 @@ class BatchCheckpoint {
   // bar (rank 0, on a terminal, not --quiet). nullopt after SIGINT/SIGTERM: the message on
   // how to resume is printed, and the command returns kInterrupted. Under MPI the stores are
   // complete on rank 0 only.
-  std::optional<AgentEnsembles> run(const std::vector<Scenario>& scenarios,
+  std::optional<AgentEnsembles> run(const std::vector<AgentRun>& runs,
                                     const std::vector<int>& replicates, int threads, bool quiet);
   // After the final files are written.
   void remove();

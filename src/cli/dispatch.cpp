@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/core/version.hpp"
 
 namespace popsim::cli {
 
@@ -20,7 +21,7 @@ int run_popsim(int argc, const char* const* argv) {
       "popsim: population games with transit delays -- exact agent simulation, the mean-field "
       "delay differential equation, and revision-rate tuning.",
       "popsim"};
-  app.set_version_flag("--version", POPSIM_VERSION);
+  app.set_version_flag("--version", version());
   app.require_subcommand(1);
   app.fallthrough();  // --set, --quiet may follow the command name
   GlobalOptions global;

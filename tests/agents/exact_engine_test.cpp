@@ -92,19 +92,25 @@ TEST(ExactEngine, ZeroDelaySwitchesNeverEnterTransit) {
   });
 }
 
+// A rate of 0 is refused in scenarios (rate.lambda > 0), but a policy may drive the engine to
+// it: nothing may happen then, and the engine must not spin.
 TEST(ExactEngine, ZeroRateFreezesThePopulation) {
-  Scenario s = paper_fig1(1000, 2.0);
-  s.rate.lambda = 0.0;
+  const Scenario s = paper_fig1(1000, 2.0);
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_exact(s, rng);
-  EXPECT_EQ(result.events, 0u);
-  for (Index r = 0; r < result.path.rows(); ++r) EXPECT_EQ(result.path.x(r), s.x0);
+  const CountVector initial = initial_counts(s.x0, s.agents.N);
+  with_exact_engine(s, initial, 0.0, rng, [&](auto& sim) {
+    EXPECT_EQ(sim.advance(2.0), AgentEvent::kNone);
+    EXPECT_EQ(sim.time(), 2.0);
+    EXPECT_EQ(sim.switches(), 0u);
+    EXPECT_EQ(CountVector(sim.counts()), initial);
+    return 0;
+  });
 }
 
 TEST(SimulateExact, RowsAtExactGridTimesStartingFromX0) {
   const Scenario s = paper_fig1(10000, 3.0);
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_exact(s, rng);
+  const SimulationResult result = simulate_exact(s, s.agents, rng);
   ASSERT_EQ(result.path.rows(), 31);
   for (Index r = 0; r < result.path.rows(); ++r)
     EXPECT_EQ(result.path.time(r), static_cast<double>(r) / 10.0);
@@ -124,9 +130,9 @@ TEST(SimulateExact, RowsAtExactGridTimesStartingFromX0) {
 TEST(SimulateExact, SameSeedSamePathOtherSeedOtherPath) {
   const Scenario s = paper_fig3(2000, 8.0);
   Engine a = stream(9, 0), b = stream(9, 0), c = stream(9, 1);
-  const SimulationResult ra = simulate_exact(s, a);
-  const SimulationResult rb = simulate_exact(s, b);
-  const SimulationResult rc = simulate_exact(s, c);
+  const SimulationResult ra = simulate_exact(s, s.agents, a);
+  const SimulationResult rb = simulate_exact(s, s.agents, b);
+  const SimulationResult rc = simulate_exact(s, s.agents, c);
   ASSERT_EQ(ra.path.rows(), rb.path.rows());
   bool differs = false;
   for (Index r = 0; r < ra.path.rows(); ++r) {
@@ -151,7 +157,7 @@ TEST(SimulateExact, EveryGameAndProtocolRunsAndConserves) {
       s.game = game;
       s.protocol = protocol;
       Engine rng = stream(2, 0);
-      const SimulationResult result = simulate_exact(s, rng);
+      const SimulationResult result = simulate_exact(s, s.agents, rng);
       EXPECT_GT(result.events, 100u) << game.kind() << " " << protocol.kind();
       const Index last = result.path.rows() - 1;
       EXPECT_NEAR(result.path.x(last).sum() + result.path.y(last).sum(), 1.0, 1e-12);
@@ -163,7 +169,7 @@ TEST(SimulateExact, StopFlagEndsTheRunEarly) {
   const Scenario s = paper_fig1(100000, 30.0);
   const std::atomic<bool> stop{true};
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_exact(s, rng, SimulationOptions{&stop});
+  const SimulationResult result = simulate_exact(s, s.agents, rng, SimulationOptions{&stop});
   EXPECT_TRUE(result.interrupted);
   EXPECT_LT(result.path.rows(), 301);
   EXPECT_LE(result.events, 10000u);
@@ -173,38 +179,48 @@ TEST(SimulateExact, TheProcessWideStopRequestEndsTheRunEarly) {
   const Scenario s = paper_fig1(100000, 30.0);
   request_stop();
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_exact(s, rng);
+  const SimulationResult result = simulate_exact(s, s.agents, rng);
   clear_stop_request();
   EXPECT_TRUE(result.interrupted);
   EXPECT_LT(result.path.rows(), 301);
 }
 
+// A game with a non-finite payoff is refused before anything runs (game.A); the engine itself,
+// handed one, stops with a RuntimeFailure rather than run on NaN rates.
 TEST(SimulateExact, NonFinitePayoffsFailLoudly) {
   Scenario s = paper_fig1(1000, 2.0);
   Matrix A = Matrix::Zero(3, 3);
   A(0, 1) = std::numeric_limits<double>::infinity();
   s.game = Game::matrix(A, Vector::Zero(3));
   Engine rng = stream(1, 0);
-  EXPECT_THROW(simulate_exact(s, rng), RuntimeFailure);
+  try {
+    simulate_exact(s, s.agents, rng);
+    ADD_FAILURE() << "a non-finite game was simulated";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "game.A");
+  }
+  EXPECT_THROW(with_exact_engine(s, initial_counts(s.x0, s.agents.N), 1.0, rng,
+                                 [](auto& sim) { return sim.advance(2.0); }),
+               RuntimeFailure);
 }
 
 TEST(SimulateExact, RejectsWhatItCannotSimulate) {
   Engine rng = stream(1, 0);
   Scenario s = paper_fig1(0);
-  EXPECT_THROW(simulate_exact(s, rng), InputError);
+  EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
   s.x0 = Vector::Constant(2, 0.5);
-  EXPECT_THROW(simulate_exact(s, rng), InputError);
+  EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
   s.time.output_step = 0.0;
-  EXPECT_THROW(simulate_exact(s, rng), InputError);
+  EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
   s.agents.control_step = -1.0;
-  EXPECT_THROW(simulate_exact(s, rng), InputError);
+  EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
   s.x0 << 0.6, 0.6, 0.1;
   try {
-    simulate_exact(s, rng);
+    simulate_exact(s, s.agents, rng);
     ADD_FAILURE() << "x0 off the simplex accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "initial.x");

@@ -1,5 +1,5 @@
 // The exact simulator's protocol and payoff kernels against the plain definitions in
-// protocol/protocol.hpp and game/game.hpp.
+// model/protocols/*.hpp and model/game.hpp.
 #include <gtest/gtest.h>
 
 #include <variant>
@@ -63,6 +63,10 @@ TEST_P(RateKernels, PairwiseMatchesTheProtocolMatrix) {
 }
 TEST_P(RateKernels, LogitMatchesTheProtocolMatrix) {
   check_against_protocol(Logit{0.2}, GetParam(), 50);
+}
+TEST_P(RateKernels, SmithPowerMatchesTheProtocolMatrix) {
+  check_against_protocol(SmithPower{0.05, 2.0}, GetParam(), 50);
+  check_against_protocol(SmithPower{0.05, 1.5}, GetParam(), 50);
 }
 
 // 3 and 7 take the direct double loop, 9 and 40 the sorted suffix sums.

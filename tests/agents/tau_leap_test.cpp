@@ -14,6 +14,8 @@
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/tau_leap_engine.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/scenario/load.hpp"
+#include "popsim/scenario/run.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {
@@ -26,7 +28,7 @@ const std::string kNongrid =
     std::string(POPSIM_TEST_DATA) + "/../../tools/scenarios/examples/four_strategy_nongrid.toml";
 
 Scenario tau_leap(Scenario s, double tau) {
-  s.agents.method = "tau-leap";
+  s.agents.method = AgentMethod::kTauLeap;
   s.agents.tau = tau;
   return s;
 }
@@ -44,7 +46,7 @@ void leap_and_check(const Scenario& s, Time until, std::uint64_t seed, TauLeapSc
   Engine rng = stream(seed, 0);
   const CountVector initial = initial_counts(s.x0, s.agents.N);
   const auto lowering_step = static_cast<std::uint64_t>(std::llround(2.0 / s.agents.tau));
-  with_tau_leap_engine(s, initial, 1.0, scheme, rng, [&](auto& sim) {
+  with_tau_leap_engine(s, initial, 1.0, s.agents.tau, scheme, rng, [&](auto& sim) {
     std::uint64_t leaps = 0;
     while (sim.advance(until) != AgentEvent::kNone) {
       ++leaps;
@@ -79,7 +81,7 @@ TEST(TauLeap, EveryRowOfTheNonGridPathSumsToOne) {
   s.agents.N = 1'000'000'000;
   s.time.horizon = 20.0;
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_tau_leap(s, rng);
+  const SimulationResult result = simulate_tau_leap(s, s.agents, rng);
   ASSERT_EQ(result.path.rows(), 201);
   for (Index r = 0; r < result.path.rows(); ++r) {
     EXPECT_GE(result.path.x(r).minCoeff(), 0.0);
@@ -170,8 +172,8 @@ TEST(TauLeapBinomial, MultinomialNeverDrawsMoreThanThereAre) {
 TEST(TauLeap, SameSeedSamePathAndEventsCountAgents) {
   const Scenario s = tau_leap(paper_fig1(1'000'000, 10.0), 0.01);
   Engine a = stream(5, 0), b = stream(5, 0);
-  const SimulationResult first = simulate_tau_leap(s, a);
-  const SimulationResult second = simulate_tau_leap(s, b);
+  const SimulationResult first = simulate_tau_leap(s, s.agents, a);
+  const SimulationResult second = simulate_tau_leap(s, s.agents, b);
   ASSERT_EQ(first.path.rows(), 101);
   for (Index r = 0; r < first.path.rows(); ++r) {
     EXPECT_EQ(first.path.time(r), static_cast<double>(r) / 10.0) << r;  // as TimeGrid computes
@@ -186,8 +188,8 @@ TEST(TauLeap, SameSeedSamePathAndEventsCountAgents) {
 
 TEST(TauLeap, RatePolicyChangesLambdaAsInTheExactMethod) {
   Engine rng = stream(1, 0);
-  const SimulationResult result =
-      simulate_tau_leap(tau_leap(paper_fig3(1'000'000'000), 0.002), rng);
+  const Scenario s = tau_leap(paper_fig3(1'000'000'000), 0.002);
+  const SimulationResult result = simulate_tau_leap(s, s.agents, rng);
   ASSERT_GE(result.lambda_updates.size(), 2u);
   EXPECT_EQ(result.lambda_updates.front().t, 0.0);
   // Algorithm 1 waits 2 d_max = 4 before its first update.
@@ -206,13 +208,11 @@ TEST(TauLeap, RejectsStepsThatAreNotWholeLeaps) {
     EXPECT_NE(std::string(e.what()).find("time.output_step"), std::string::npos) << e.what();
   }
   s.agents.tau = 0.02;  // divides 0.1 but not control_step = 0.01
-  EXPECT_THROW(check_agent_inputs(s), InputError);
+  EXPECT_THROW(check_agent_inputs(s, s.agents), InputError);
   s.agents.tau = 0.01;
-  EXPECT_NO_THROW(check_agent_inputs(s));
+  EXPECT_NO_THROW(check_agent_inputs(s, s.agents));
   s.delays = Delays::uniform(3, 1e7);  // 6 pairs of 10^9 slots
-  EXPECT_THROW(check_agent_inputs(s), InputError);
-  s.agents.method = "gillespie";
-  EXPECT_THROW(check_agent_inputs(s), InputError);
+  EXPECT_THROW(check_agent_inputs(s, s.agents), InputError);
 }
 
 TEST(TauLeap, NonFiniteRatesAreARuntimeFailure) {
@@ -220,7 +220,11 @@ TEST(TauLeap, NonFiniteRatesAreARuntimeFailure) {
   s.game = Game::matrix(Matrix::Constant(3, 3, std::numeric_limits<double>::quiet_NaN()),
                         Vector::Zero(3));
   Engine rng = stream(1, 0);
-  EXPECT_THROW(simulate_tau_leap(s, rng), RuntimeFailure);
+  EXPECT_THROW(simulate_tau_leap(s, s.agents, rng), InputError);  // refused up front (game.A)
+  EXPECT_THROW(
+      with_tau_leap_engine(s, initial_counts(s.x0, s.agents.N), 1.0, s.agents.tau, s.agents.scheme,
+                           rng, [](auto& sim) { return sim.advance(1.0); }),
+      RuntimeFailure);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim::testing {
@@ -27,9 +28,7 @@ inline Scenario paper_fig1(Count population, double horizon = 30.0) {
 inline Scenario paper_fig3(Count population, double horizon = 30.0) {
   Scenario s = paper_fig1(population, horizon);
   s.name = "fig3";
-  s.rate.policy = "algorithm1";
-  s.rate.lambda = 1.0;
-  s.rate.delta = 0.25;
+  s.rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
   return s;
 }
 

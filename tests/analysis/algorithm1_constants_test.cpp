@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "popsim/analysis/rate_policy.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 namespace {
@@ -38,19 +40,17 @@ TEST(Algorithm1M, NoDelaysNoConstant) {
   EXPECT_EQ(algorithm1_M(3, 0.25, std::sqrt(7.0), Delays::none(3)), 0.0);
 }
 
-Scenario paper_scenario() {
-  Scenario scenario;
-  scenario.source = "paper.toml";
-  scenario.game = Game::rps(1.0, 2.0);
-  scenario.protocol = Protocol(Smith{0.25});
-  scenario.delays = Delays::abs_diff(3, 1.0);
-  scenario.rate.policy = "algorithm1";
-  scenario.rate.lambda = 1.0;
-  return scenario;
+Problem paper_problem() {
+  Problem problem;
+  problem.game = Game::rps(1.0, 2.0);
+  problem.protocol = Protocol(Smith{0.25});
+  problem.delays = Delays::abs_diff(3, 1.0);
+  problem.rate = Algorithm1Spec{.lambda = 1.0};
+  return problem;
 }
 
 TEST(MakeRatePolicy, Algorithm1TakesThePapersConstants) {
-  const RatePolicy policy = make_rate_policy(paper_scenario());
+  const RatePolicy policy = make_rate_policy(paper_problem());
   const auto& a = std::get<Algorithm1>(policy.model());
   EXPECT_NEAR(a.B, std::sqrt(7.0), 1e-12);
   EXPECT_NEAR(a.M, 46.31, 0.01);
@@ -61,25 +61,21 @@ TEST(MakeRatePolicy, Algorithm1TakesThePapersConstants) {
 }
 
 TEST(MakeRatePolicy, OverridesWin) {
-  Scenario scenario = paper_scenario();
-  scenario.rate.M = 10.0;
-  scenario.rate.B = 3.0;
-  const RatePolicy policy = make_rate_policy(scenario);  // a named policy: `a` refers into it
+  Problem problem = paper_problem();
+  problem.rate = Algorithm1Spec{.lambda = 1.0, .M = 10.0, .B = 3.0};
+  const RatePolicy policy = make_rate_policy(problem);  // a named policy: `a` refers into it
   const auto& a = std::get<Algorithm1>(policy.model());
   EXPECT_EQ(a.M, 10.0);
   EXPECT_EQ(a.B, 3.0);
 }
 
 TEST(MakeRatePolicy, FixedAndErrors) {
-  Scenario scenario = paper_scenario();
-  scenario.rate.policy = "fixed";
-  scenario.rate.lambda = 0.5;
-  EXPECT_EQ(make_rate_policy(scenario).lambda(), 0.5);
-  scenario.rate.policy = "sometimes";
-  EXPECT_THROW(make_rate_policy(scenario), InputError);
-  scenario.rate.policy = "algorithm1";
-  scenario.protocol = Protocol(Bnn{0.25});
-  EXPECT_THROW(make_rate_policy(scenario), InputError);
+  Problem problem = paper_problem();
+  problem.rate = FixedRateSpec{0.5};
+  EXPECT_EQ(make_rate_policy(problem).lambda(), 0.5);
+  problem.rate = Algorithm1Spec{};
+  problem.protocol = Protocol(Bnn{0.25});
+  EXPECT_THROW(make_rate_policy(problem), InputError);
 }
 
 }  // namespace

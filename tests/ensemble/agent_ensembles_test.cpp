@@ -8,6 +8,7 @@
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/scenario/load.hpp"
 
 namespace popsim {
 namespace {
@@ -31,9 +32,10 @@ seed = 8
 }
 
 TEST(AgentEnsembles, SameStoresOnOneAndTwoThreads) {
-  const std::vector<Scenario> scenarios{small_rps(), small_rps({{"agents.N", "800"}})};
-  const AgentEnsembles one = run_agent_ensembles(scenarios, {5, 3}, 1);
-  const AgentEnsembles two = run_agent_ensembles(scenarios, {5, 3}, 2);
+  const std::vector<AgentRun> runs{small_rps().agent_run(),
+                                   small_rps({{"agents.N", "800"}}).agent_run()};
+  const AgentEnsembles one = run_agent_ensembles(runs, {5, 3}, 1);
+  const AgentEnsembles two = run_agent_ensembles(runs, {5, 3}, 2);
   EXPECT_EQ(one.events, two.events);
   EXPECT_GT(one.events, 0u);
   for (std::size_t e = 0; e < 2; ++e)
@@ -47,20 +49,21 @@ TEST(AgentEnsembles, SameStoresOnOneAndTwoThreads) {
 
 TEST(AgentEnsembles, ReplicateRIsTheSimulationOnStreamSeedR) {
   const Scenario scenario = small_rps();
-  const AgentEnsembles run = run_agent_ensembles({scenario}, {4}, 2);
+  const AgentEnsembles run = run_agent_ensembles({scenario.agent_run()}, {4}, 2);
   Engine engine = stream(8, 3);
-  const Trajectory alone = simulate_exact(scenario, engine).path;
+  const Trajectory alone = simulate_exact(scenario, scenario.agents, engine).path;
   ASSERT_EQ(run.stores[0].rows(), alone.rows());
   for (Index row = 0; row < alone.rows(); ++row)
     EXPECT_EQ(run.stores[0].x(3, row)[1], alone.x(row)[1]);
-  EXPECT_EQ(agent_ensembles_bytes({scenario}, {4}), ReplicateStore::bytes_needed(4, 7, 3));
+  EXPECT_EQ(agent_ensembles_bytes({scenario.agent_run()}, {4}),
+            ReplicateStore::bytes_needed(4, 7, 3));
 }
 
 TEST(AgentEnsembles, TauLeapReplicateRIsTheLeapOnStreamSeedR) {
   const Scenario tau = small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.01"}});
-  const AgentEnsembles run = run_agent_ensembles({tau}, {3}, 2);
+  const AgentEnsembles run = run_agent_ensembles({tau.agent_run()}, {3}, 2);
   Engine engine = stream(8, 2);
-  const Trajectory alone = simulate_tau_leap(tau, engine).path;
+  const Trajectory alone = simulate_tau_leap(tau, tau.agents, engine).path;
   ASSERT_EQ(run.stores[0].rows(), alone.rows());
   for (Index row = 0; row < alone.rows(); ++row)
     EXPECT_EQ(run.stores[0].x(2, row)[1], alone.x(row)[1]);
@@ -69,7 +72,7 @@ TEST(AgentEnsembles, TauLeapReplicateRIsTheLeapOnStreamSeedR) {
   EXPECT_THROW(small_rps({{"agents.method", "\"tau-leap\""}, {"agents.tau", "0.3"}}), InputError);
   Scenario bad = tau;
   bad.agents.tau = 0.3;
-  EXPECT_THROW(run_agent_ensembles({bad}, {2}, 1), InputError);
+  EXPECT_THROW(run_agent_ensembles({bad.agent_run()}, {2}, 1), InputError);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/io/ensemble_csv.hpp"
 
 namespace popsim {
 namespace {

@@ -9,6 +9,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/io/ensemble_csv.hpp"
 
 namespace popsim {
 namespace {

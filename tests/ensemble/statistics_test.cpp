@@ -3,6 +3,7 @@
 #include "popsim/ensemble/statistics.hpp"
 
 #include "popsim/core/random.hpp"
+#include "popsim/io/ensemble_csv.hpp"
 
 #include <gtest/gtest.h>
 

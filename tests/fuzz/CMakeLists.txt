@@ -3,7 +3,7 @@
 add_executable(scenario_fuzz scenario_fuzz.cpp)
 target_compile_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
-target_link_libraries(scenario_fuzz PRIVATE popsim::core popsim_warnings)
+target_link_libraries(scenario_fuzz PRIVATE popsim::popsim fmt::fmt popsim_warnings)
 
 set(POPSIM_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz_scenario ctest fuzzes")
 # Seeds, read only: the paper's scenarios, variants of every kind, the malformed scenarios of

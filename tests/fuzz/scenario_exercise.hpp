@@ -22,6 +22,8 @@
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/load.hpp"
+#include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim::fuzz {
@@ -63,7 +65,7 @@ inline bool finite_nonnegative(const Matrix& m) {
 }
 
 // The loader's promises about an accepted scenario.
-inline void check_scenario(const Scenario& s) {
+inline void check_loader_promises(const Scenario& s) {
   const Index n = s.strategies();
   expect(n >= 2, "accepted a game with fewer than 2 strategies");
   expect(s.x0.size() == n && finite_nonnegative(s.x0), "x0 is not a finite state of the game");
@@ -75,8 +77,9 @@ inline void check_scenario(const Scenario& s) {
   expect(std::isfinite(s.time.horizon) && s.time.horizon > 0.0, "bad horizon");
   expect(s.time.output_step > 0.0 && s.time.horizon / s.time.output_step <= 1e6, "bad rows");
   expect(s.meanfield.step > 0.0 && s.meanfield.step <= s.time.output_step, "bad meanfield.step");
-  expect(std::isfinite(s.rate.lambda) && s.rate.lambda > 0.0, "bad lambda");
-  expect(s.agents.N >= 1 && s.agents.tau > 0.0 && s.agents.control_step > 0.0, "bad agents");
+  expect(std::isfinite(initial_lambda(s.rate)) && initial_lambda(s.rate) > 0.0, "bad lambda");
+  expect(s.agents.N >= 1 && s.agents.control_step > 0.0, "bad agents");
+  expect(s.agents.method != AgentMethod::kTauLeap || s.agents.tau > 0.0, "bad tau");
   expect(s.ensemble.replicates >= 1 && s.validate.replicates >= 2, "bad replicates");
   expect(!s.name.empty() && s.name.find('/') == std::string::npos, "bad name");
 }
@@ -90,7 +93,8 @@ inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
   // M may overflow for a huge rho on a game whose payoffs never differ, unless Algorithm 1 is
   // to use it (the loader checks that case).
   expect(a.M >= 0.0 && std::isfinite(a.d_max), "M is NaN or negative, or d_max is not finite");
-  expect(std::isfinite(a.M) || s.rate.policy != "algorithm1" || s.rate.M.has_value(),
+  const auto* paper = std::get_if<Algorithm1Spec>(&s.rate);
+  expect(std::isfinite(a.M) || paper == nullptr || paper->M.has_value(),
          "Algorithm 1's M overflows");
   for (const Vector& x : a.nash_equilibria)
     expect(x.size() == a.n && x.allFinite() && std::abs(x.sum() - 1.0) <= 1e-9,
@@ -124,8 +128,14 @@ inline Scenario tiny(Scenario s) {
       [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
   s.agents.N = std::min<Count>(s.agents.N, 50);
   s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
-  s.rate.lambda = std::min(s.rate.lambda, 10.0);
-  if (s.agents.method == "tau-leap") {  // leaps must divide the output and control steps
+  std::visit(
+      [](auto& spec) {
+        if constexpr (requires { spec.lambda; }) spec.lambda = std::min(spec.lambda, 10.0);
+        if constexpr (requires { spec.lambda_min; })
+          spec.lambda_min = std::min(spec.lambda_min, spec.lambda / 2.0);
+      },
+      s.rate);
+  if (s.agents.method == AgentMethod::kTauLeap) {  // leaps must divide the output and control steps
     s.agents.control_step = s.time.output_step;
     s.agents.tau = s.time.output_step / 10.0;
   }
@@ -152,14 +162,14 @@ inline void check_runs(const Scenario& scenario) {
   // An explicit step too large for the rates (lambda h far beyond 1) must be reported as such,
   // never returned as a path with negative shares (a past finding of this fuzzer).
   try {
-    const MeanfieldResult meanfield = solve_meanfield(s);
+    const MeanfieldResult meanfield = solve_meanfield(s, s.meanfield);
     check_path(meanfield.path, s.strategies(), 1e-9, "mean field");
   } catch (const RuntimeFailure& e) {
     expect(std::string(e.what()).find("left the state space") != std::string::npos,
            std::string("mean field failed without saying where: ") + e.what());
   }
   Engine engine = stream(s.agents.seed, 0);
-  const SimulationResult run = simulate_agents(s, engine);  // the scenario's method
+  const SimulationResult run = simulate_agents(s, s.agents, engine);  // the scenario's method
   check_path(run.path, s.strategies(), 1e-12, "simulation");
 }
 
@@ -178,7 +188,7 @@ inline bool exercise(std::string_view input) {
     check_rejection(e);
     return false;
   }
-  check_scenario(scenario);
+  check_loader_promises(scenario);
   check_switch_probabilities(scenario);
   if (scenario.strategies() > kMaxExercisedStrategies) return true;
   check_analysis(analyze(scenario.game, scenario.protocol, scenario.delays), scenario);

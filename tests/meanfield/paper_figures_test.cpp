@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/run.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {

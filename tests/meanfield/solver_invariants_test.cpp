@@ -9,6 +9,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/model/storage.hpp"
+#include "popsim/scenario/run.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {
@@ -32,13 +33,12 @@ void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
 // Also across rate changes, with delays on the step grid and off it.
 TEST(MeanfieldInvariants, MassIsConservedAndTransitNonNegative) {
   Scenario tuned_nongrid = four_strategy_nongrid(100.0);
-  tuned_nongrid.rate.policy = "algorithm1";
-  tuned_nongrid.rate.M = 0.02;  // small enough for 5 updates within the horizon
+  tuned_nongrid.rate = Algorithm1Spec{.M = 0.02};  // small enough for 5 updates in the horizon
   for (Scenario s : {paper_scenario(1.0, 100.0), paper_scenario(0.5, 100.0),
                      testing::fig3_scenario(100.0), four_strategy_nongrid(100.0), tuned_nongrid}) {
     const MeanfieldResult r = solve_meanfield(s);
     expect_conserved(r, s);
-    if (s.rate.M) {
+    if (const auto* paper = std::get_if<Algorithm1Spec>(&s.rate); paper && paper->M) {
       EXPECT_GE(r.lambda_updates.size(), 5u);
     }
   }
@@ -141,7 +141,8 @@ TEST(MeanfieldInvariants, RowsSitOnTheOutputGrid) {
   EXPECT_EQ(tenth.path.time(20), 2.0);
 }
 
-// A payoff map that is not finite: the failure names the time and the state.
+// A payoff map that is not finite: refused up front when the game itself says so (game.A);
+// when it only shows while solving, the failure names the time and the state.
 TEST(MeanfieldInvariants, NonFinitePayoffFailsWithTimeAndState) {
   Scenario s = paper_scenario(1.0, 5.0);
   Matrix A = Matrix::Zero(3, 3);
@@ -149,6 +150,12 @@ TEST(MeanfieldInvariants, NonFinitePayoffFailsWithTimeAndState) {
   s.game = Game::matrix(A, Vector::Zero(3));
   try {
     solve_meanfield(s);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "game.A");
+  }
+  try {
+    solve_meanfield(s, meanfield_options(s, s.meanfield));  // the solver without the checks
     FAIL() << "expected a RuntimeFailure";
   } catch (const RuntimeFailure& e) {
     const std::string what = e.what();
@@ -184,7 +191,7 @@ TEST(MeanfieldInvariants, InconsistentInputIsAnInputError) {
     solve_meanfield(s);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.where().key, "delays");
+    EXPECT_EQ(e.where().key, "delays.d");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/run.hpp"
 #include "test_scenarios.hpp"
 
 namespace popsim {
@@ -24,10 +25,7 @@ Scenario constant_payoff_scenario() {
   s.delays = Delays::uniform(2, 1.0);
   s.x0 = Vector(2);
   s.x0 << 0.8, 0.2;
-  s.rate.policy = "algorithm1";
-  s.rate.lambda = 1.0;
-  s.rate.M = 1.0;
-  s.rate.B = 0.0;
+  s.rate = Algorithm1Spec{.lambda = 1.0, .M = 1.0, .B = 0.0};
   s.time.horizon = 30.0;
   return s;
 }

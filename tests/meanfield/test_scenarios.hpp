@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim::testing {
@@ -19,7 +20,7 @@ inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
   s.delays = Delays::abs_diff(3, 1.0);
   s.x0 = Vector(3);
   s.x0 << 0.6, 0.3, 0.1;
-  s.rate.lambda = lambda;
+  s.rate = FixedRateSpec{lambda};
   s.time.horizon = horizon;
   s.time.output_step = 0.1;
   return s;
@@ -28,8 +29,7 @@ inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
 inline Scenario fig3_scenario(double horizon = 30.0) {
   Scenario s = paper_scenario(1.0, horizon);
   s.name = "fig3";
-  s.rate.policy = "algorithm1";
-  s.rate.delta = 0.25;
+  s.rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
   return s;
 }
 
@@ -61,7 +61,7 @@ inline Scenario four_strategy_nongrid(double horizon = 100.0) {
 }
 
 inline MeanfieldResult solve_with_step(const Scenario& s, double step) {
-  MeanfieldOptions options = meanfield_options(s);
+  MeanfieldOptions options = meanfield_options(s, s.meanfield);
   options.step = step;
   return solve_meanfield(s, options);
 }

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "popsim/core/error.hpp"
-#include "popsim/tuning/bench_spec.hpp"
+#include "popsim/scenario/bench_file.hpp"
 
 namespace popsim {
 namespace {
@@ -20,12 +20,12 @@ TEST(BenchFile, TinyBenchCasesAreGameMajorWithTheBenchSettings) {
   ASSERT_EQ(spec.cases.size(), 4u);
   EXPECT_EQ(spec.cases[1].game, "rps");
   EXPECT_EQ(spec.cases[1].policy, "fixed-0.2");
-  EXPECT_EQ(spec.cases[1].scenario.rate.policy, "fixed");
-  EXPECT_DOUBLE_EQ(spec.cases[1].scenario.rate.lambda, 0.2);
-  EXPECT_DOUBLE_EQ(spec.cases[0].scenario.time.horizon, 300.0);  // the bench's horizon
-  EXPECT_DOUBLE_EQ(spec.cases[2].scenario.time.horizon, 200.0);  // the game's own override
-  EXPECT_DOUBLE_EQ(spec.cases[2].scenario.meanfield.step, 0.1);
-  EXPECT_EQ(spec.cases[3].scenario.agents.N, 2000);
+  ASSERT_TRUE(std::holds_alternative<FixedRateSpec>(spec.cases[1].problem.rate));
+  EXPECT_DOUBLE_EQ(std::get<FixedRateSpec>(spec.cases[1].problem.rate).lambda, 0.2);
+  EXPECT_DOUBLE_EQ(spec.cases[0].problem.time.horizon, 300.0);  // the bench's horizon
+  EXPECT_DOUBLE_EQ(spec.cases[2].problem.time.horizon, 200.0);  // the game's own override
+  EXPECT_DOUBLE_EQ(spec.cases[2].meanfield.step, 0.1);
+  EXPECT_EQ(spec.cases[3].agents.N, 2000);
   EXPECT_EQ(spec.agents.replicates, 2);
   EXPECT_DOUBLE_EQ(spec.thresholds.transit, 0.001);
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "popsim/core/error.hpp"
+#include "popsim/scenario/load.hpp"
 
 namespace popsim {
 namespace {
@@ -30,7 +31,7 @@ TEST(Scenario, DefaultsOfTheContract) {
   EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.25);
   EXPECT_DOUBLE_EQ(s.delays.d(0, 2), 2.0);
   EXPECT_DOUBLE_EQ(s.x0[1], 1.0 / 3.0);
-  EXPECT_EQ(s.rate.policy, "fixed");
+  EXPECT_TRUE(std::holds_alternative<FixedRateSpec>(s.rate));
   EXPECT_DOUBLE_EQ(s.time.horizon, 30.0);
   EXPECT_DOUBLE_EQ(s.time.output_step, 0.1);
   EXPECT_DOUBLE_EQ(s.meanfield.step, 0.01);
@@ -73,9 +74,9 @@ N = [100, 1000]
   EXPECT_EQ(s.game.kind(), "matrix");
   EXPECT_EQ(s.protocol.kind(), "smith");
   EXPECT_DOUBLE_EQ(s.delays.d(1, 0), 2.0);
-  EXPECT_EQ(s.rate.policy, "algorithm1");
-  EXPECT_DOUBLE_EQ(*s.rate.M, 3.0);
-  EXPECT_FALSE(s.rate.B.has_value());
+  ASSERT_TRUE(std::holds_alternative<Algorithm1Spec>(s.rate));
+  EXPECT_DOUBLE_EQ(*std::get<Algorithm1Spec>(s.rate).M, 3.0);
+  EXPECT_FALSE(std::get<Algorithm1Spec>(s.rate).B.has_value());
   EXPECT_EQ(s.agents.N, 1000000);
   EXPECT_TRUE(s.ensemble.present);
   EXPECT_EQ(s.validate.N.size(), 2u);
@@ -99,7 +100,7 @@ TEST(Scenario, OverridesWinAndAreTyped) {
   EXPECT_EQ(s.agents.N, 1000000);
   EXPECT_EQ(s.protocol.kind(), "bnn");
   EXPECT_DOUBLE_EQ(s.x0[0], 0.5);
-  EXPECT_DOUBLE_EQ(s.rate.lambda, 0.5);
+  EXPECT_DOUBLE_EQ(initial_lambda(s.rate), 0.5);
 }
 
 // 2 * 10^6 output rows: refused by default (the message names --force), accepted with the
@@ -151,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"wrong_type", kMinimal + "[agents]\nN = \"many\"\n", 4, "agents.N", "whole number"},
         BadCase{"negative_delay",
                 kMinimal + "[delays]\nkind = \"matrix\"\nd = [[0,1,1],[1,0,-1],[1,1,0]]\n", 5,
-                "delays.d", ">= 0"},
+                "delays.d[1][2]", ">= 0"},
         BadCase{"nan_delay", kMinimal + "[delays]\nkind = \"uniform\"\nvalue = nan\n", 5,
                 "delays.value", "finite"},
         BadCase{"inadmissible_rho", kMinimal + "[protocol]\nrho = 0.3\n", 4, "protocol.rho",

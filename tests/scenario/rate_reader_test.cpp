@@ -3,8 +3,9 @@
 
 #include <string>
 
-#include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/analysis/rate_policy.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/scenario/load.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim {

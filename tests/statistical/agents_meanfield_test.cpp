@@ -12,6 +12,7 @@
 #include "../agents/test_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/run.hpp"
 
 namespace popsim {
 namespace {
@@ -26,7 +27,7 @@ TEST(AgentsMeanField, Fig1WithTenToTheFiveAgentsFollowsTheMeanField) {
   const Scenario s = testing::paper_fig1(100000, 30.0);
   const MeanfieldResult meanfield = solve_meanfield(s);
   Engine rng = stream(1, 0);
-  const SimulationResult agents = simulate_exact(s, rng);
+  const SimulationResult agents = simulate_exact(s, s.agents, rng);
   ASSERT_EQ(agents.path.rows(), 301);
   ASSERT_EQ(meanfield.path.rows(), agents.path.rows());
   for (Index r = 0; r < agents.path.rows(); ++r)
@@ -48,7 +49,7 @@ TEST(AgentsMeanField, AWrongRevisionScaleIsFarOff) {
   const MeanfieldResult meanfield = solve_meanfield(s);
   s.protocol = Protocol{Smith{0.3}};
   Engine rng = stream(1, 0);
-  EXPECT_GT(sup_distance(simulate_exact(s, rng).path, meanfield.path), 0.05);
+  EXPECT_GT(sup_distance(simulate_exact(s, s.agents, rng).path, meanfield.path), 0.05);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace {
 TEST(AgentsPolicy, Fig3LowersLambdaAndEmptiesTheTransit) {
   const Scenario s = testing::paper_fig3(10000, 30.0);
   Engine rng = stream(1, 0);
-  const SimulationResult result = simulate_exact(s, rng);
+  const SimulationResult result = simulate_exact(s, s.agents, rng);
   ASSERT_GE(result.lambda_updates.size(), 2u);
   EXPECT_EQ(result.lambda_updates.front().lambda, 1.0);
   // Algorithm 1 cannot act before t = 2 d_max = 4.

@@ -75,9 +75,11 @@ std::vector<std::vector<double>> sample(const Scenario& s, const Simulate& simul
 }
 
 void expect_same_law(const Scenario& s, const std::vector<Index>& rows, int replicates) {
-  const Simulate exact = [](const Scenario& sc, Engine& e) { return simulate_exact(sc, e); };
+  const Simulate exact = [](const Scenario& sc, Engine& e) {
+    return simulate_exact(sc, sc.agents, e);
+  };
   const Simulate reference = [](const Scenario& sc, Engine& e) {
-    return simulate_reference(sc, e);
+    return simulate_reference(sc, sc.agents, e);
   };
   const auto a = sample(s, exact, 1001, replicates, rows);
   const auto b = sample(s, reference, 2002, replicates, rows);
@@ -115,6 +117,13 @@ TEST(AgentsSameLaw, BnnWithAZeroDelayPair) {
   s.delays.d(0, 1) = 0.0;  // 1 -> 2 joins at once
   s.delays.d(2, 0) = 0.35;
   expect_same_law(s, {5, 20, 50}, 3000);
+}
+
+TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = "smith-power";
+  s.protocol = Protocol{SmithPower{0.08, 2.0}};  // rho_max = 0.1 on the paper's game
+  expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
 }  // namespace

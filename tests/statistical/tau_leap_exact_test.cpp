@@ -17,6 +17,7 @@
 #include "../agents/test_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
+#include "popsim/scenario/run.hpp"
 
 namespace popsim {
 namespace {
@@ -60,7 +61,7 @@ std::vector<Moments> moments(const Scenario& s, const Simulate& simulate, std::u
 
 void expect_same_means(const Scenario& leap, const Simulate& simulate, std::uint64_t seed) {
   Scenario exact = leap;
-  exact.agents.method = "exact";
+  exact.agents.method = AgentMethod::kExact;
   const std::vector<Index> rows = {20, 50, 100};  // t = 2, 5, 10
   const std::vector<Moments> a = moments(exact, simulate_agents_fn(), 101, rows);
   const std::vector<Moments> b = moments(leap, simulate, seed, rows);
@@ -78,7 +79,7 @@ void expect_same_means(const Scenario& leap, const Simulate& simulate, std::uint
 
 Scenario fig1_leap(double tau) {
   Scenario s = testing::paper_fig1(100000, 10.0);
-  s.agents.method = "tau-leap";
+  s.agents.method = AgentMethod::kTauLeap;
   s.agents.tau = tau;
   return s;
 }
@@ -91,7 +92,9 @@ TEST(TauLeapExact, FirstOrderMeansAgreeWithTheExactMethodAtTenToTheFive) {
   expect_same_means(
       fig1_leap(0.001),
       [](const Scenario& s, Engine& e) {
-        return simulate_tau_leap(s, e, {}, TauLeapScheme::kFirstOrder);
+        AgentSpec first_order = s.agents;
+        first_order.scheme = TauLeapScheme::kFirstOrder;
+        return simulate_tau_leap(s, first_order, e);
       },
       303);
 }

@@ -11,6 +11,7 @@
 #include "../agents/test_scenarios.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/scenario/run.hpp"
 
 namespace popsim {
 namespace {
@@ -29,7 +30,7 @@ double sup_error(const Trajectory& agents, const Trajectory& meanfield) {
 
 Scenario fig1_tau_leap(Count population, double tau, double output_step) {
   Scenario s = testing::paper_fig1(population, 30.0);
-  s.agents.method = "tau-leap";
+  s.agents.method = AgentMethod::kTauLeap;
   s.agents.tau = tau;
   s.time.output_step = output_step;
   s.agents.control_step = output_step;  // lambda is fixed: the control step is immaterial
@@ -49,9 +50,10 @@ double observed_order(const std::vector<double>& taus, TauLeapScheme scheme, std
   const Trajectory meanfield = fine_meanfield(fig1_tau_leap(1, taus.front(), 0.2));
   std::vector<double> log_tau, log_error;
   for (std::size_t k = 0; k < taus.size(); ++k) {
-    const Scenario s = fig1_tau_leap(1'000'000'000'000, taus[k], 0.2);
+    Scenario s = fig1_tau_leap(1'000'000'000'000, taus[k], 0.2);
+    s.agents.scheme = scheme;
     Engine rng = stream(seed, k);
-    const double error = sup_error(simulate_tau_leap(s, rng, {}, scheme).path, meanfield);
+    const double error = sup_error(simulate_tau_leap(s, s.agents, rng).path, meanfield);
     ::testing::Test::RecordProperty("error_tau_" + std::to_string(taus[k]), std::to_string(error));
     log_tau.push_back(std::log(taus[k]));
     log_error.push_back(std::log(error));
@@ -101,7 +103,7 @@ TEST(TauLeapMeanField, MidpointSchemeHasBiasOfOrderTwo) {
 TEST(TauLeapMeanField, TenToTheNineAgentsStayWithinOneThousandth) {
   Scenario s = fig1_tau_leap(1'000'000'000, 0.05, 0.1);
   Engine rng = stream(1, 0);
-  const double error = sup_error(simulate_tau_leap(s, rng).path, fine_meanfield(s));
+  const double error = sup_error(simulate_tau_leap(s, s.agents, rng).path, fine_meanfield(s));
   ::testing::Test::RecordProperty("sup_error", std::to_string(error));
   EXPECT_LT(error, 1e-3);
 }

@@ -6,6 +6,7 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
+#include "popsim/io/validation_csv.hpp"
 
 namespace popsim {
 namespace {

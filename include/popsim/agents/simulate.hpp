@@ -1,30 +1,62 @@
-// One stochastic run of N agents (DESIGN.md section 2): the exact count-based simulator and the
-// per-agent reference it is checked and benchmarked against. Both have exactly the law of the
-// model for every N; they differ only in cost.
+// One stochastic run of N agents: the exact count-based simulator, the per-agent reference it is
+// checked and benchmarked against, and tau-leaping (tau_leap.hpp). The exact and the reference
+// simulator have exactly the law of the model for every N; they differ only in cost.
 //
 // Each agent in the game revises at the jumps of its own Poisson clock of rate lambda(t) and
 // switches i -> j with probability rho_ij(p), p = F(c / N) from the in-game counts c; the
 // switching agent is out of the game for exactly d_ij and then joins j (at once when d_ij = 0).
 // The rate policy observes x = c / N, p = F(x) and the share in transit at every
-// k * agents.control_step; the path records the state in force at every k * time.output_step
-// (events at that very time included).
+// k * control_step; the path records the state in force at every k * time.output_step (events at
+// that very time included).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
+#include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/trajectory.hpp"
+#include "popsim/model/problem.hpp"
 #include "popsim/model/rate/policy.hpp"
-#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
+
+// Which simulator runs the agents (a scenario's agents.method).
+enum class AgentMethod { kExact, kTauLeap };
+// "exact" or "tau-leap".
+std::string_view method_name(AgentMethod method);
+// The method called `name`; nullopt when there is none.
+std::optional<AgentMethod> method_named(std::string_view name);
+// "exact, tau-leap": for messages.
+inline constexpr const char* kAgentMethodNames = "exact, tau-leap";
+
+// Which rates a tau leap uses: those at its start (first order in tau), or those at a predicted
+// midpoint state (midpoint leaping, second order; agents/detail/tau_leap_engine.hpp).
+enum class TauLeapScheme { kFirstOrder, kMidpoint };
+
+// The agent simulators' settings (a scenario's [agents] section).
+struct AgentSpec {
+  Count N = 100000;
+  std::uint64_t seed = 1;  // master seed: replicate r of an ensemble draws from stream(seed, r)
+  AgentMethod method = AgentMethod::kExact;
+  double tau = 0.002;  // tau-leap step
+  TauLeapScheme scheme = TauLeapScheme::kMidpoint;
+  double control_step = 0.01;  // how often the rate policy observes the population
+};
+
+// One agent simulation to run: the problem and the simulators' settings.
+struct AgentRun {
+  Problem problem;
+  AgentSpec agents;
+};
 
 struct SimulationResult {
   Trajectory path;                         // shares of N: x (in game), y_to (in transit to i)
   std::vector<RateUpdate> lambda_updates;  // starting with [0, lambda_0]
-  std::uint64_t events = 0;                // switches + arrivals
+  std::uint64_t events = 0;                // switches + arrivals (tau-leap: agents moved)
   double wall_s = 0.0;                     // of the simulation loop alone
   bool interrupted = false;                // stopped by SimulationOptions::stop; path is partial
 };
@@ -36,26 +68,36 @@ struct SimulationOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// The exact simulator: in-game counts and one FIFO of arrival times per ordered pair. Draws
-// only from `engine` (popsim simulate passes stream(seed, 0), replicate r of an ensemble
-// stream(seed, r)). Throws InputError when the scenario cannot be simulated (N < 1, x0 of the
-// wrong size or off the simplex, non-positive steps) and RuntimeFailure when the switch rates
-// stop being finite (checked at every output and control time).
-SimulationResult simulate_exact(const Scenario& scenario, Engine& engine,
+// The simulator agents.method names. Draws only from `engine` (popsim simulate passes
+// stream(seed, 0), replicate r of an ensemble stream(seed, r)). Throws InputError for what
+// check_problem_structure and check_agents report, RuntimeFailure when the switch rates stop
+// being finite (checked at every output and control time, and every leap).
+SimulationResult simulate_agents(const Problem& problem, const AgentSpec& agents, Engine& engine,
+                                 const SimulationOptions& options = {});
+
+// The exact simulator: in-game counts and one FIFO of arrival times per ordered pair.
+SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                 const SimulationOptions& options = {});
 
 // The obvious per-agent implementation: every agent an object, its revision clock or its
 // transit end in one binary heap; every revision (also the null ones) is simulated. Slow,
 // simple, and the same law: the baseline of the benchmark and of the statistical tests.
-SimulationResult simulate_reference(const Scenario& scenario, Engine& engine,
+SimulationResult simulate_reference(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                     const SimulationOptions& options = {});
+
+// What the agent simulators refuse for this problem, keyed as in scenario files: N outside
+// 1..10^12, a control step that is not positive or gives 10^8 control points or more and, for
+// tau-leaping (tau_leap.hpp), a tau that does not divide the output and control steps or needs
+// too many leaps or transit slots.
+void check_agents(const Problem& problem, const AgentSpec& agents, Violations& out);
+
+// check_problem_structure and check_agents, throwing InputError for the first violation: what
+// every simulator checks before running (ensembles call it before starting their threads).
+void check_agent_inputs(const Problem& problem, const AgentSpec& agents);
 
 // Initial in-game counts: cumulative rounding, c_i = round(N X_i) - round(N X_{i-1}) with
 // X_i = x0_1 + ... + x0_i (X_n taken as 1), so that they sum to N exactly and
 // |c_i - N x0_i| < 1.
 CountVector initial_counts(const Vector& x0, Count population);
-
-// The checks simulate_exact and simulate_reference make before running.
-void check_simulation_inputs(const Scenario& scenario);
 
 }  // namespace popsim

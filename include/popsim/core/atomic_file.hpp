@@ -5,14 +5,9 @@
 #include <filesystem>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
-
 namespace popsim {
 
 // Creates missing parent folders. Throws RuntimeFailure when the file cannot be written.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
-
-// Pretty-printed JSON (2-space indent, trailing newline), written atomically.
-void write_json_atomically(const std::filesystem::path& path, const nlohmann::ordered_json& json);
 
 }  // namespace popsim

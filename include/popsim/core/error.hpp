@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace popsim {
 
@@ -26,6 +27,18 @@ class InputError : public std::runtime_error {
   InputLocation where_;
   std::string reason_;
 };
+
+// One thing wrong with an input, found by a check that knows nothing of files: the key path of
+// the value in the scenario's terms ("protocol.rho", "delays.d[2][0]") and what is allowed. The
+// scenario loader turns the key path into a file and line (scenario/check.hpp).
+struct Violation {
+  std::string key;
+  std::string message;
+};
+using Violations = std::vector<Violation>;
+
+// Throws InputError for the first violation, named by its key path; returns when there is none.
+void throw_first(const Violations& violations);
 
 // A failure found while running (a payoff map that produced NaN, say): not the user's typo,
 // but still reported with context rather than as a crash.

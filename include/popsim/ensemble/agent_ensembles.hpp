@@ -1,13 +1,13 @@
-// Ensembles of the exact agent simulator: what `popsim ensemble`, `popsim validate` and the
-// scaling benchmark run. Each scenario is one ensemble (a sweep point, a population size) with
-// its own agents.seed; all of them share one pool of `threads` threads.
+// Ensembles of agent simulations: what `popsim ensemble`, `popsim validate` and tune-bench run.
+// Each run is one ensemble (a sweep point, a population size) with its own agents.seed and
+// agents.method; all of them share one pool of `threads` threads.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "popsim/agents/simulate.hpp"
 #include "popsim/ensemble/ensemble.hpp"
-#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 
@@ -16,24 +16,25 @@ struct AgentEnsembles {
   std::uint64_t events = 0;            // switches + arrivals, over every replicate
 };
 
-// Throws InputError when a scenario cannot be simulated: what run_agent_ensembles checks
-// first, for callers that must know before they create anything (a checkpoint).
-void check_agent_ensembles(const std::vector<Scenario>& scenarios);
+// Throws InputError when a run cannot be simulated (check_agent_inputs): what
+// run_agent_ensembles checks first, for callers that must know before they create anything (a
+// checkpoint).
+void check_agent_ensembles(const std::vector<AgentRun>& runs);
 
-// Checks every scenario first (InputError before anything runs), then runs replicates[k]
-// replicates of scenarios[k], replicate r drawing from stream(scenarios[k].agents.seed, r).
+// Checks every run first (InputError before anything runs), then runs replicates[k]
+// replicates of runs[k], replicate r drawing from stream(runs[k].agents.seed, r).
 // A stop request (SIGINT) throws Interrupted.
-AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
+AgentEnsembles run_agent_ensembles(const std::vector<AgentRun>& runs,
                                    const std::vector<int>& replicates, int threads,
                                    Progress* progress = nullptr);
 // The same with finished replicates to keep and a callback per new one (checkpoints).
-AgentEnsembles run_agent_ensembles(const std::vector<Scenario>& scenarios,
+AgentEnsembles run_agent_ensembles(const std::vector<AgentRun>& runs,
                                    const std::vector<int>& replicates, int threads,
                                    BatchOptions options);
 
 // Bytes the stores of these ensembles will hold (ReplicateStore::bytes_needed on the output
-// grid of each scenario).
-std::size_t agent_ensembles_bytes(const std::vector<Scenario>& scenarios,
+// grid of each run).
+std::size_t agent_ensembles_bytes(const std::vector<AgentRun>& runs,
                                   const std::vector<int>& replicates);
 
 }  // namespace popsim

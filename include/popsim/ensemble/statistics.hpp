@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
-#include "popsim/io/trajectory_csv.hpp"
 
 namespace popsim {
 
@@ -50,9 +50,5 @@ struct EnsembleStatistics {
 // buffer per thread.
 EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const QuantityContext& context,
                                        int threads);
-
-// ensemble.csv: header t,quantity,mean,sd,q05,q50,q95; one line per (row, quantity), rows in
-// time order and quantities in trajectory column order.
-std::string ensemble_csv(const EnsembleStatistics& statistics);
 
 }  // namespace popsim

@@ -1,13 +1,15 @@
-// Pieces of summary.json shared by every command (INTERFACE.md, "Output files").
+// Pieces of summary.json shared by every command (docs/outputs.md lists every key), and writing
+// a JSON file.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/trajectory.hpp"
-#include "popsim/io/trajectory_csv.hpp"
 #include "popsim/model/rate/policy.hpp"
 #include "popsim/scenario/scenario.hpp"
 
@@ -23,5 +25,9 @@ nlohmann::ordered_json rate_updates_json(const std::vector<RateUpdate>& updates)
 // The last row of a trajectory as {"t": ..., "x1": ..., ..., "dist_ne": ...}; undefined
 // quantities are null.
 nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityContext& context);
+
+// Pretty-printed JSON (2-space indent, trailing newline), written atomically
+// (core/atomic_file.hpp).
+void write_json_atomically(const std::filesystem::path& path, const nlohmann::ordered_json& json);
 
 }  // namespace popsim

@@ -1,4 +1,4 @@
-// The mean-field delay differential equation (DESIGN.md section 1) in flux form:
+// The mean-field delay differential equation in flux form:
 //   phi_ji(s) = lambda(s) x_j(s) rho_ji(F(x(s)))  for s >= 0, 0 before,
 //   x_i'(t)   = sum_j phi_ji(t - d_ji) - sum_j phi_ij(t),
 //   y_ji(t)   = integral_{t - d_ji}^{t} phi_ji(s) ds,
@@ -7,7 +7,7 @@
 //
 // Method: classical Runge-Kutta 4 by the method of steps. Departures are integrated with the
 // stage fluxes; each step's departed mass goes into a history with a quartic rate profile
-// (history.hpp), and arrivals are read from it (rates at the stages, exact masses for the
+// (detail/history.hpp), and arrivals are read from it (rates at the stages, exact masses for the
 // update), so sum x + sum y is conserved to rounding error and y is a sum of non-negative
 // masses. The x dense output is the cubic Hermite interpolant. Steps land on the grid k * h, on
 // the output times, on the breakpoints (sums of up to `breakpoint_order` delays after t = 0
@@ -20,13 +20,14 @@
 #include <utility>
 #include <vector>
 
+#include "popsim/core/error.hpp"
 #include "popsim/core/trajectory.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
 #include "popsim/model/game.hpp"
+#include "popsim/model/problem.hpp"
 #include "popsim/model/protocol.hpp"
 #include "popsim/model/rate/policy.hpp"
-#include "popsim/scenario/scenario.hpp"
 
 namespace popsim {
 
@@ -86,11 +87,23 @@ struct MeanfieldResult {
   MeanfieldStats stats;
 };
 
-// Options from the scenario's [time] and [meanfield] sections.
-MeanfieldOptions meanfield_options(const Scenario& scenario);
+// The solver's setting a user chooses (a scenario's [meanfield] section).
+struct MeanfieldSpec {
+  double step = 0.01;  // the step grid; never more than the shortest positive delay
+};
 
-// The scenario's mean field on its output grid, with the policy of its [rate] section.
-MeanfieldResult solve_meanfield(const Scenario& scenario);
-MeanfieldResult solve_meanfield(const Scenario& scenario, const MeanfieldOptions& options);
+// The options for a problem's output grid with this step.
+MeanfieldOptions meanfield_options(const Problem& problem, const MeanfieldSpec& spec);
+
+// What the solver refuses for this problem, keyed as in scenario files: a step that is not
+// positive or exceeds time.output_step, fewer than 1e-9 or more than 10^9 steps to the horizon
+// (the step or the shortest positive delay, whichever is smaller), more than 10^7 steps of
+// history (the longest delay over the step).
+void check_meanfield(const Problem& problem, const MeanfieldSpec& spec, Violations& out);
+
+// The problem's mean field on its output grid, with the policy of its rate spec. Throws
+// InputError for what check_problem_structure and check_meanfield report.
+MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldSpec& spec);
+MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& options);
 
 }  // namespace popsim

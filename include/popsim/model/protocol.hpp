@@ -1,78 +1,45 @@
-// Revision protocols: given the in-game state x (not necessarily summing to 1, agents in
-// transit are out of the game) and payoffs p, the probability rho_ij that an agent playing i
-// switches to j != i at a revision opportunity. Staying has the remaining probability.
-// Definitions follow Sandholm, with shares taken among the agents in the game:
-//   smith     rho [p_j - p_i]_+
-//   bnn       rho [p_j - pbar]_+,  pbar = sum_k x_k p_k / s,  s = sum_k x_k
-//   pairwise  rho (x_j / s) [p_j - p_i]_+
-//   logit     exp(p_j / eta) / sum_k exp(p_k / eta)   (choosing i again means staying)
+// Revision protocols: given the in-game state x (not necessarily summing to 1: agents in transit
+// are out of the game) and payoffs p, the probability rho_ij that an agent playing i switches
+// to j != i at a revision opportunity; staying has the remaining probability.
+//
+// Each protocol is one file in model/protocols/ and everything about it is there:
+//   kName, kScaleKey            its name in scenario files (protocol.kind) and its scale's key
+//   describe(self, fields)      its parameters (core/parameters.hpp): read, checked, written
+//   scale()                     rho (or logit's eta); RevisionScale (protocols/common.hpp)
+//                               gives rho, its key and its scale() to the protocols that have it
+//   switch_probabilities()      the definition, as an n x n matrix
+//   pair_flux()                 optional: x_i rho_ij per pair for the mean field, when rho_ij
+//                               depends on p_i and p_j only (no matrix in the solver's loop)
+//   switching_functions(n)      where its rates have kinks (meanfield/detail/switching.hpp)
+//   kAlwaysAdmissible, kWorstAtVertices, unit_row_sum()
+//                               the admissibility bound (analysis/admissible.hpp): the largest
+//                               row sum at scale 1, and whether it peaks at a vertex of X_ext
+//   Kernel                      the agents' kernel (agents/detail/rate_kernels.hpp): total
+//                               switch weights and the choice of destination in O(n)
+// Adding a protocol: its file, its type in ProtocolModel below, tests and docs/scenario.md.
 #pragma once
 
-#include <algorithm>
-#include <cmath>
+#include <optional>
 #include <string>
-#include <type_traits>
+#include <string_view>
 #include <variant>
 
 #include "popsim/core/types.hpp"
+#include "popsim/model/protocols/bnn.hpp"
+#include "popsim/model/protocols/common.hpp"
+#include "popsim/model/protocols/logit.hpp"
+#include "popsim/model/protocols/pairwise.hpp"
+#include "popsim/model/protocols/smith.hpp"
+#include "popsim/model/protocols/smith_power.hpp"
 
 namespace popsim {
 
-inline double positive_part(double v) {
-  return v > 0.0 ? v : 0.0;
-}
-
-struct Smith {
-  double rho = 0.25;
-  void switch_probabilities(const Vector& /*x*/, const Vector& p, Matrix& out) const {
-    const Index n = p.size();
-    out.resize(n, n);
-    for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : rho * positive_part(p[j] - p[i]);
-  }
-};
-
-struct Bnn {
-  double rho = 0.25;
-  void switch_probabilities(const Vector& x, const Vector& p, Matrix& out) const {
-    const Index n = p.size();
-    const double s = x.sum();
-    const double pbar = s > 0.0 ? x.dot(p) / s : 0.0;
-    out.resize(n, n);
-    for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : rho * positive_part(p[j] - pbar);
-  }
-};
-
-struct Pairwise {
-  double rho = 0.25;
-  void switch_probabilities(const Vector& x, const Vector& p, Matrix& out) const {
-    const Index n = p.size();
-    const double s = x.sum();
-    out.resize(n, n);
-    for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j < n; ++j)
-        out(i, j) = (i == j || s <= 0.0) ? 0.0 : rho * (x[j] / s) * positive_part(p[j] - p[i]);
-  }
-};
-
-struct Logit {
-  double eta = 0.1;
-  void switch_probabilities(const Vector& /*x*/, const Vector& p, Matrix& out) const {
-    const Index n = p.size();
-    const double top = p.maxCoeff();  // subtract the maximum: exp never overflows
-    out.resize(n, n);
-    double total = 0.0;
-    for (Index j = 0; j < n; ++j) total += out(0, j) = std::exp((p[j] - top) / eta);
-    // Every row has the same choice probabilities; row 0 holds the weights until the end.
-    for (Index i = n - 1; i >= 0; --i)
-      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : out(0, j) / total;
-  }
-};
+// The registry: every protocol popsim knows, in the order the documentation lists them.
+using ProtocolModel = std::variant<Smith, Bnn, Pairwise, Logit, SmithPower>;
 
 class Protocol {
  public:
-  using Model = std::variant<Smith, Bnn, Pairwise, Logit>;
+  using Model = ProtocolModel;
 
   explicit Protocol(Model model) : model_(std::move(model)) {}
 
@@ -86,34 +53,32 @@ class Protocol {
   }
 
   bool is_smith() const { return std::holds_alternative<Smith>(model_); }
-  std::string kind() const;
-  // rho for smith, bnn and pairwise; eta for logit.
-  double scale() const;
+  // The name in scenario files: "smith", "bnn", ...
+  std::string kind() const {
+    return std::visit([](const auto& m) { return std::string(m.kName); }, model_);
+  }
+  // The key of the scale: "rho", or "eta" for logit.
+  const char* scale_key() const {
+    return std::visit([](const auto& m) { return m.kScaleKey; }, model_);
+  }
+  double scale() const {
+    return std::visit([](const auto& m) { return m.scale(); }, model_);
+  }
+  // Admissible at every scale (logit: its probabilities are a distribution).
+  bool always_admissible() const {
+    return std::visit([](const auto& m) { return m.kAlwaysAdmissible; }, model_);
+  }
   const Model& model() const { return model_; }
+  Model& model() { return model_; }
 
  private:
   Model model_;
 };
 
-inline std::string Protocol::kind() const {
-  struct Name {
-    const char* operator()(const Smith&) const { return "smith"; }
-    const char* operator()(const Bnn&) const { return "bnn"; }
-    const char* operator()(const Pairwise&) const { return "pairwise"; }
-    const char* operator()(const Logit&) const { return "logit"; }
-  };
-  return std::visit(Name{}, model_);
-}
+// "smith, bnn, pairwise, logit, smith-power": the registered names, for messages.
+std::string protocol_names();
 
-inline double Protocol::scale() const {
-  return std::visit(
-      [](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, Logit>)
-          return m.eta;
-        else
-          return m.rho;
-      },
-      model_);
-}
+// The protocol called `kind`, with its default parameters; nullopt when there is none.
+std::optional<Protocol> protocol_named(std::string_view kind);
 
 }  // namespace popsim

@@ -1,36 +1,22 @@
-// A scenario: one experiment as read from a TOML file (see INTERFACE.md and README.md for the
-// schema). Plain data, validated by the loader; nothing here knows about files afterwards
-// except `source` and `name`, which label the outputs.
+// A scenario: one experiment, as a scenario file describes it (docs/scenario.md). It is a Problem
+// (model/problem.hpp: game, protocol, delays, initial state, rate policy, output grid) plus a name
+// for its outputs, the settings of each engine, which parts `popsim run` runs, and where each
+// value came from. Plain data: build one in code or read one (scenario/load.hpp), check it
+// (scenario/check.hpp), and hand its parts to the engines.
 #pragma once
 
-#include <optional>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "popsim/agents/simulate.hpp"
+#include "popsim/core/error.hpp"
 #include "popsim/core/types.hpp"
-#include "popsim/model/delays.hpp"
-#include "popsim/model/game.hpp"
-#include "popsim/model/protocol.hpp"
-#include "popsim/model/rate/rate_spec.hpp"
+#include "popsim/meanfield/solver.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
-
-struct TimeSpec {
-  double horizon = 30.0;
-  double output_step = 0.1;
-};
-
-struct MeanfieldSpec {
-  double step = 0.01;
-};
-
-struct AgentsSpec {
-  Count N = 100000;
-  std::uint64_t seed = 1;
-  std::string method = "exact";  // "exact" | "tau-leap"
-  double tau = 0.002;
-  double control_step = 0.01;
-};
 
 struct EnsembleSpec {
   bool present = false;  // the file has an [ensemble] section (popsim run runs it)
@@ -43,23 +29,34 @@ struct ValidateSpec {
   int replicates = 32;
 };
 
-struct Scenario {
-  std::string name;    // output folder name; default: the file's stem
-  std::string source;  // path it was read from
+// Where each key of a scenario was given, so that a check's key path becomes a file and line.
+// Empty for a scenario built in code (messages then name the key path alone).
+struct ScenarioOrigin {
+  std::string file;
+  std::map<std::string, long> lines;  // dotted key or table -> its 1-based line in the file
+  std::set<std::string> overridden;   // keys given on the command line (--set)
+  // Values the file gave through another key: the delay matrix delays.d comes from
+  // delays.scale when delays.kind = "abs_diff", for instance.
+  std::map<std::string, std::string> aliases;
 
-  Game game = Game::rps(1.0, 2.0);
-  Protocol protocol{Smith{}};
-  Delays delays;
-  Vector x0;
+  // The location of key path `key` ("delays.d[2][0]" is looked up as delays.d): the line of the
+  // key, else of its nearest enclosing table, in `file`; or "command line" and "--set KEY".
+  InputLocation locate(const std::string& key) const;
+};
 
-  RateSpec rate;
-  TimeSpec time;
+struct Scenario : Problem {
+  std::string name = "scenario";  // output folder name; a file's default: its stem
+  std::string source;             // path it was read from ("" when built in code)
+
   MeanfieldSpec meanfield;
-  AgentsSpec agents;
+  AgentSpec agents;
   EnsembleSpec ensemble;
   ValidateSpec validate;
 
-  Index strategies() const { return game.size(); }
+  ScenarioOrigin origin;
+
+  // The problem and the agents' settings, as ensembles take them.
+  AgentRun agent_run() const { return {*this, agents}; }
 };
 
 // One `--set KEY=VALUE` override; VALUE is parsed as a TOML value (so 1e6, [0.5, 0.5], "smith").
@@ -75,13 +72,5 @@ struct ScenarioLimits {
   double max_output_rows = kDefaultOutputRows;  // time.horizon / time.output_step
   static ScenarioLimits forced() { return {kForcedOutputRows}; }
 };
-
-// Reads and validates a scenario; throws InputError naming file, line and key.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {},
-                       const ScenarioLimits& limits = {});
-// The same from text already in memory (`source` labels the messages).
-Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<Override>& overrides = {},
-                        const ScenarioLimits& limits = {});
 
 }  // namespace popsim

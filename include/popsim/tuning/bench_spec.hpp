@@ -1,5 +1,6 @@
 // A tune-bench file: which rate policies to compare on which games, with what thresholds,
-// horizon and agent ensemble (docs/tuning.md, "Bench files"). Plain data, checked when read.
+// horizon and agent ensemble (docs/tuning.md, "Bench files"). Plain data; read and checked by
+// load_bench (scenario/bench_file.hpp).
 #pragma once
 
 #include <cstdint>
@@ -7,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "popsim/agents/simulate.hpp"
 #include "popsim/core/types.hpp"
-#include "popsim/scenario/scenario.hpp"
+#include "popsim/meanfield/solver.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 
@@ -24,7 +27,7 @@ struct BenchAgents {
   Count N = 100000;
   int replicates = 4;
   std::uint64_t seed = 1;
-  std::optional<std::string> method;  // agents.method of every game (default: each file's)
+  std::optional<AgentMethod> method;  // agents.method of every game (default: each file's)
 };
 
 // One run: a game (its scenario file, with the bench's horizon, grid and agents) under one
@@ -32,7 +35,9 @@ struct BenchAgents {
 struct BenchCase {
   std::string game;    // the game's scenario name
   std::string policy;  // the policy's name in the bench file
-  Scenario scenario;
+  Problem problem;
+  MeanfieldSpec meanfield;
+  AgentSpec agents;
 };
 
 struct BenchSpec {
@@ -44,9 +49,5 @@ struct BenchSpec {
   std::vector<std::string> policies;  // in file order
   std::vector<BenchCase> cases;       // game-major: every policy on games[0], then games[1], ...
 };
-
-// Reads and checks a bench file; game files are relative to it. Throws InputError naming the
-// file, line and key (of the bench file, or of a game file).
-BenchSpec load_bench(const std::string& path);
 
 }  // namespace popsim

@@ -62,7 +62,4 @@ double least_squares_slope(const std::vector<double>& x, const std::vector<doubl
 // Rows in ascending N. The slope is fitted to log(sup_error_mean) against log N.
 ValidationVerdict judge_validation(const std::vector<ValidationRow>& rows, SlopeRange range = {});
 
-// validation.csv: header N,replicates,sup_error_mean,sup_error_ci95,mean_path_error.
-std::string validation_csv(const std::vector<ValidationRow>& rows);
-
 }  // namespace popsim

@@ -1,17 +1,15 @@
 #include "popsim/agents/detail/driver.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/simulate.hpp"
-#include "popsim/analysis/algorithm1_constants.hpp"
 
 namespace popsim {
 
-SimulationResult simulate_exact(const Scenario& scenario, Engine& engine,
+SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                 const SimulationOptions& options) {
-  check_simulation_inputs(scenario);
-  RatePolicy policy = make_rate_policy(scenario);
-  const CountVector initial = initial_counts(scenario.x0, scenario.agents.N);
-  return with_exact_engine(scenario, initial, policy.lambda(), engine, [&](auto& simulator) {
-    return run_on_grid(simulator, scenario, policy, options);
+  auto [policy, initial] = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
+  return with_exact_engine(problem, initial, policy.lambda(), engine, [&](auto& simulator) {
+    return run_on_grid(simulator, problem, agents, policy, options);
   });
 }
 

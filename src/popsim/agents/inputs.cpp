@@ -1,47 +1,62 @@
+// What every agent simulator checks before running, and the initial counts.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/parameters.hpp"
 
 namespace popsim {
-
 namespace {
 
-// Enough rows for any sensible run; more would only exhaust memory.
+constexpr Count kMaxAgents = 1'000'000'000'000;  // 10^12: counts stay exact in a double
+// Enough output rows and control points for any sensible run; more would only exhaust memory
+// or time.
 constexpr double kMaxGridPoints = 1e8;
-
-void require(bool ok, const Scenario& scenario, const std::string& key, const std::string& what) {
-  if (!ok) throw InputError(InputLocation{scenario.source, 0, key}, what);
-}
-
-void check_step(const Scenario& scenario, const std::string& key, double step) {
-  require(std::isfinite(step) && step > 0.0, scenario, key, "must be a positive number");
-  require(scenario.time.horizon / step < kMaxGridPoints, scenario, key,
-          "gives more than 1e8 points up to time.horizon; use a larger step");
-}
 
 }  // namespace
 
-void check_simulation_inputs(const Scenario& scenario) {
-  const Index n = scenario.strategies();
-  require(scenario.agents.N >= 1, scenario, "agents.N", "must be at least 1");
-  require(std::isfinite(scenario.time.horizon) && scenario.time.horizon >= 0.0, scenario,
-          "time.horizon", "must be a finite number >= 0");
-  check_step(scenario, "time.output_step", scenario.time.output_step);
-  check_step(scenario, "agents.control_step", scenario.agents.control_step);
-  require(scenario.x0.size() == n, scenario, "initial.x",
-          "must have one entry per strategy (" + std::to_string(n) + ")");
-  require((scenario.x0.array() >= 0.0).all() && std::abs(scenario.x0.sum() - 1.0) <= 1e-9, scenario,
-          "initial.x", "must be non-negative and sum to 1");
-  require(std::isfinite(scenario.rate.lambda) && scenario.rate.lambda >= 0.0, scenario,
-          "rate.lambda", "must be a finite number >= 0");
-  require(scenario.delays.size() == n, scenario, "delays",
-          "must be an n x n matrix for n = " + std::to_string(n));
-  require((scenario.delays.d.array() >= 0.0).all() && scenario.delays.d.allFinite(), scenario,
-          "delays", "must be finite and non-negative");
+std::string_view method_name(AgentMethod method) {
+  return method == AgentMethod::kTauLeap ? "tau-leap" : "exact";
+}
+
+std::optional<AgentMethod> method_named(std::string_view name) {
+  if (name == "exact") return AgentMethod::kExact;
+  if (name == "tau-leap") return AgentMethod::kTauLeap;
+  return std::nullopt;
+}
+
+void check_agents(const Problem& problem, const AgentSpec& agents, Violations& out) {
+  if (agents.N < 1 || agents.N > kMaxAgents)
+    out.push_back(
+        {"agents.N", fmt::format("must be a whole number in 1..10^12, got {}", agents.N)});
+  const std::size_t before = out.size();
+  RangeCheck("agents", out).positive("control_step", agents.control_step);
+  if (out.size() == before) {
+    const double points = problem.time.horizon / agents.control_step;
+    if (!(points < kMaxGridPoints))
+      out.push_back({"agents.control_step",
+                     fmt::format("gives {:.3g} control points to time.horizon; fewer than 10^8 "
+                                 "are allowed",
+                                 points)});
+  }
+  if (problem.time.output_step > 0.0 &&
+      !(problem.time.horizon / problem.time.output_step < kMaxGridPoints))
+    out.push_back(
+        {"time.output_step", "gives more than 1e8 points up to time.horizon; use a larger step"});
+  if (agents.method == AgentMethod::kTauLeap && out.size() == before)
+    check_tau_leap(problem, agents, out);
+}
+
+void check_agent_inputs(const Problem& problem, const AgentSpec& agents) {
+  Violations problems;
+  check_problem_structure(problem, problems);
+  if (problems.empty()) check_agents(problem, agents, problems);
+  throw_first(problems);
 }
 
 CountVector initial_counts(const Vector& x0, Count population) {

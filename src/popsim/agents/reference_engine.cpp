@@ -3,15 +3,15 @@
 #include <limits>
 
 #include "popsim/agents/detail/driver.hpp"
+#include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/simulate.hpp"
-#include "popsim/analysis/algorithm1_constants.hpp"
 #include "popsim/core/error.hpp"
 
 namespace popsim {
 
-ReferenceEngine::ReferenceEngine(const Scenario& scenario, const CountVector& initial,
-                                 double lambda, Engine& rng)
-    : scenario_(scenario),
+ReferenceEngine::ReferenceEngine(const Problem& problem, const CountVector& initial, double lambda,
+                                 Engine& rng)
+    : problem_(problem),
       rng_(&rng),
       counts_(initial),
       x_(initial.size()),
@@ -19,7 +19,7 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, const CountVector& in
       lambda_(lambda) {
   const Count population = initial.sum();
   if (population >= static_cast<Count>(std::numeric_limits<std::uint32_t>::max()))
-    throw InputError(InputLocation{scenario.source, 0, "agents.N"},
+    throw InputError(InputLocation{"", 0, "agents.N"},
                      "the per-agent reference simulator handles fewer than 2^32 agents");
   agents_.reserve(static_cast<std::size_t>(population));
   for (Index i = 0; i < initial.size(); ++i)
@@ -56,8 +56,8 @@ AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
   const Index from = a.strategy;
   const double population = static_cast<double>(agents_.size());
   for (Index k = 0; k < x_.size(); ++k) x_[k] = static_cast<double>(counts_[k]) / population;
-  scenario_.game.payoff(x_, p_);
-  scenario_.protocol.switch_probabilities(x_, p_, switch_probabilities_);
+  problem_.game.payoff(x_, p_);
+  problem_.protocol.switch_probabilities(x_, p_, switch_probabilities_);
   double u = uniform01(*rng_);
   Index to = -1;
   for (Index j = 0; j < x_.size() && to < 0; ++j) {
@@ -70,7 +70,7 @@ AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
   }
   --counts_[from];
   a.strategy = static_cast<std::int32_t>(to);
-  const double delay = scenario_.delays.d(from, to);
+  const double delay = problem_.delays.d(from, to);
   if (delay > 0.0) {
     a.in_transit = true;
     ++in_transit_;
@@ -103,13 +103,11 @@ void ReferenceEngine::in_transit_to(CountVector& out) const {
     if (a.in_transit) ++out[a.strategy];
 }
 
-SimulationResult simulate_reference(const Scenario& scenario, Engine& engine,
+SimulationResult simulate_reference(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                     const SimulationOptions& options) {
-  check_simulation_inputs(scenario);
-  RatePolicy policy = make_rate_policy(scenario);
-  const CountVector initial = initial_counts(scenario.x0, scenario.agents.N);
-  ReferenceEngine simulator(scenario, initial, policy.lambda(), engine);
-  return run_on_grid(simulator, scenario, policy, options);
+  auto [policy, initial] = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
+  ReferenceEngine simulator(problem, initial, policy.lambda(), engine);
+  return run_on_grid(simulator, problem, agents, policy, options);
 }
 
 }  // namespace popsim

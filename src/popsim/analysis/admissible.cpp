@@ -1,5 +1,5 @@
 // The largest admissible revision scale: the protocol's switch probabilities out of every
-// strategy must sum to at most 1 on all of X_ext (paper eq. 8). For smith, bnn and pairwise the
+// strategy must sum to at most 1 on all of X_ext (paper eq. 8). For every protocol but logit the
 // probabilities are rho times a scale-free function r_ij(x), so rho_max = 1 / sup max_i
 // sum_j r_ij(x). Where the supremum sits at a vertex of X_ext it is computed exactly there;
 // otherwise it is the maximum over a deterministic lattice sample of X_ext followed by a local
@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/admissible.hpp"
 #include "popsim/core/error.hpp"
 #include "sampling.hpp"
 
@@ -20,67 +20,30 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The same protocol at scale 1.
-Protocol unit_scale(const Protocol& protocol) {
-  return std::visit(
-      [](auto m) {
-        if constexpr (!std::is_same_v<decltype(m), Logit>) m.rho = 1.0;
-        return Protocol(m);
-      },
-      protocol.model());
-}
-
-// Largest row sum of the unit protocol with the in-game shares x facing payoffs p, in O(n)
-// rather than by forming the n x n matrix (the vertex scans were O(n^3), seconds for n = 1000):
-// every term [p_j - p_i]_+ of smith and pairwise is largest for the i of the lowest payoff, and
-// bnn's rows differ only in the term [p_i - pbar]_+ they leave out, smallest for that i too.
-struct LargestRowSum {
-  const Vector& x;
-  const Vector& p;
-  Matrix& work;
-  Index low;  // a strategy of the lowest payoff
-
-  double operator()(const Smith&) const {
-    double sum = 0.0;
-    for (Index j = 0; j < p.size(); ++j) sum += positive_part(p[j] - p[low]);
-    return sum;
-  }
-  double operator()(const Pairwise&) const {
-    const double s = x.sum();
-    if (s <= 0.0) return 0.0;
-    double sum = 0.0;
-    for (Index j = 0; j < p.size(); ++j) sum += (x[j] / s) * positive_part(p[j] - p[low]);
-    return sum;
-  }
-  double operator()(const Bnn&) const {
-    const double s = x.sum();
-    const double pbar = s > 0.0 ? x.dot(p) / s : 0.0;
-    double sum = 0.0;
-    for (Index j = 0; j < p.size(); ++j)
-      if (j != low) sum += positive_part(p[j] - pbar);
-    return sum;
-  }
-  double operator()(const Logit& logit) const {
-    logit.switch_probabilities(x, p, work);
-    return work.rowwise().sum().maxCoeff();
-  }
-};
-
-double max_row_sum(const Protocol& unit, const Vector& shares, const Vector& p, Matrix& work) {
+// Largest row sum of the protocol at scale 1 with the in-game shares x facing payoffs p, in
+// O(n) rather than by forming the n x n matrix (the vertex scans were O(n^3), seconds for
+// n = 1000): each protocol's unit_row_sum knows which row is largest.
+double max_row_sum(const Protocol& protocol, const Vector& shares, const Vector& p) {
   if (!p.allFinite())
     throw RuntimeFailure("the payoff map is not finite on X_ext (admissible scale analysis)");
   Index low = 0;
   p.minCoeff(&low);
-  return std::visit(LargestRowSum{shares, p, work, low}, unit.model());
+  return std::visit(
+      [&](const auto& m) {
+        if constexpr (std::decay_t<decltype(m)>::kAlwaysAdmissible)
+          return 0.0;
+        else
+          return m.unit_row_sum(shares, p, low);
+      },
+      protocol.model());
 }
 
 // The worst state the agents of x can face: F at x itself (when anybody is in the game) and,
 // for the shares x / s, the limit s -> 0 where the payoffs tend to F(0).
-double worst_at(const Game& game, const Protocol& unit, const Vector& x, const Vector& p0,
-                Matrix& work) {
+double worst_at(const Game& game, const Protocol& protocol, const Vector& x, const Vector& p0) {
   const double s = x.sum();
   if (s <= 0.0) return 0.0;
-  return std::max(max_row_sum(unit, x, game.payoff(x), work), max_row_sum(unit, x, p0, work));
+  return std::max(max_row_sum(protocol, x, game.payoff(x)), max_row_sum(protocol, x, p0));
 }
 
 // max |F| over the vertices of X_ext: the size of the payoffs.
@@ -91,32 +54,35 @@ double payoff_size(const Game& game) {
   return size;
 }
 
-// Smith's row sum sum_j [p_j - p_i]_+ peaks at a vertex of X_ext when F is linear (convex
-// piecewise linear in x) and for congestion games with beta >= 0 (p_j depends on x_j alone and
-// decreases in it, so x = e_i makes p_i smallest and every other p_j largest at once).
+// Where the protocol says so (Smith: its row sums are convex in p and increasing in every gain),
+// the largest row sum peaks at a vertex of X_ext when F is linear (convex in x) and for
+// congestion games with beta >= 0 (p_j depends on x_j alone and decreases in it, so x = e_i makes
+// p_i smallest and every other p_j largest at once).
 bool vertices_are_exact(const Game& game, const Protocol& protocol) {
-  if (!protocol.is_smith()) return false;
+  const bool at_vertices =
+      std::visit([](const auto& m) { return m.kWorstAtVertices; }, protocol.model());
+  if (!at_vertices) return false;
   if (game.is_linear()) return true;
   const auto& congestion = std::get<CongestionGame>(game.model());
   return (congestion.beta.array() >= 0.0).all() && congestion.exponent > 0.0;
 }
 
-double max_over_vertices(const Game& game, const Protocol& unit, Matrix& work) {
+double max_over_vertices(const Game& game, const Protocol& protocol) {
   double worst = 0.0;
   for (const Vector& x : detail::extended_vertices(game.size()))
-    worst = std::max(worst, max_row_sum(unit, x, game.payoff(x), work));
+    worst = std::max(worst, max_row_sum(protocol, x, game.payoff(x)));
   return worst;
 }
 
 // Moves of the pattern search: +-h along every e_i and along every e_i - e_j, kept in X_ext.
-bool best_move(const Game& game, const Protocol& unit, const Vector& p0, double h, Vector& x,
-               double& value, Matrix& work) {
+bool best_move(const Game& game, const Protocol& protocol, const Vector& p0, double h, Vector& x,
+               double& value) {
   const Index n = x.size();
   Vector best = x;
   double best_value = value;
   const auto consider = [&](const Vector& y) {
     if ((y.array() < 0.0).any() || y.sum() > 1.0) return;
-    const double v = worst_at(game, unit, y, p0, work);
+    const double v = worst_at(game, protocol, y, p0);
     if (v > best_value) {
       best_value = v;
       best = y;
@@ -134,48 +100,50 @@ bool best_move(const Game& game, const Protocol& unit, const Vector& p0, double 
   return true;
 }
 
-double refine(const Game& game, const Protocol& unit, const Vector& p0, Vector x, double value,
-              Matrix& work) {
+double refine(const Game& game, const Protocol& protocol, const Vector& p0, Vector x,
+              double value) {
   double h = 0.05;
   for (int iteration = 0; iteration < 400 && h > 1e-10; ++iteration)
-    if (!best_move(game, unit, p0, h, x, value, work)) h *= 0.5;
+    if (!best_move(game, protocol, p0, h, x, value)) h *= 0.5;
   return value;
 }
 
-// The sample: the lattice of X_ext (analysis_sampling.hpp) within about 10^8 flops, then a
+// The sample: the lattice of X_ext (sampling.hpp) within about 10^8 flops, then a
 // pattern search from the 4 best states when n <= 12 (its moves cost O(n^4) per step).
-double max_over_sample(const Game& game, const Protocol& unit, Matrix& work) {
+double max_over_sample(const Game& game, const Protocol& protocol) {
   const Index n = game.size();
   const double square = static_cast<double>(n) * static_cast<double>(n);
   const auto budget = static_cast<std::size_t>(std::clamp(1e8 / square, 3.0, 20000.0));
   const Vector p0 = game.payoff(Vector::Zero(n));
   std::vector<std::pair<double, Vector>> scored;
   for (const Vector& x : detail::extended_state_sample(n, budget))
-    scored.emplace_back(worst_at(game, unit, x, p0, work), x);
+    scored.emplace_back(worst_at(game, protocol, x, p0), x);
   const auto by_value = [](const auto& a, const auto& b) { return a.first > b.first; };
   std::stable_sort(scored.begin(), scored.end(), by_value);
   // The vertices through worst_at as well: at x = 0 nobody is in the game and only the limits
   // s -> 0 count (bnn's and pairwise's values at s = 0 itself are conventions).
   double worst = scored.front().first;
   for (const Vector& x : detail::extended_vertices(n))
-    worst = std::max(worst, worst_at(game, unit, x, p0, work));
+    worst = std::max(worst, worst_at(game, protocol, x, p0));
   if (n > 12) return worst;
   for (std::size_t k = 0; k < std::min<std::size_t>(4, scored.size()); ++k)
-    worst = std::max(worst, refine(game, unit, p0, scored[k].second, scored[k].first, work));
+    worst = std::max(worst, refine(game, protocol, p0, scored[k].second, scored[k].first));
   return worst;
 }
 
 }  // namespace
 
+bool scale_is_admissible(double scale, double rho_max) {
+  return scale <= rho_max * (1.0 + 1e-12);
+}
+
 AdmissibleScale admissible_scale(const Game& game, const Protocol& protocol) {
   // Logit probabilities are a distribution over all strategies for every eta.
-  if (std::holds_alternative<Logit>(protocol.model()) || game.size() == 0) return {kInfinity, true};
-  const Protocol unit = unit_scale(protocol);
-  Matrix work;
+  if (protocol.always_admissible() || game.size() == 0) return {kInfinity, true};
   AdmissibleScale result;
   result.exact = vertices_are_exact(game, protocol);
   const double worst =
-      result.exact ? max_over_vertices(game, unit, work) : max_over_sample(game, unit, work);
+      result.exact ? max_over_vertices(game, protocol) : max_over_sample(game, protocol);
   // Row sums are payoff differences: below 1e-12 of the payoffs' size they are rounding (bnn's
   // average payoff of equal payoffs is not always exactly that payoff), not a bound on rho.
   result.value = worst > 1e-12 * payoff_size(game) ? 1.0 / worst : kInfinity;

@@ -1,14 +1,8 @@
-// analyze(): everything `popsim check` reports, from the pieces in analysis_*.cpp and the
-// Algorithm 1 constants of algorithm1_constants.cpp.
+// analyze(): everything `popsim check` reports, from the pieces of contractivity.cpp, nash*.cpp,
+// admissible.cpp and algorithm1_constants.cpp.
 #include "popsim/analysis/analysis.hpp"
 
-#include "popsim/analysis/algorithm1_constants.hpp"
-
 namespace popsim {
-
-bool scale_is_admissible(double scale, double rho_max) {
-  return scale <= rho_max * (1.0 + 1e-12);
-}
 
 GameAnalysis analyze(const Game& game, const Protocol& protocol, const Delays& delays) {
   GameAnalysis analysis;
@@ -25,8 +19,8 @@ GameAnalysis analyze(const Game& game, const Protocol& protocol, const Delays& d
   analysis.rho_max = admissible.value;
   analysis.rho_max_exact = admissible.exact;
   // Logit's eta is not a revision scale: every eta is admissible.
-  analysis.rho_admissible = std::holds_alternative<Logit>(protocol.model()) ||
-                            scale_is_admissible(protocol.scale(), admissible.value);
+  analysis.rho_admissible =
+      protocol.always_admissible() || scale_is_admissible(protocol.scale(), admissible.value);
 
   // Algorithm 1 is built on Smith's storage function; M uses its rho.
   analysis.algorithm1_applies = protocol.is_smith();

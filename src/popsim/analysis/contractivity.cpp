@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "popsim/analysis/algorithm1_constants.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/contractivity.hpp"
 #include "popsim/core/error.hpp"
 #include "sampling.hpp"
 

@@ -6,7 +6,8 @@
 #include <numeric>
 
 #include "nash_detail.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/contractivity.hpp"
+#include "popsim/analysis/nash.hpp"
 
 namespace popsim {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "nash_detail.hpp"
 #include "popsim/analysis/algorithm1_constants.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
 
 namespace popsim {
 namespace {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "nash_detail.hpp"
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
 
 namespace popsim {
 namespace detail {

@@ -34,8 +34,4 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
-void write_json_atomically(const std::filesystem::path& path, const nlohmann::ordered_json& json) {
-  write_file_atomically(path, json.dump(2) + "\n");
-}
-
 }  // namespace popsim

@@ -19,4 +19,9 @@ std::string format_message(const InputLocation& where, const std::string& what) 
 InputError::InputError(InputLocation where, const std::string& what)
     : std::runtime_error(format_message(where, what)), where_(std::move(where)), reason_(what) {}
 
+void throw_first(const Violations& violations) {
+  if (!violations.empty())
+    throw InputError(InputLocation{"", 0, violations.front().key}, violations.front().message);
+}
+
 }  // namespace popsim

@@ -80,7 +80,7 @@ CheckpointLog::CheckpointLog(const std::filesystem::path& out, const nlohmann::o
   manifest["format"] = kFormat;
   manifest["plan_hash"] = plan_hash(plan);
   manifest["plan"] = plan;
-  write_json_atomically(manifest_path, manifest);
+  write_file_atomically(manifest_path, manifest.dump(2) + "\n");
   open_log(0);
 }
 

@@ -1,6 +1,5 @@
 #include "popsim/ensemble/statistics.hpp"
 
-#include <fmt/format.h>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
@@ -107,21 +106,6 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
                       });
   });
   return result;
-}
-
-std::string ensemble_csv(const EnsembleStatistics& statistics) {
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "t,quantity,mean,sd,q05,q50,q95\n");
-  for (std::size_t row = 0; row < statistics.times.size(); ++row) {
-    const std::string t = format_number(statistics.times[row]);
-    for (std::size_t k = 0; k < statistics.quantities.size(); ++k) {
-      const Summary& s = statistics.cells[row * statistics.quantities.size() + k];
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", t, statistics.quantities[k],
-                     format_number(s.mean), format_number(s.sd), format_number(s.q05),
-                     format_number(s.q50), format_number(s.q95));
-    }
-  }
-  return fmt::to_string(out);
 }
 
 }  // namespace popsim

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "popsim/core/atomic_file.hpp"
+#include "popsim/core/version.hpp"
+
 namespace popsim {
 
 nlohmann::ordered_json summary_header(const std::string& command, const Scenario& scenario,
@@ -10,7 +13,7 @@ nlohmann::ordered_json summary_header(const std::string& command, const Scenario
   json["command"] = command;
   json["scenario"] = scenario.source;
   json["name"] = scenario.name;
-  json["version"] = POPSIM_VERSION;
+  json["version"] = version();
   json["wall_s"] = wall_s;
   return json;
 }
@@ -36,6 +39,10 @@ nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityCont
       row[names[k]] = values[k];
   }
   return row;
+}
+
+void write_json_atomically(const std::filesystem::path& path, const nlohmann::ordered_json& json) {
+  write_file_atomically(path, json.dump(2) + "\n");
 }
 
 }  // namespace popsim

@@ -6,6 +6,8 @@
 
 #include "popsim/io/sweep_table.hpp"
 
+#include "popsim/io/trajectory_csv.hpp"
+
 namespace popsim {
 namespace {
 

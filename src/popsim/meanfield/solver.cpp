@@ -3,14 +3,61 @@
 #include <algorithm>
 #include <cmath>
 
-#include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/analysis/rate_policy.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/parameters.hpp"
 #include "popsim/meanfield/detail/kernel.hpp"
 #include "popsim/meanfield/solver.hpp"
 
 namespace popsim {
 namespace {
 
+// The solver's rounding tolerances are absolute (64 ulps of times of order 1, about 1e-14):
+// below this, steps stop advancing time (a denormal step hung it).
+constexpr double kMinStep = 1e-9;
+constexpr double kMaxSteps = 1e9;
+// The solver keeps the departures of every step within the longest delay.
+constexpr double kMaxHistorySteps = 1e7;
+
+// The limits on the work a step implies. Steps never exceed the smallest positive delay, which
+// then bounds them; its violations are keyed delays.d (the scenario reader names the key that
+// set the delays).
+void check_steps(double requested, const Delays& delays, double horizon, Violations& out) {
+  const double step = std::min(requested, TransitPairs(delays).min_delay());
+  const double steps = horizon / step;
+  const std::size_t before = out.size();
+  if (step < requested) {
+    const std::string what =
+        fmt::format("the shortest positive delay {} bounds the mean-field step", step);
+    if (step < kMinStep)
+      out.push_back(
+          {"delays.d", what + "; it must be at least 1e-9 (a delay of 0 means no transit)"});
+    else if (steps > kMaxSteps)
+      out.push_back({"delays.d", fmt::format("{} and gives {:.3g} steps to time.horizon; at most "
+                                             "10^9 are allowed (a delay of 0 means no transit)",
+                                             what, steps)});
+  } else if (step < kMinStep) {
+    out.push_back({"meanfield.step",
+                   fmt::format("must be at least 1e-9, got {} (the solver's rounding tolerances "
+                               "are absolute: measure time in longer units)",
+                               step)});
+  } else if (steps > kMaxSteps) {
+    out.push_back(
+        {"meanfield.step",
+         fmt::format("gives {:.3g} steps to time.horizon; at most 10^9 are allowed", steps)});
+  }
+  if (out.size() > before) return;
+  const double spanned = delays.max() / step;
+  if (spanned > kMaxHistorySteps)
+    out.push_back({"delays.d", fmt::format("the longest delay {} spans {:.3g} mean-field steps of "
+                                           "{}: the solver would keep that many steps of history, "
+                                           "at most 10^7 are allowed (shorten the delays or "
+                                           "lengthen meanfield.step)",
+                                           delays.max(), spanned, step)});
+}
+
+// The arguments of integrate_meanfield, checked as cheaply as they can be: the guard for callers
+// that did not run check_problem_structure and check_meanfield first.
 void check_input(const Game& game, const Delays& delays, const Vector& x0,
                  const MeanfieldOptions& options) {
   const Index n = game.size();
@@ -20,29 +67,17 @@ void check_input(const Game& game, const Delays& delays, const Vector& x0,
   if (!x0.allFinite() || (x0.array() < 0.0).any())
     throw InputError(InputLocation{"", 0, "initial.x"}, "entries must be finite and >= 0");
   if (delays.size() != n || delays.d.cols() != n)
-    throw InputError(InputLocation{"", 0, "delays"},
+    throw InputError(InputLocation{"", 0, "delays.d"},
                      fmt::format("the delay matrix must be {} x {}", n, n));
   if (!delays.d.allFinite() || (delays.d.array() < 0.0).any())
-    throw InputError(InputLocation{"", 0, "delays"}, "delays must be finite and >= 0");
+    throw InputError(InputLocation{"", 0, "delays.d"}, "delays must be finite and >= 0");
   if (options.breakpoint_order < 1 || options.breakpoint_order > 4)
     throw InputError(InputLocation{"", 0, "meanfield.breakpoint_order"}, "allowed: 1 to 4");
-  // Steps never exceed the smallest positive delay: refuse what would run for hours.
-  const double step = std::min(options.step, TransitPairs(delays).min_delay());
-  // The solver's rounding tolerances are absolute: below this, steps stop advancing time (a
-  // denormal step hung it; the loader reports the same limit against the file's line).
-  constexpr double kMinStep = 1e-9;
-  if (step < kMinStep)
-    throw InputError(InputLocation{"", 0, step < options.step ? "delays" : "meanfield.step"},
-                     fmt::format("the step (or the smallest positive delay) is {}; at least "
-                                 "1e-9 is needed",
-                                 step));
-  constexpr double kMaxSteps = 1e9;
-  if (options.horizon / step > kMaxSteps)
-    throw InputError(
-        InputLocation{"", 0, step < options.step ? "delays" : "meanfield.step"},
-        fmt::format("a horizon of {} at steps of {} (the step, or the smallest positive delay, "
-                    "whichever is smaller) needs more than {:g} steps",
-                    options.horizon, step, kMaxSteps));
+  if (!(options.step > 0.0))
+    throw InputError(InputLocation{"", 0, "meanfield.step"}, "must be a positive number");
+  Violations steps;
+  check_steps(options.step, delays, options.horizon, steps);
+  throw_first(steps);
 }
 
 }  // namespace
@@ -64,25 +99,38 @@ MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, c
       game.model(), protocol.model());
 }
 
-MeanfieldOptions meanfield_options(const Scenario& scenario) {
+MeanfieldOptions meanfield_options(const Problem& problem, const MeanfieldSpec& spec) {
   MeanfieldOptions options;
-  options.horizon = scenario.time.horizon;
-  options.output_step = scenario.time.output_step;
-  options.step = scenario.meanfield.step;
+  options.horizon = problem.time.horizon;
+  options.output_step = problem.time.output_step;
+  options.step = spec.step;
   return options;
 }
 
-MeanfieldResult solve_meanfield(const Scenario& scenario) {
-  return solve_meanfield(scenario, meanfield_options(scenario));
+void check_meanfield(const Problem& problem, const MeanfieldSpec& spec, Violations& out) {
+  const std::size_t before = out.size();
+  RangeCheck("meanfield", out).positive("step", spec.step);
+  if (out.size() > before) return;
+  if (spec.step > problem.time.output_step)
+    out.push_back({"meanfield.step", "must not exceed time.output_step"});
+  check_steps(spec.step, problem.delays, problem.time.horizon, out);
 }
 
-MeanfieldResult solve_meanfield(const Scenario& scenario, const MeanfieldOptions& options) {
-  RatePolicy policy = make_rate_policy(scenario);
+MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldSpec& spec) {
+  Violations problems;
+  check_problem_structure(problem, problems);
+  check_meanfield(problem, spec, problems);
+  throw_first(problems);
+  return solve_meanfield(problem, meanfield_options(problem, spec));
+}
+
+MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& options) {
+  RatePolicy policy = make_rate_policy(problem);
   MeanfieldResult result;
-  result.path = Trajectory(scenario.strategies());
+  result.path = Trajectory(problem.strategies());
   result.path.reserve(static_cast<Index>(options.horizon / options.output_step) + 2);
   auto record = [&](const MeanfieldSample& s) { result.path.append(s.t, s.x, s.y_to, s.lambda); };
-  result.stats = integrate_meanfield(scenario.game, scenario.protocol, scenario.delays, scenario.x0,
+  result.stats = integrate_meanfield(problem.game, problem.protocol, problem.delays, problem.x0,
                                      policy, options, record);
   result.steps = result.stats.steps;
   result.lambda_updates = policy.updates();

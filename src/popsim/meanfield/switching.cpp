@@ -3,16 +3,7 @@
 namespace popsim {
 
 std::vector<SwitchingFunction> switching_functions(const Protocol& protocol, Index n) {
-  std::vector<SwitchingFunction> out;
-  if (std::holds_alternative<Logit>(protocol.model())) return out;
-  if (std::holds_alternative<Bnn>(protocol.model())) {
-    for (Index j = 0; j < n; ++j) out.push_back({j, -1});
-    return out;
-  }
-  // Smith and pairwise: [p_j - p_i]_+ for every unordered pair.
-  for (Index i = 0; i < n; ++i)
-    for (Index j = i + 1; j < n; ++j) out.push_back({j, i});
-  return out;
+  return std::visit([n](const auto& m) { return m.switching_functions(n); }, protocol.model());
 }
 
 std::vector<Index> affected_pairs(const SwitchingFunction& f, const TransitPairs& pairs) {

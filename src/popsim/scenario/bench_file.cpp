@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <optional>
 
+#include "popsim/analysis/problem_check.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
-#include "popsim/io/trajectory_csv.hpp"
-#include "popsim/tuning/bench_spec.hpp"
+#include "popsim/scenario/bench_file.hpp"
+#include "popsim/scenario/document.hpp"
 #include "rate_reader.hpp"
 #include "toml_section.hpp"
 
@@ -67,7 +68,12 @@ BenchAgents read_agents(TomlSection s, GridOverrides& grid) {
   require(seed >= 0, s, "seed", fmt::format("must be >= 0, got {}", seed));
   agents.seed = static_cast<std::uint64_t>(seed);
   grid.control_step = optional_positive(s, "control_step", grid.control_step);
-  agents.method = s.optional_string("method");  // checked by the scenario loader
+  if (const auto method = s.optional_string("method")) {
+    agents.method = method_named(*method);
+    if (!agents.method)
+      s.fail("method",
+             fmt::format("unknown method '{}' (allowed: {})", *method, kAgentMethodNames));
+  }
   s.reject_unread("N, replicates, seed, control_step, method");
   return agents;
 }
@@ -83,7 +89,8 @@ std::vector<Override> overrides_for(const GridOverrides& grid, const BenchAgents
   add("agents.control_step", grid.control_step);
   out.push_back({"agents.N", std::to_string(agents.N)});
   out.push_back({"agents.seed", std::to_string(agents.seed)});
-  if (agents.method) out.push_back({"agents.method", "\"" + *agents.method + "\""});
+  if (agents.method)
+    out.push_back({"agents.method", fmt::format("\"{}\"", method_name(*agents.method))});
   return out;
 }
 
@@ -112,12 +119,26 @@ std::vector<GameEntry> read_games(const toml::table& root, const TomlSource& sou
     if (!file) s.fail("file", "is required: the game's scenario file, relative to the bench file");
     const GridOverrides mine = read_grid(s, grid);
     s.reject_unread("file, horizon, output_step, meanfield_step, control_step");
-    games.push_back({load_scenario((base / *file).string(), overrides_for(mine, agents))});
+    ScenarioDocument document = ScenarioDocument::from_file((base / *file).string());
+    document.set(overrides_for(mine, agents));
+    games.push_back({document.scenario(Uses::kMeanfield | Uses::kAgents)});
     for (std::size_t k = 0; k + 1 < games.size(); ++k)
       require(games[k].scenario.name != games.back().scenario.name, s, "file",
               fmt::format("two games are named '{}' (scenario name)", games.back().scenario.name));
   });
   return games;
+}
+
+// The policy's parameters and their fit to the game, reported against the [[policies]] table:
+// every violation of a rate problem is keyed rate.<key>.
+void check_policy(const Problem& problem, TomlSection& section) {
+  Violations problems;
+  check_problem(problem, problems);
+  if (problems.empty()) return;
+  const Violation& first = problems.front();
+  const std::string prefix = "rate.";
+  if (first.key.rfind(prefix, 0) == 0) section.fail(first.key.substr(prefix.size()), first.message);
+  throw InputError(InputLocation{"", 0, first.key}, first.message);
 }
 
 }  // namespace
@@ -165,9 +186,10 @@ BenchSpec load_bench(const std::string& path) {
   for (auto& [name, section] : policies) spec.policies.push_back(name);
   for (const GameEntry& game : games)
     for (auto& [name, section] : policies) {
-      BenchCase c{game.scenario.name, name, game.scenario};
-      c.scenario.rate = detail::read_rate_section(section);
-      detail::check_rate_consistency(c.scenario, section);
+      BenchCase c{game.scenario.name, name, game.scenario, game.scenario.meanfield,
+                  game.scenario.agents};
+      c.problem.rate = detail::read_rate_section(section);
+      check_policy(c.problem, section);
       spec.cases.push_back(std::move(c));
     }
   return spec;

@@ -33,14 +33,21 @@ const char* type_name(const toml::node& node) {
 }  // namespace
 
 TomlSection::TomlSection(const toml::table* table, std::string prefix, const TomlSource& source)
-    : table_(table), prefix_(std::move(prefix)), source_(source) {}
+    : table_(table), prefix_(std::move(prefix)), source_(source) {
+  if (table_ != nullptr && source_.origin != nullptr && !prefix_.empty())
+    source_.origin->lines[prefix_] = static_cast<long>(table_->source().begin.line);
+}
+
+std::string TomlSection::dotted(const std::string& key) const {
+  return prefix_.empty() ? key : prefix_ + "." + key;
+}
 
 bool TomlSection::has(const std::string& key) const {
   return table_ != nullptr && table_->contains(key);
 }
 
 InputLocation TomlSection::where(const std::string& key) const {
-  const std::string dotted = prefix_.empty() ? key : prefix_ + "." + key;
+  const std::string dotted = this->dotted(key);
   if (source_.overridden.count(dotted) > 0) return {"command line", 0, "--set " + dotted};
   long line = 0;
   if (table_ != nullptr) {
@@ -63,7 +70,10 @@ void TomlSection::fail(const std::string& key, const std::string& what) const {
 
 const toml::node* TomlSection::lookup(const std::string& key) {
   read_.insert(key);
-  return table_ != nullptr ? table_->get(key) : nullptr;
+  const toml::node* node = table_ != nullptr ? table_->get(key) : nullptr;
+  if (node != nullptr && source_.origin != nullptr)
+    source_.origin->lines[dotted(key)] = static_cast<long>(node->source().begin.line);
+  return node;
 }
 
 double TomlSection::as_number(const toml::node& node, const std::string& key) const {
@@ -163,9 +173,8 @@ std::optional<std::vector<long long>> TomlSection::integers(const std::string& k
 
 TomlSection TomlSection::section(const std::string& key) {
   const toml::node* node = lookup(key);
-  const std::string dotted = prefix_.empty() ? key : prefix_ + "." + key;
-  if (node != nullptr && !node->is_table()) fail(key, "expected a table [" + dotted + "]");
-  return TomlSection(node != nullptr ? node->as_table() : nullptr, dotted, source_);
+  if (node != nullptr && !node->is_table()) fail(key, "expected a table [" + dotted(key) + "]");
+  return TomlSection(node != nullptr ? node->as_table() : nullptr, dotted(key), source_);
 }
 
 void TomlSection::reject_unread(const std::string& allowed_hint) const {

@@ -12,13 +12,16 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/core/types.hpp"
+#include "popsim/scenario/scenario.hpp"
 
 namespace popsim::detail {
 
-// Shared by the sections of one file: its name and the keys set on the command line.
+// Shared by the sections of one file: its name, the keys set on the command line and, when the
+// file is a scenario, the origin that records the line of every key read.
 struct TomlSource {
   std::string file;
   std::set<std::string> overridden;  // dotted keys given with --set
+  ScenarioOrigin* origin = nullptr;
 };
 
 class TomlSection {
@@ -51,6 +54,7 @@ class TomlSection {
 
  private:
   const toml::node* lookup(const std::string& key);
+  std::string dotted(const std::string& key) const;
   double as_number(const toml::node& node, const std::string& key) const;
 
   const toml::table* table_;

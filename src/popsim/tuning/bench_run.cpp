@@ -5,9 +5,9 @@
 #include <chrono>
 #include <map>
 
-#include "popsim/analysis/analysis.hpp"
+#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
-#include "popsim/io/trajectory_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/tuning/bench_run.hpp"
 
@@ -59,7 +59,7 @@ void run_meanfields(const BenchSpec& spec, const Equilibria& equilibria, int thr
     tbb::parallel_for(std::size_t{0}, spec.cases.size(), [&](std::size_t k) {
       const BenchCase& c = spec.cases[k];
       const auto start = std::chrono::steady_clock::now();
-      const MeanfieldResult mf = solve_meanfield(c.scenario);
+      const MeanfieldResult mf = solve_meanfield(c.problem, c.meanfield);
       BenchOutcome& out = results.outcomes[k];
       out.meanfield_path = meanfield_bench_path(mf.path, equilibria.at(c.game));
       out.meanfield = path_metrics(out.meanfield_path, spec.thresholds);
@@ -71,10 +71,10 @@ void run_meanfields(const BenchSpec& spec, const Equilibria& equilibria, int thr
 
 void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads,
                 Progress* progress, BenchResults& results) {
-  std::vector<Scenario> scenarios;
-  for (const BenchCase& c : spec.cases) scenarios.push_back(c.scenario);
-  const std::vector<int> replicates(scenarios.size(), spec.agents.replicates);
-  AgentEnsembles run = run_agent_ensembles(scenarios, replicates, threads, progress);
+  std::vector<AgentRun> runs;
+  for (const BenchCase& c : spec.cases) runs.push_back({c.problem, c.agents});
+  const std::vector<int> replicates(runs.size(), spec.agents.replicates);
+  AgentEnsembles run = run_agent_ensembles(runs, replicates, threads, progress);
   results.events = run.events;
   for (std::size_t k = 0; k < spec.cases.size(); ++k) {
     const ReplicateStore& store = run.stores[k];
@@ -94,7 +94,7 @@ void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads
 BenchResults run_bench(const BenchSpec& spec, int threads, Progress* progress) {
   Equilibria equilibria;
   for (const BenchCase& c : spec.cases)
-    if (equilibria.count(c.game) == 0) equilibria[c.game] = nash_equilibria(c.scenario.game);
+    if (equilibria.count(c.game) == 0) equilibria[c.game] = nash_equilibria(c.problem.game);
   BenchResults results;
   results.outcomes.resize(spec.cases.size());
   run_meanfields(spec, equilibria, threads, results);

@@ -8,7 +8,6 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/statistics.hpp"
-#include "popsim/io/trajectory_csv.hpp"
 
 namespace popsim {
 
@@ -112,14 +111,6 @@ ValidationVerdict judge_validation(const std::vector<ValidationRow>& rows, Slope
   verdict.slope_in_range = verdict.slope >= range.low && verdict.slope <= range.high;
   verdict.pass = verdict.errors_decrease && verdict.slope_in_range;
   return verdict;
-}
-
-std::string validation_csv(const std::vector<ValidationRow>& rows) {
-  std::string out = "N,replicates,sup_error_mean,sup_error_ci95,mean_path_error\n";
-  for (const ValidationRow& row : rows)
-    out += fmt::format("{},{},{},{},{}\n", row.N, row.replicates, format_number(row.sup_error_mean),
-                       format_number(row.sup_error_ci95), format_number(row.mean_path_error));
-  return out;
 }
 
 }  // namespace popsim

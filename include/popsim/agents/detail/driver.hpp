@@ -17,6 +17,7 @@
 #include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/model/problem.hpp"
 #include "popsim/model/rate/policy.hpp"
 
 namespace popsim {
@@ -55,12 +56,12 @@ void shares_of(const Simulator& sim, Vector& x) {
 }  // namespace driver_detail
 
 template <class Simulator>
-SimulationResult run_on_grid(Simulator& sim, const Scenario& scenario, RatePolicy& policy,
-                             const SimulationOptions& options) {
+SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const AgentSpec& agents,
+                             RatePolicy& policy, const SimulationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const Index n = scenario.strategies();
-  const TimeGrid outputs(scenario.time.output_step, scenario.time.horizon);
-  const TimeGrid controls(scenario.agents.control_step, scenario.time.horizon);
+  const Index n = problem.strategies();
+  const TimeGrid outputs(problem.time.output_step, problem.time.horizon);
+  const TimeGrid controls(agents.control_step, problem.time.horizon);
   const double population = static_cast<double>(sim.population());
   SimulationResult result;
   result.path = Trajectory(n);
@@ -79,7 +80,7 @@ SimulationResult run_on_grid(Simulator& sim, const Scenario& scenario, RatePolic
     sim.resync();
     driver_detail::shares_of(sim, x);
     if (t_control == t) {
-      scenario.game.payoff(x, p);
+      problem.game.payoff(x, p);
       const double in_transit = static_cast<double>(sim.in_transit()) / population;
       if (policy.observe(Observation{t, x, p, in_transit})) sim.set_lambda(policy.lambda());
       ++next_control;

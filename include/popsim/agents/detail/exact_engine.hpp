@@ -31,7 +31,7 @@
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
-#include "popsim/scenario/scenario.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 
@@ -215,25 +215,25 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
-// Builds the engine for the scenario's game and protocol (the one std::visit; three strategies,
+// Builds the engine for the problem's game and protocol (the one std::visit; three strategies,
 // the paper's case, get a fixed-size engine) and calls f(engine); returns what f returns.
 template <class F>
-decltype(auto) with_exact_engine(const Scenario& scenario, const CountVector& initial,
-                                 double lambda, Engine& rng, F&& f) {
+decltype(auto) with_exact_engine(const Problem& problem, const CountVector& initial, double lambda,
+                                 Engine& rng, F&& f) {
   return std::visit(
       [&](const auto& game, const auto& protocol) -> decltype(auto) {
         auto payoffs = make_payoff_kernel(game, initial.sum());
-        auto rates = make_rate_kernel(protocol, scenario.strategies());
+        auto rates = make_rate_kernel(protocol, problem.strategies());
         using P = decltype(payoffs);
         using R = decltype(rates);
-        if (scenario.strategies() == 3) {
-          ExactEngine<P, R, 3> engine(payoffs, rates, scenario.delays, initial, lambda, rng);
+        if (problem.strategies() == 3) {
+          ExactEngine<P, R, 3> engine(payoffs, rates, problem.delays, initial, lambda, rng);
           return f(engine);
         }
-        ExactEngine<P, R> engine(payoffs, rates, scenario.delays, initial, lambda, rng);
+        ExactEngine<P, R> engine(payoffs, rates, problem.delays, initial, lambda, rng);
         return f(engine);
       },
-      scenario.game.model(), scenario.protocol.model());
+      problem.game.model(), problem.protocol.model());
 }
 
 }  // namespace popsim

@@ -14,13 +14,13 @@
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
-#include "popsim/scenario/scenario.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 
 class ReferenceEngine {
  public:
-  ReferenceEngine(const Scenario& scenario, const CountVector& initial, double lambda, Engine& rng);
+  ReferenceEngine(const Problem& problem, const CountVector& initial, double lambda, Engine& rng);
 
   // Processes the next pending entry (a revision or an arrival) if it is due at or before
   // `limit`; otherwise moves the clock to `limit` and returns kNone.
@@ -56,7 +56,7 @@ class ReferenceEngine {
   AgentEvent revise(std::uint32_t agent);
   void arrive(std::uint32_t agent);
 
-  const Scenario& scenario_;
+  const Problem& problem_;
   Engine* rng_;
   std::vector<Agent> agents_;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> heap_;

@@ -27,7 +27,7 @@
 // (asserted in debug builds). Per step O(n^2) work and random draws, whatever N.
 //
 // The simulator interface of agents/driver.hpp: advance(limit) runs one leap when the leap ends
-// at or before `limit` (limits are whole multiples of tau, checked by check_tau_leap_inputs) and
+// at or before `limit` (limits are whole multiples of tau, checked by check_tau_leap) and
 // reports it as kSwitch; the driver's count of those is the number of leaps, the number of
 // agents that departed and arrived is agent_events().
 #pragma once
@@ -42,12 +42,12 @@
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/tau_leap_binomial.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
-#include "popsim/agents/tau_leap.hpp"
+#include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
-#include "popsim/scenario/scenario.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 
@@ -221,18 +221,19 @@ class TauLeapEngine {
   std::uint64_t arrivals_ = 0;
 };
 
-// Builds the engine for the scenario's game and protocol (the one std::visit) and calls
+// Builds the engine for the problem's game and protocol (the one std::visit) and calls
 // f(engine); returns what f returns.
 template <class F>
-decltype(auto) with_tau_leap_engine(const Scenario& scenario, const CountVector& initial,
-                                    double lambda, TauLeapScheme scheme, Engine& rng, F&& f) {
+decltype(auto) with_tau_leap_engine(const Problem& problem, const CountVector& initial,
+                                    double lambda, double tau, TauLeapScheme scheme, Engine& rng,
+                                    F&& f) {
   return std::visit(
       [&](const auto& game, const auto& protocol) -> decltype(auto) {
         TauLeapEngine<std::decay_t<decltype(game)>, std::decay_t<decltype(protocol)>> engine(
-            game, protocol, scenario.delays, initial, lambda, scenario.agents.tau, scheme, rng);
+            game, protocol, problem.delays, initial, lambda, tau, scheme, rng);
         return f(engine);
       },
-      scenario.game.model(), scenario.protocol.model());
+      problem.game.model(), problem.protocol.model());
 }
 
 }  // namespace popsim

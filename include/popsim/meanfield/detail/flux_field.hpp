@@ -40,11 +40,12 @@ class FluxField {
   // Fills e.p, e.R, e.q from e.x; t only labels the error when F(x) is not finite.
   void evaluate(FluxEvaluation& e, Time t) const {
     payoff(e.x, e.p, t);
-    if constexpr (std::is_same_v<ProtocolT, Smith>) {
-      // The paper's protocol, written out per pair: no n x n probability matrix in the loop.
+    if constexpr (requires { protocol_.pair_flux(0.0, e.p, Index{0}, Index{1}); }) {
+      // Protocols whose rho_ij depends on p_i and p_j only (Smith, the paper's) give the flux
+      // per pair: no n x n probability matrix in the loop.
       for (Index k = 0; k < pairs_.size(); ++k) {
         const TransitPair& pair = pairs_[k];
-        e.q[k] = e.x[pair.from] * protocol_.rho * positive_part(e.p[pair.to] - e.p[pair.from]);
+        e.q[k] = protocol_.pair_flux(e.x[pair.from], e.p, pair.from, pair.to);
       }
     } else {
       protocol_.switch_probabilities(e.x, e.p, e.R);

@@ -1,7 +1,8 @@
-// Where a protocol's departure fluxes have kinks. Smith and pairwise switch rates contain
-// [p_j - p_i]_+, BNN's [p_j - pbar]_+: where the bracket changes sign the flux is continuous but
-// its slope jumps, and a Runge-Kutta step across such a point is only second-order accurate. The
-// solver lands its steps on these sign changes (and on their delayed echoes t* + d_ji).
+// Where a protocol's departure fluxes have kinks (each protocol lists its switching functions:
+// model/protocols/common.hpp). Smith and pairwise switch rates contain [p_j - p_i]_+, BNN's
+// [p_j - pbar]_+: where the bracket changes sign the flux is continuous but its slope jumps, and
+// a Runge-Kutta step across such a point is only second-order accurate. The solver lands its
+// steps on these sign changes (and on their delayed echoes t* + d_ji).
 #pragma once
 
 #include <vector>
@@ -9,16 +10,11 @@
 #include "popsim/core/types.hpp"
 #include "popsim/meanfield/detail/transit_pairs.hpp"
 #include "popsim/model/protocol.hpp"
+#include "popsim/model/protocols/common.hpp"
 
 namespace popsim {
 
-// g = p[up] - p[down], or p[up] - pbar when down < 0 (pbar = sum x p / sum x).
-struct SwitchingFunction {
-  Index up;
-  Index down;
-};
-
-// Empty for logit, whose rates are smooth.
+// The protocol's switching functions (empty for logit, whose rates are smooth).
 std::vector<SwitchingFunction> switching_functions(const Protocol& protocol, Index strategies);
 
 inline double in_game_average(const Vector& x, const Vector& p) {

@@ -1,52 +1,147 @@
-// The [rate] section of a scenario as plain data: which policy tunes lambda and its parameters
-// (docs/scenario.md, "Rate policies"). make_rate_policy() turns it into a RatePolicy.
+// Which policy tunes the revision rate lambda, and its parameters, as plain data: one struct per
+// policy (the rules are in docs/scenario.md, "Rate policies", and in each policy's header), with
+// its name in scenario files (rate.policy) and its parameters described once (describe(), see
+// core/parameters.hpp). analysis/rate_policy.hpp turns a spec into a running RatePolicy, with the
+// constants that depend on the game (Algorithm 1's M and B, periods that default to multiples of
+// d_max). Adding a policy: its spec here, its rule in a header of model/rate/, its case in
+// make_rate_policy, tests and docs.
 #pragma once
 
 #include <optional>
-#include <string>
+#include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
+
+#include "popsim/core/error.hpp"
 
 namespace popsim {
 
-struct RateSpec {
-  // "fixed" | "algorithm1" | "algorithm1-measured" | "step-down" | "transit-target" |
-  // "schedule" | "table"
-  std::string policy = "fixed";
-  double lambda = 1.0;  // fixed: the rate; every other policy: lambda_0 (table: its first row)
+struct FixedRateSpec {
+  static constexpr std::string_view kName = "fixed";
+  double lambda = 1.0;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+  }
+};
 
-  // algorithm1 and algorithm1-measured
-  double delta = 0.25;      // 0 < delta < 1/2
-  std::optional<double> M;  // algorithm1: overrides of the paper's constants
-  std::optional<double> B;
-  // algorithm1-measured: M = safety * running max of |y'| / lambda^2, measured over windows of
-  // `window` time units (default d_max) while lambda has been constant for at least d_max.
+// The paper's Algorithm 1; M and B default to the paper's constants.
+struct Algorithm1Spec {
+  static constexpr std::string_view kName = "algorithm1";
+  double lambda = 1.0;  // lambda_0
+  double delta = 0.25;  // 0 < delta < 1/2
+  std::optional<double> M = std::nullopt;
+  std::optional<double> B = std::nullopt;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.between("delta", self.delta, 0.0, 0.5, "0 < delta < 1/2");
+    f.optional_positive("M", self.M);
+    f.optional_at_least("B", self.B, 0.0);  // 0 for a game whose payoffs never change
+  }
+};
+
+// Algorithm 1 with M = safety * running max of |y'| / lambda^2, measured over windows of
+// `window` time units (default d_max) while lambda has been constant for at least d_max.
+struct MeasuredAlgorithm1Spec {
+  static constexpr std::string_view kName = "algorithm1-measured";
+  double lambda = 1.0;
+  double delta = 0.25;
+  std::optional<double> B = std::nullopt;
   double safety = 2.0;  // >= 1
-  std::optional<double> window;
+  std::optional<double> window = std::nullopt;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.between("delta", self.delta, 0.0, 0.5, "0 < delta < 1/2");
+    f.optional_at_least("B", self.B, 0.0);
+    f.at_least("safety", self.safety, 1.0);
+    f.optional_positive("window", self.window);
+  }
+};
 
-  // step-down: every `period` (default 2 d_max), unless S-bar fell to at most `factor` times its
-  // value at the previous check, lambda *= gamma (never below lambda_min).
+// Every `period` (default 2 d_max), unless S-bar fell to at most `factor` times its value at the
+// previous check, lambda *= gamma (never below lambda_min).
+struct StepDownSpec {
+  static constexpr std::string_view kName = "step-down";
+  double lambda = 1.0;
   double gamma = 0.5;    // 0 < gamma < 1
   double factor = 0.95;  // 0 < factor < 1
-  std::optional<double> period;
-  double lambda_min = 0.0;  // step-down, transit-target: >= 0, < lambda
+  std::optional<double> period = std::nullopt;
+  double lambda_min = 0.0;  // 0 <= lambda_min < lambda
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.between("gamma", self.gamma, 0.0, 1.0, "0 < gamma < 1");
+    f.between("factor", self.factor, 0.0, 1.0, "0 < factor < 1");
+    f.optional_positive("period", self.period);
+    f.any("lambda_min", self.lambda_min);
+  }
+};
 
-  // transit-target: target(t) = target / (1 + t / target_tau)^target_power; at most every
-  // `period` (default d_max): transit > target(t) -> lambda *= gamma; transit < target(t) / 2
-  // -> lambda = min(lambda * up, lambda_0).
+// target(t) = target / (1 + t / target_tau)^target_power; at most every `period` (default
+// d_max): transit > target(t) -> lambda *= gamma; transit < target(t) / 2 -> lambda =
+// min(lambda * up, lambda_0).
+struct TransitTargetSpec {
+  static constexpr std::string_view kName = "transit-target";
+  double lambda = 1.0;
   double target = 0.01;  // 0 < target < 1
   double target_tau = 100.0;
-  double target_power = 1.0;
+  double target_power = 1.0;  // >= 0
+  double gamma = 0.5;
   double up = 1.1;  // >= 1
+  std::optional<double> period = std::nullopt;
+  double lambda_min = 0.0;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.between("target", self.target, 0.0, 1.0, "0 < target < 1");
+    f.positive("target_tau", self.target_tau);
+    f.at_least("target_power", self.target_power, 0.0);
+    f.between("gamma", self.gamma, 0.0, 1.0, "0 < gamma < 1");
+    f.at_least("up", self.up, 1.0);
+    f.optional_positive("period", self.period);
+    f.any("lambda_min", self.lambda_min);
+  }
+};
 
-  // schedule: lambda(t) = lambda_0 / (1 + t / tau)^power, applied whenever it has moved by more
-  // than the relative `resolution` from the rate in force.
+// lambda(t) = lambda_0 / (1 + t / tau)^power, applied whenever it has moved by more than the
+// relative `resolution` from the rate in force.
+struct ScheduleSpec {
+  static constexpr std::string_view kName = "schedule";
+  double lambda = 1.0;
   double tau = 10.0;
   double power = 1.0;
   double resolution = 0.01;  // 0 < resolution < 1
-
-  // table: [[t_0 = 0, lambda_0], [t_1, lambda_1], ...], times increasing, rates > 0.
-  std::vector<std::pair<double, double>> table;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.positive("tau", self.tau);
+    f.positive("power", self.power);
+    f.between("resolution", self.resolution, 0.0, 1.0, "0 < resolution < 1");
+  }
 };
+
+// [[t_0 = 0, lambda_0], [t_1, lambda_1], ...], times increasing, rates > 0.
+struct RateTableSpec {
+  static constexpr std::string_view kName = "table";
+  std::vector<std::pair<double, double>> table;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.pairs("table", self.table);
+  }
+};
+
+// The registry of rate policies, in the order the documentation lists them.
+using RateSpec = std::variant<FixedRateSpec, Algorithm1Spec, MeasuredAlgorithm1Spec, StepDownSpec,
+                              TransitTargetSpec, ScheduleSpec, RateTableSpec>;
+
+// lambda at t = 0 (a table's first rate).
+double initial_lambda(const RateSpec& rate);
+
+// The spec's own rules beyond each parameter's range: lambda_min below lambda, a table's rows.
+// Keys are "rate.<key>".
+void check_rate_spec(const RateSpec& rate, Violations& out);
 
 }  // namespace popsim

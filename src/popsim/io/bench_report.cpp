@@ -3,8 +3,8 @@
 
 #include <cmath>
 
+#include "popsim/io/bench_report.hpp"
 #include "popsim/io/trajectory_csv.hpp"
-#include "popsim/tuning/bench_run.hpp"
 
 namespace popsim {
 namespace {

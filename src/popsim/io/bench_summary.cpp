@@ -1,7 +1,7 @@
-#include <nlohmann/json.hpp>
+#include "popsim/io/bench_summary.hpp"
+#include "popsim/core/version.hpp"
 
-#include "popsim/tuning/bench_run.hpp"
-#include "popsim/tuning/bench_summary.hpp"
+#include <string>
 
 namespace popsim {
 namespace {
@@ -24,7 +24,7 @@ nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResu
   json["command"] = "tune-bench";
   json["bench"] = spec.source;
   json["name"] = spec.name;
-  json["version"] = POPSIM_VERSION;
+  json["version"] = version();
   json["wall_s"] = wall_s;
   json["threads"] = threads;
   json["thresholds"] = {{"distance", spec.thresholds.distance},
@@ -33,7 +33,8 @@ nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResu
                     {"N", spec.agents.N},
                     {"replicates", spec.agents.replicates},
                     {"seed", spec.agents.seed},
-                    {"method", spec.agents.method.value_or("each game file's agents.method")},
+                    {"method", spec.agents.method ? std::string(method_name(*spec.agents.method))
+                                                  : "each game file's agents.method"},
                     {"events", results.events},
                     {"metrics_of", "the ensemble-mean path (x and transit averaged)"}};
   json["games"] = spec.games;
@@ -44,7 +45,7 @@ nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResu
     const BenchOutcome& o = results.outcomes[k];
     nlohmann::ordered_json row = {{"game", c.game},
                                   {"policy", c.policy},
-                                  {"horizon", c.scenario.time.horizon},
+                                  {"horizon", c.problem.time.horizon},
                                   {"meanfield", metrics_json(o.meanfield)},
                                   {"meanfield_wall_s", o.mean_wall_s}};
     if (o.has_agents) {

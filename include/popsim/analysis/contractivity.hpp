@@ -1,0 +1,21 @@
+// Contractivity of the payoff map (the paper's Definition 1, in differential form): z^T DF(x) z
+// <= 0 for every x in X_ext and every tangent direction z (sum z = 0).
+#pragma once
+
+#include "popsim/core/types.hpp"
+#include "popsim/model/game.hpp"
+
+namespace popsim {
+
+struct Contractivity {
+  bool contractive = false;
+  // Largest eigenvalue of the symmetric part of DF restricted to the tangent space
+  // {z : sum z = 0}: exact for linear games, the maximum over a documented deterministic sample
+  // of X_ext otherwise. Contractive when <= 1e-12 max(1, B) (B = max ||DF||_2, for rounding).
+  double eigenvalue = 0.0;
+  bool exact = false;     // linear game (DF constant): one evaluation is the whole answer
+  Index sample_size = 0;  // states of X_ext at which DF was evaluated
+};
+Contractivity contractivity(const Game& game);
+
+}  // namespace popsim

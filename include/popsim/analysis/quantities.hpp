@@ -1,0 +1,32 @@
+// The quantities reported at every output time of a path: x_1..x_n, y_1..y_n, then the derived
+// y (the share in transit), lambda, storage (Smith's S-bar, NaN for other protocols) and dist_ne
+// (the distance to the nearest Nash equilibrium, NaN when none is known).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "popsim/core/trajectory.hpp"
+#include "popsim/model/game.hpp"
+#include "popsim/model/protocol.hpp"
+
+namespace popsim {
+
+// What the derived quantities need besides the path itself.
+struct QuantityContext {
+  const Game& game;
+  const Protocol& protocol;
+  const std::vector<Vector>& nash_equilibria;
+};
+
+// Their names: x1..xn, y1..yn, y, lambda, storage, dist_ne.
+std::vector<std::string> trajectory_quantities(Index strategies);
+
+// Fills `out` (size 2n + 4) with row r's quantities in the order above.
+void trajectory_quantities_row(const Trajectory& path, Index r, const QuantityContext& context,
+                               double* out);
+
+// Euclidean distance from x to the nearest of `equilibria`; NaN when there are none.
+double distance_to_nearest(const Vector& x, const std::vector<Vector>& equilibria);
+
+}  // namespace popsim

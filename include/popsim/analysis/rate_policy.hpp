@@ -1,0 +1,15 @@
+// A problem's rate spec as a running policy, with the constants that depend on the game: the
+// paper's M and B for Algorithm 1, Smith's rho for the storage function, periods and windows
+// that default to multiples of d_max.
+#pragma once
+
+#include "popsim/model/problem.hpp"
+#include "popsim/model/rate/policy.hpp"
+
+namespace popsim {
+
+// The problem must pass check_problem (analysis/problem_check.hpp); throws InputError naming the
+// rate key otherwise.
+RatePolicy make_rate_policy(const Problem& problem);
+
+}  // namespace popsim

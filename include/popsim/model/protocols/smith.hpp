@@ -1,0 +1,96 @@
+// The Smith protocol, the paper's: an agent playing i that revises switches to j with
+// probability rho [p_j - p_i]_+ (pairwise comparison of payoffs, proportional to the gain).
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "popsim/core/types.hpp"
+#include "popsim/model/detail/kernel_tools.hpp"
+#include "popsim/model/protocols/common.hpp"
+
+namespace popsim {
+
+struct Smith : RevisionScale {
+  static constexpr std::string_view kName = "smith";
+  // Row sums are convex in p and increasing in every gain: on a linear game (and a congestion
+  // game, where x = e_i makes p_i lowest and every other payoff highest) the largest sits at a
+  // vertex of X_ext.
+  static constexpr bool kWorstAtVertices = true;
+  static constexpr bool kAlwaysAdmissible = false;
+
+  void switch_probabilities(const Vector& /*x*/, const Vector& p, Matrix& out) const {
+    const Index n = p.size();
+    out.resize(n, n);
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j < n; ++j) out(i, j) = i == j ? 0.0 : rho * positive_part(p[j] - p[i]);
+  }
+
+  // The mean field's departure flux x_from rho_{from,to}, per pair, without the n x n matrix.
+  double pair_flux(double x_from, const Vector& p, Index from, Index to) const {
+    return x_from * rho * positive_part(p[to] - p[from]);
+  }
+
+  // Kinks: [p_j - p_i]_+ for every unordered pair.
+  static std::vector<SwitchingFunction> switching_functions(Index n) {
+    std::vector<SwitchingFunction> out;
+    for (Index i = 0; i < n; ++i)
+      for (Index j = i + 1; j < n; ++j) out.push_back({j, i});
+    return out;
+  }
+
+  // The largest row sum at scale 1 facing payoffs p; `lowest` earns the lowest payoff, and its
+  // row is the largest (every gain p_j - p_i is largest for it).
+  double unit_row_sum(const Vector& /*x*/, const Vector& p, Index lowest) const {
+    double sum = 0.0;
+    for (Index j = 0; j < p.size(); ++j) sum += positive_part(p[j] - p[lowest]);
+    return sum;
+  }
+
+  // The agents' kernel (agents/detail/rate_kernels.hpp says what a kernel does): w_i = sum_j
+  // [p_j - p_i]_+, scale rho. Beyond kDirectLimit strategies the payoffs are kept sorted
+  // (insertion sort on the previous order, which an event barely changes) and the sums come
+  // from running sums over the strategies ranked above.
+  class Kernel {
+   public:
+    static constexpr bool kUsesShares = false;
+    Kernel(const Smith& smith, Index n) : rho_(smith.rho), order_(n) {
+      for (Index k = 0; k < n; ++k) order_[k] = k;
+    }
+    double scale() const { return rho_; }
+    void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) {
+      if (n <= kernel_detail::kDirectLimit) {
+        // Each unordered pair once: the gap counts for whichever of the two earns less.
+        for (Index i = 0; i < n; ++i) w[i] = 0.0;
+        for (Index i = 0; i < n; ++i) {
+          for (Index j = i + 1; j < n; ++j) {
+            const double gap = p[j] - p[i];
+            w[i] += positive_part(gap);
+            w[j] += positive_part(-gap);
+          }
+        }
+        return;
+      }
+      kernel_detail::sort_by_payoff(order_, p);
+      double above_sum = 0.0;  // sum of the payoffs ranked above
+      double above = 0.0;      // how many (ties add p_j - p_i = 0, so they may count)
+      for (std::size_t k = order_.size(); k-- > 0;) {
+        const Index i = order_[k];
+        w[i] = positive_part(above_sum - above * p[i]);
+        above_sum += p[i];
+        above += 1.0;
+      }
+    }
+    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
+      const double pi = p[i];
+      return kernel_detail::scan_destination(n, i, u,
+                                             [&](Index j) { return positive_part(p[j] - pi); });
+    }
+
+   private:
+    double rho_;
+    std::vector<Index> order_;
+  };
+};
+
+}  // namespace popsim

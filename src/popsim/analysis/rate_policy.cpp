@@ -1,0 +1,95 @@
+#include "popsim/analysis/rate_policy.hpp"
+
+#include <string>
+
+#include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/core/error.hpp"
+
+namespace popsim {
+namespace {
+
+[[noreturn]] void fail(const std::string& key, const std::string& what) {
+  throw InputError(InputLocation{"", 0, "rate." + key}, what);
+}
+
+double smith_rho(const Problem& problem, std::string_view policy) {
+  const auto* smith = std::get_if<Smith>(&problem.protocol.model());
+  if (smith == nullptr)
+    fail("policy",
+         std::string(policy) + " needs the smith protocol (its storage function is Smith's)");
+  return smith->rho;
+}
+
+// What both forms of Algorithm 1 take from the problem: lambda_0, delta, Smith's rho, B and
+// d_max (M is the paper's bound in one and measured in the other).
+template <class Policy, class Spec>
+Policy algorithm1_basics(const Problem& problem, const Spec& spec) {
+  Policy policy;
+  policy.lambda0 = spec.lambda;
+  policy.delta = spec.delta;
+  policy.rho = smith_rho(problem, Spec::kName);
+  policy.B = spec.B ? *spec.B : jacobian_bound(problem.game);
+  policy.d_max = problem.delays.max();
+  return policy;
+}
+
+double period_or(const std::optional<double>& period, const Problem& problem,
+                 double delays_multiple) {
+  const double value = period ? *period : delays_multiple * problem.delays.max();
+  if (!(value > 0.0)) fail("period", "is required when no delay is positive");
+  return value;
+}
+
+struct Build {
+  const Problem& problem;
+
+  RatePolicy operator()(const FixedRateSpec& s) const { return RatePolicy(FixedRate{s.lambda}); }
+  RatePolicy operator()(const Algorithm1Spec& s) const {
+    auto policy = algorithm1_basics<Algorithm1>(problem, s);
+    policy.M =
+        s.M ? *s.M : algorithm1_M(problem.strategies(), policy.rho, policy.B, problem.delays);
+    return RatePolicy(policy);
+  }
+  RatePolicy operator()(const MeasuredAlgorithm1Spec& s) const {
+    auto policy = algorithm1_basics<MeasuredAlgorithm1>(problem, s);
+    policy.safety = s.safety;
+    policy.window = s.window ? *s.window : policy.d_max;
+    if (!(policy.window > 0.0)) fail("window", "is required when no delay is positive");
+    return RatePolicy(policy);
+  }
+  RatePolicy operator()(const StepDownSpec& s) const {
+    const auto* smith = std::get_if<Smith>(&problem.protocol.model());
+    return RatePolicy(StepDown{.lambda0 = s.lambda,
+                               .gamma = s.gamma,
+                               .factor = s.factor,
+                               .period = period_or(s.period, problem, 2.0),
+                               .lambda_min = s.lambda_min,
+                               .rho = smith != nullptr ? smith->rho : 1.0});
+  }
+  RatePolicy operator()(const TransitTargetSpec& s) const {
+    return RatePolicy(TransitTarget{.lambda0 = s.lambda,
+                                    .target = s.target,
+                                    .target_tau = s.target_tau,
+                                    .target_power = s.target_power,
+                                    .gamma = s.gamma,
+                                    .up = s.up,
+                                    .period = period_or(s.period, problem, 1.0),
+                                    .lambda_min = s.lambda_min});
+  }
+  RatePolicy operator()(const ScheduleSpec& s) const {
+    return RatePolicy(PowerSchedule{
+        .lambda0 = s.lambda, .tau = s.tau, .power = s.power, .resolution = s.resolution});
+  }
+  RatePolicy operator()(const RateTableSpec& s) const {
+    if (s.table.empty()) fail("table", "is required");
+    return RatePolicy(RateTable{.rows = s.table});
+  }
+};
+
+}  // namespace
+
+RatePolicy make_rate_policy(const Problem& problem) {
+  return std::visit(Build{problem}, problem.rate);
+}
+
+}  // namespace popsim

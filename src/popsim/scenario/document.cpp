@@ -1,0 +1,261 @@
+// The scenario file (TOML) -> Scenario. Each section is read by one function below; reading
+// checks what only the file has (syntax, types, kinds, unknown keys, and the parameters of a kind
+// that the reader turns into a matrix: rps's a and b, a delay scale), and records the line of
+// every key so that check_scenario's key paths become file lines (ScenarioOrigin).
+#include "popsim/scenario/document.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <filesystem>
+
+#include "overrides.hpp"
+#include "popsim/core/error.hpp"
+#include "popsim/core/file_bytes.hpp"
+#include "popsim/core/registry.hpp"
+#include "rate_reader.hpp"
+#include "toml_fields.hpp"
+#include "toml_section.hpp"
+
+namespace popsim {
+
+struct ScenarioDocument::Content {
+  toml::table table;
+  std::string source;
+  std::set<std::string> overridden;
+};
+
+namespace {
+
+using detail::TomlSection;
+
+void require(bool ok, TomlSection& section, const std::string& key, const std::string& what) {
+  if (!ok) section.fail(key, what);
+}
+
+double positive(TomlSection& s, const std::string& key, double fallback) {
+  const double v = s.number(key, fallback);
+  require(v > 0.0, s, key, fmt::format("must be > 0, got {}", v));
+  return v;
+}
+
+double non_negative(TomlSection& s, const std::string& key, double fallback) {
+  const double v = s.number(key, fallback);
+  require(v >= 0.0, s, key, fmt::format("must be >= 0, got {}", v));
+  return v;
+}
+
+Game read_game(TomlSection s) {
+  if (!s.present())
+    throw InputError(
+        s.where(), "the [game] section is required (kind = \"rps\" | \"matrix\" | \"congestion\")");
+  const auto kind = s.optional_string("kind");
+  if (!kind) s.fail("kind", "is required: \"rps\", \"matrix\" or \"congestion\"");
+  if (*kind == "rps") {
+    const double a = positive(s, "a", 1.0);
+    const double b = positive(s, "b", 2.0);
+    s.reject_unread("kind, a, b");
+    return Game::rps(a, b);
+  }
+  if (*kind == "matrix") {
+    const auto A = s.matrix("A");
+    if (!A) s.fail("A", "is required for kind = \"matrix\": an n x n array of rows");
+    const Vector c = s.vector("c").value_or(Vector::Zero(A->rows()));
+    s.reject_unread("kind, A, c");
+    return Game::matrix(*A, c);
+  }
+  if (*kind == "congestion") {
+    const auto alpha = s.vector("alpha");
+    const auto beta = s.vector("beta");
+    if (!alpha) s.fail("alpha", "is required for kind = \"congestion\": one number per strategy");
+    if (!beta) s.fail("beta", "is required for kind = \"congestion\": one number per strategy");
+    const double exponent = s.number("exponent", 1.0);
+    s.reject_unread("kind, alpha, beta, exponent");
+    return Game::congestion(*alpha, *beta, exponent);
+  }
+  s.fail("kind", fmt::format("unknown game '{}' (allowed: rps, matrix, congestion)", *kind));
+}
+
+Protocol read_protocol(TomlSection s) {
+  const std::string kind = s.string("kind", "smith");
+  std::optional<Protocol> protocol = protocol_named(kind);
+  if (!protocol)
+    s.fail("kind", fmt::format("unknown protocol '{}' (allowed: {})", kind, protocol_names()));
+  std::visit([&](auto& m) { detail::read_described(s, m, "kind"); }, protocol->model());
+  return *protocol;
+}
+
+// The kinds other than "matrix" give the delay matrix through one key; check_scenario's key
+// path delays.d is reported against that key (an alias).
+Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin) {
+  const std::string kind = s.string("kind", "abs_diff");
+  const auto alias = [&](const char* key) {
+    origin.aliases["delays.d"] = "delays." + std::string(key);
+  };
+  if (kind == "abs_diff") {
+    const double scale = non_negative(s, "scale", 1.0);
+    s.reject_unread("kind, scale");
+    alias("scale");
+    return Delays::abs_diff(n, scale);
+  }
+  if (kind == "uniform") {
+    const double value = non_negative(s, "value", 1.0);
+    s.reject_unread("kind, value");
+    alias("value");
+    return Delays::uniform(n, value);
+  }
+  if (kind == "none") {
+    s.reject_unread("kind");
+    alias("kind");
+    return Delays::none(n);
+  }
+  if (kind == "matrix") {
+    const auto d = s.matrix("d");
+    if (!d) s.fail("d", "is required for kind = \"matrix\": d[j][i] = transit time j -> i");
+    s.reject_unread("kind, d");
+    return Delays{*d};
+  }
+  s.fail("kind",
+         fmt::format("unknown delays '{}' (allowed: abs_diff, uniform, none, matrix)", kind));
+}
+
+Vector read_initial(TomlSection s, Index n) {
+  Vector x = s.vector("x").value_or(Vector::Constant(n, 1.0 / static_cast<double>(n)));
+  s.reject_unread("x");
+  return x;
+}
+
+TimeSpec read_time(TomlSection s) {
+  TimeSpec time;
+  time.horizon = s.number("horizon", time.horizon);
+  time.output_step = s.number("output_step", time.output_step);
+  s.reject_unread("horizon, output_step");
+  return time;
+}
+
+AgentSpec read_agents(TomlSection s) {
+  AgentSpec a;
+  a.N = s.integer("N", a.N);
+  const long long seed = s.integer("seed", static_cast<long long>(a.seed));
+  require(seed >= 0, s, "seed", "must be >= 0");
+  a.seed = static_cast<std::uint64_t>(seed);
+  const std::string method = s.string("method", std::string(method_name(a.method)));
+  const std::optional<AgentMethod> chosen = method_named(method);
+  if (!chosen)
+    s.fail("method", fmt::format("unknown method '{}' (allowed: {})", method, kAgentMethodNames));
+  a.method = *chosen;
+  a.tau = s.number("tau", a.tau);
+  a.control_step = s.number("control_step", a.control_step);
+  s.reject_unread("N, seed, method, tau, control_step");
+  return a;
+}
+
+// A whole number that fits an int (replicate counts); larger ones are errors here, smaller
+// ones check_scenario's.
+int read_count(TomlSection& s, const std::string& key, int fallback) {
+  const long long value = s.integer(key, fallback);
+  require(value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max(), s,
+          key, fmt::format("must be in 1..10^7, got {}", value));
+  return static_cast<int>(value);
+}
+
+EnsembleSpec read_ensemble(TomlSection s) {
+  EnsembleSpec e;
+  e.present = s.present();
+  e.replicates = read_count(s, "replicates", e.replicates);
+  s.reject_unread("replicates");
+  return e;
+}
+
+ValidateSpec read_validate(TomlSection s) {
+  ValidateSpec v;
+  v.present = s.present();
+  if (auto sizes = s.integers("N")) v.N.assign(sizes->begin(), sizes->end());
+  v.replicates = read_count(s, "replicates", v.replicates);
+  s.reject_unread("N, replicates");
+  return v;
+}
+
+Scenario read_scenario(const toml::table& table, const std::string& path,
+                       const std::set<std::string>& overridden) {
+  Scenario sc;
+  sc.source = path;
+  sc.origin.file = path;
+  sc.origin.overridden = overridden;
+  const detail::TomlSource source{path, overridden, &sc.origin};
+  TomlSection root(&table, "", source);
+  sc.name = root.string("name", std::filesystem::path(path).stem().string());
+  sc.game = read_game(root.section("game"));
+  const Index n = sc.game.size();
+  sc.protocol = read_protocol(root.section("protocol"));
+  sc.delays = read_delays(root.section("delays"), n, sc.origin);
+  sc.x0 = read_initial(root.section("initial"), n);
+  sc.rate = detail::read_rate_section(root.section("rate"));
+  sc.time = read_time(root.section("time"));
+  TomlSection meanfield = root.section("meanfield");
+  sc.meanfield.step = meanfield.number("step", sc.meanfield.step);
+  meanfield.reject_unread("step");
+  sc.agents = read_agents(root.section("agents"));
+  sc.ensemble = read_ensemble(root.section("ensemble"));
+  sc.validate = read_validate(root.section("validate"));
+  root.reject_unread(
+      "name, [game], [protocol], [delays], [initial], [rate], [time], [meanfield], [agents], "
+      "[ensemble], [validate]");
+  return sc;
+}
+
+}  // namespace
+
+ScenarioDocument::ScenarioDocument(std::shared_ptr<const Content> content)
+    : content_(std::move(content)) {}
+
+ScenarioDocument ScenarioDocument::from_text(const std::string& text, const std::string& source) {
+  auto content = std::make_shared<Content>();
+  content->source = source;
+  try {
+    content->table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(InputLocation{source, static_cast<long>(e.source().begin.line), ""},
+                     fmt::format("not valid TOML: {}", e.description()));
+  }
+  return ScenarioDocument(std::move(content));
+}
+
+ScenarioDocument ScenarioDocument::from_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(InputLocation{path, 0, ""}, "no such scenario file");
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
+  return from_text(*text, path);
+}
+
+void ScenarioDocument::set(const Override& override) {
+  auto changed = std::make_shared<Content>(*content_);
+  detail::apply_overrides(changed->table, {override}, changed->overridden);
+  content_ = std::move(changed);
+}
+
+void ScenarioDocument::set(const std::vector<Override>& overrides) {
+  if (overrides.empty()) return;
+  auto changed = std::make_shared<Content>(*content_);
+  detail::apply_overrides(changed->table, overrides, changed->overridden);
+  content_ = std::move(changed);
+}
+
+Scenario ScenarioDocument::read() const {
+  return read_scenario(content_->table, content_->source, content_->overridden);
+}
+
+Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) const {
+  Scenario sc = read();
+  require_valid(sc, uses, limits);
+  sc.x0 /= sc.x0.sum();
+  return sc;
+}
+
+const std::string& ScenarioDocument::source() const {
+  return content_->source;
+}
+
+}  // namespace popsim

@@ -1,0 +1,3 @@
+// A deliberate back-edge: the model layer reaching up into the scenario layer.
+#pragma once
+#include "popsim/scenario/scenario.hpp"

@@ -1,0 +1,2 @@
+// A layer above agents may use its public headers, not its internals.
+#include "popsim/agents/detail/engine.hpp"
