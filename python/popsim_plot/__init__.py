@@ -1,0 +1,1 @@
+"""Figures from popsim's output files: the code behind tools/plot.py."""
