@@ -1,0 +1,235 @@
+"""Reading popsim's output files (trajectory.csv, ensemble.csv, validation.csv, summary.json)
+into the objects that the figures draw, with a clear PlotError for a missing or malformed file.
+"""
+import csv
+import json
+import math
+import os
+
+import numpy as np
+
+from .errors import PlotError
+
+TRAJECTORY_FILE, ENSEMBLE_FILE, VALIDATION_FILE, SUMMARY_FILE = (
+    "trajectory.csv", "ensemble.csv", "validation.csv", "summary.json")
+TRAJECTORY_HEADER = "t,x1,...,xn,y1,...,yn,y,lambda,storage,dist_ne"
+ENSEMBLE_COLUMNS = ("t", "quantity", "mean", "sd", "q05", "q50", "q95")
+VALIDATION_COLUMNS = ("N", "replicates", "sup_error_mean", "sup_error_ci95", "mean_path_error")
+
+
+def read_table(path):
+    """Header and rows of a CSV file; every row must have as many fields as the header."""
+    try:
+        with open(path, newline="", encoding="utf-8") as stream:
+            rows = list(csv.reader(stream))
+    except FileNotFoundError:
+        raise PlotError(path, "file not found") from None
+    except (OSError, UnicodeDecodeError, csv.Error) as error:
+        raise PlotError(path, f"cannot be read ({error})") from None
+    while rows and not rows[-1]:  # trailing blank lines; any other blank line is an error
+        rows.pop()
+    if not rows:
+        raise PlotError(path, "empty file, expected a header line")
+    header = [name.strip() for name in rows[0]]
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            raise PlotError(path, f"line {line}: {len(row)} fields, the header has {len(header)}")
+    return header, rows[1:]
+
+
+def numeric_column(path, header, rows, name, required=True, lines=None):
+    """The column `name` as floats; empty fields are NaN, allowed only when not `required`.
+    `lines` are the rows' line numbers in the file (default: they follow the header)."""
+    index = header.index(name)
+    texts = [row[index] for row in rows]
+    line = (lambda k: lines[k]) if lines is not None else (lambda k: k + 2)
+    try:
+        values = np.array(texts, dtype=float)  # fast; fails on empty fields and non-numbers
+    except ValueError:
+        values = np.array([parse_field(path, line(k), name, text)
+                           for k, text in enumerate(texts)])
+    if required and not np.all(np.isfinite(values)):
+        k = int(np.argmin(np.isfinite(values)))
+        what = f"'{texts[k].strip()}'" if texts[k].strip() else "empty"
+        raise PlotError(path, f"line {line(k)}, column '{name}': {what}, expected a finite "
+                        "number")
+    return values
+
+
+def parse_field(path, line, name, text):
+    text = text.strip()
+    try:
+        return float(text) if text else math.nan
+    except ValueError:
+        raise PlotError(path, f"line {line}, column '{name}': '{text}' is not a number") from None
+
+
+def strategy_count(header):
+    """n such that x1..xn and y1..yn are all in `header` (0 if x1 is not)."""
+    n = 0
+    while f"x{n + 1}" in header:
+        n += 1
+    return n if all(f"y{i}" in header for i in range(1, n + 1)) else 0
+
+
+def check_times(path, t, lines=None):
+    """Times increase from row to row (rows at `lines`, default: following the header)."""
+    if len(t) == 0:
+        raise PlotError(path, "no data rows after the header")
+    if np.any(np.diff(t) <= 0):
+        k = int(np.argmax(np.diff(t) <= 0)) + 1
+        line = lines[k] if lines is not None else k + 2
+        raise PlotError(path, f"line {line}: the time is not after the one before")
+
+
+class Trajectory:
+    """One trajectory.csv: t, x (T x n), y_to (T x n, in transit to i), lam, and its summary."""
+
+    def __init__(self, path):
+        header, rows = read_table(path)
+        n = strategy_count(header)
+        if header[0] != "t" or n == 0 or "lambda" not in header:
+            hint = " (this is an ensemble.csv)" if header[:2] == ["t", "quantity"] else ""
+            raise PlotError(path, f"unexpected header '{','.join(header)}'{hint}; expected "
+                            f"'{TRAJECTORY_HEADER}'")
+        self.path, self.n = path, n
+        self.t = numeric_column(path, header, rows, "t")
+        check_times(path, self.t)
+        self.x = np.column_stack([numeric_column(path, header, rows, f"x{i}")
+                                  for i in range(1, n + 1)])
+        self.y_to = np.column_stack([numeric_column(path, header, rows, f"y{i}")
+                                     for i in range(1, n + 1)])
+        self.lam = numeric_column(path, header, rows, "lambda")
+        self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
+
+    def label(self):
+        """What the line is: 'mean field', 'one run (N = ...)' (popsim simulate), 'replicate K'."""
+        command = (self.summary or {}).get("command")
+        if command == "simulate":
+            agents = self.summary.get("N")
+            return f"one run (N = {agents:,})" if isinstance(agents, int) else "one run"
+        if command is not None:
+            return "mean field" if command == "meanfield" else str(command)
+        folder = os.path.basename(os.path.dirname(os.path.abspath(self.path)))
+        if folder.startswith("replicate") and folder[len("replicate"):].isdigit():
+            return f"replicate {folder[len('replicate'):]}"  # ensemble/replicateK, no summary
+        return "trajectory"
+
+    def lambda_updates(self):
+        """[[t, lambda], ...] from summary.json, or None when the summary has none."""
+        updates = (self.summary or {}).get("lambda_updates")
+        if updates is None:
+            return None
+        where = os.path.join(os.path.dirname(self.path), SUMMARY_FILE)
+        ok = isinstance(updates, list) and updates and all(
+            isinstance(u, list) and len(u) == 2 and all(is_number(v) for v in u) for u in updates)
+        if not ok:
+            raise PlotError(where, "'lambda_updates' must be a non-empty list of [t, lambda]")
+        return np.array(updates, dtype=float)
+
+
+class Ensemble:
+    """One ensemble.csv: for each quantity, its times and statistics (mean, q05, q95, ...)."""
+
+    def __init__(self, path):
+        header, rows = read_table(path)
+        missing = [c for c in ENSEMBLE_COLUMNS if c not in header]
+        if missing:
+            raise PlotError(path, f"unexpected header '{','.join(header)}'; expected "
+                            f"'{','.join(ENSEMBLE_COLUMNS)}'")
+        index = header.index("quantity")
+        lines = {}  # quantity -> the line numbers of its rows
+        for line, row in enumerate(rows, start=2):
+            lines.setdefault(row[index].strip(), []).append(line)
+        self.path, self.quantities = path, {}
+        self.n = strategy_count(list(lines))
+        if self.n == 0:
+            raise PlotError(path, "no rows for the quantities x1..xn and y1..yn")
+        shares = [f"{v}{i}" for v in "xy" for i in range(1, self.n + 1)]
+        for name in (q for q in shares + ["lambda"] if q in lines):  # the others are not drawn
+            subset = [rows[line - 2] for line in lines[name]]
+            self.quantities[name] = {
+                c: numeric_column(path, header, subset, c, c == "t" or (c == "mean" and
+                                                                        name in shares),
+                                  lines[name]) for c in ("t", "mean", "q05", "q95")}
+            check_times(path, self.quantities[name]["t"], lines[name])
+        self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
+
+    def get(self, name):
+        return self.quantities.get(name)
+
+    def label(self):
+        replicates = (self.summary or {}).get("replicates")
+        return f"mean of {replicates} runs" if isinstance(replicates, int) else "ensemble mean"
+
+
+class Validation:
+    """validation.csv: one row per N, and the fitted slope from summary.json when present."""
+
+    def __init__(self, path):
+        header, rows = read_table(path)
+        if [c for c in VALIDATION_COLUMNS if c not in header]:
+            raise PlotError(path, f"unexpected header '{','.join(header)}'; expected "
+                            f"'{','.join(VALIDATION_COLUMNS)}'")
+        if not rows:
+            raise PlotError(path, "no data rows after the header")
+        self.path = path
+        self.N = numeric_column(path, header, rows, "N")
+        self.sup_error = numeric_column(path, header, rows, "sup_error_mean")
+        self.ci95 = numeric_column(path, header, rows, "sup_error_ci95")
+        if (self.ci95 < 0).any():
+            line = int((self.ci95 < 0).argmax()) + 2
+            raise PlotError(path, f"line {line}, column 'sup_error_ci95': a half-width, "
+                            "expected >= 0")
+        self.path_error = numeric_column(path, header, rows, "mean_path_error", required=False)
+        for name, values in (("N", self.N), ("sup_error_mean", self.sup_error)):
+            if (values <= 0).any():
+                line = int((values <= 0).argmax()) + 2
+                raise PlotError(path, f"line {line}, column '{name}': must be positive for "
+                                "log-log axes")
+        self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
+
+
+def read_summary(path):
+    """summary.json as a dict, or None if there is none (it is optional for every figure)."""
+    if not os.path.exists(path):
+        return None
+    try:
+        with open(path, encoding="utf-8") as stream:
+            summary = json.load(stream)
+    except json.JSONDecodeError as error:
+        raise PlotError(path, f"not valid JSON ({error.msg} at line {error.lineno})") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise PlotError(path, f"cannot be read ({error})") from None
+    if not isinstance(summary, dict):
+        raise PlotError(path, "expected a JSON object")
+    return summary
+
+
+def is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def input_file(source, name, what):
+    """`source` itself if it is a file, else `source`/`name`; a clear error if it is missing."""
+    path = os.path.join(source, name) if os.path.isdir(source) else source
+    if not os.path.isfile(path):
+        if os.path.isdir(source) or source.endswith(os.sep):
+            raise PlotError(path, f"file not found (expected {what})")
+        raise PlotError(path, "no such file or folder")
+    return path
+
+
+def load_trajectory(source):
+    return Trajectory(input_file(source, TRAJECTORY_FILE, "the trajectory.csv of popsim "
+                                 "meanfield or simulate"))
+
+
+def load_ensemble(source):
+    return Ensemble(input_file(source, ENSEMBLE_FILE, "the ensemble.csv of popsim ensemble"))
+
+
+def load_validation(source):
+    return Validation(input_file(source, VALIDATION_FILE,
+                                 "the validation.csv of popsim validate"))
+
