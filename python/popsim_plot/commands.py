@@ -7,7 +7,7 @@ from .figures import lambda_figure, save, simplex_figure, trajectory_figure, tun
 from .readers import (ENSEMBLE_FILE, SUMMARY_FILE, TRAJECTORY_FILE, VALIDATION_FILE, Ensemble,
                       Trajectory, Validation, input_file, load_ensemble, load_trajectory,
                       load_validation, read_summary)
-from .style import FIGURE_SIZES, FORMATS, Style
+from .style import FORMATS, Style
 
 
 def output_path(out, default_folder, figure, fmt):
@@ -25,17 +25,15 @@ def output_path(out, default_folder, figure, fmt):
     return f"{out}.{fmt or 'png'}", fmt or "png"
 
 
-
-
 def style_for(args, figure):
-    side = figure == "trajectory" and args.layout == "side"
-    return Style(args, *FIGURE_SIZES["trajectory-side" if side else figure])
+    return Style.of(figure, args.layout, args.width, args.height, dpi=args.dpi,
+                    time_axis=args.time_axis, title=args.title)
 
 
 def write_figure(args, figure, path, fmt, draw):
     """Draws the figure (draw(style) -> Figure) in the style the command line asks for."""
     style = style_for(args, figure)
-    save(draw(style), path, fmt, style, args.quiet)
+    save(draw(style), path, fmt, style.dpi, args.quiet)
 
 
 def optional(loader, source):

@@ -1,5 +1,34 @@
 """The figures: trajectory (x_i(t), y_i(t)), lambda (the revision rate), simplex (the path of the
-state, n = 3) and validation (sup error against N), and writing them to files."""
+state, n = 3) and validation (sup error against N), and writing them to files.
+
+Each figure function takes data objects and returns a matplotlib Figure; it reads only the
+attributes that its docstring names, so the objects of popsim_plot.readers (read from files) and
+any others with those attributes (duck typing) draw alike. The attributes:
+
+  a trajectory (readers.Trajectory)
+    n               the number of strategies
+    t               the output times, increasing (numpy array, length T)
+    x, y_to         x_i(t), the shares playing i, and y_i(t), the shares in transit to i (T x n)
+    lam             lambda(t) at the output times (length T)
+    lambda_updates  the exact updates of lambda, [[t, lambda], ...] (K x 2 array) from
+                    [0, lambda_0] on, or None: then the changes of `lam` stand for them
+    label           what the line is in the legend, e.g. 'mean field', 'replicate 0'
+    path            names the data in error messages
+  an ensemble (readers.Ensemble)
+    n               the number of strategies
+    quantities      {name: {"t": ..., "mean": ..., "q05": ..., "q95": ...}} (numpy arrays, one
+                    value per output time; the mean of x_i and y_i finite, NaN allowed elsewhere)
+                    for "x1".."xn", "y1".."yn" and optionally "lambda"
+    label, path     as for a trajectory, e.g. 'mean of 16 runs'
+  a validation (readers.Validation)
+    N, sup_error    the numbers of agents and the mean sup error for each (positive arrays)
+    ci95            the half-width of the 95% confidence interval of sup_error (>= 0)
+    path_error      the error of the ensemble-mean path (drawn only when all finite)
+    slope           the fitted slope of log error against log N, or None: fitted here
+
+A style (popsim_plot.style.Style) sets the size, resolution, time axis and title; None gives
+the figure's default.
+"""
 import math
 import os
 import tempfile
@@ -8,7 +37,7 @@ import numpy as np
 
 from .errors import PlotError, missing_module
 from .readers import is_number
-from .style import BAND_ALPHA, DASHED, RC_PARAMS, REPLICATE_COLOR, STRATEGY_COLORS
+from .style import BAND_ALPHA, DASHED, RC_PARAMS, REPLICATE_COLOR, STRATEGY_COLORS, Style
 
 mpl = plt = None  # matplotlib and pyplot, imported by new_figure
 
@@ -65,11 +94,11 @@ def legends_above(ax, rows):
         offset += legend.get_window_extent(renderer).height * 72 / fig.dpi
 
 
-def tuned(path_, ensemble):
+def tuned(trajectory, ensemble):
     """Whether lambda(t) varies anywhere: the mark of a tuned run."""
-    if path_ is not None and (len(rate_steps(path_)) > 1 or np.ptp(path_.lam) > 0):
+    if trajectory is not None and (len(rate_steps(trajectory)) > 1 or np.ptp(trajectory.lam) > 0):
         return True
-    stats = ensemble.get("lambda") if ensemble is not None else None
+    stats = ensemble.quantities.get("lambda") if ensemble is not None else None
     if stats is None:
         return False
     values = np.concatenate([stats[k] for k in ("mean", "q05", "q95")])
@@ -103,24 +132,23 @@ def drawable(t, log):
     return t > 0 if log else np.ones(t.shape, dtype=bool)
 
 
-def draw_statistics(ax, stats, color, log, band=True):
+def draw_statistics(ax, stats, color, log):
     """An ensemble quantity: the mean as a dashed line over its shaded 5-95% band."""
     keep = drawable(stats["t"], log) & np.isfinite(stats["mean"])
     t = stats["t"][keep]
-    if band:
-        low, high = stats["q05"][keep], stats["q95"][keep]
-        ax.fill_between(t, low, high, color=color, alpha=BAND_ALPHA, linewidth=0)
+    low, high = stats["q05"][keep], stats["q95"][keep]
+    ax.fill_between(t, low, high, color=color, alpha=BAND_ALPHA, linewidth=0)
     ax.plot(t, stats["mean"][keep], color=color, linestyle=DASHED, linewidth=1.0)
 
 
-def style_entries(path_, ensemble, path_style="-"):
+def style_entries(trajectory, ensemble):
     """Legend entries that say which line is which source."""
     entries = []
-    if path_ is not None:
-        entries.append((handle(color="0.25", linestyle=path_style), path_.label()))
+    if trajectory is not None:
+        entries.append((handle(color="0.25", linestyle="-"), trajectory.label))
     if ensemble is not None:
         entries.append((handle(color="0.25", linestyle=DASHED, linewidth=1.0),
-                        ensemble.label()))
+                        ensemble.label))
         band = mpl.patches.Patch(color="0.25", alpha=BAND_ALPHA, linewidth=0)
         entries.append((band, "5\u201395% of runs"))
     return entries
@@ -136,26 +164,32 @@ def finish(fig, style):
 # The figures
 
 
-def strategies_of(path_, ensemble):
+def strategies_of(trajectory, ensemble):
     """n, checked to agree between the trajectory and the ensemble."""
-    sources = [s for s in (path_, ensemble) if s is not None]
+    sources = [s for s in (trajectory, ensemble) if s is not None]
     if len({s.n for s in sources}) > 1:
-        raise PlotError(ensemble.path, f"has {ensemble.n} strategies, {path_.path} has {path_.n}")
+        raise PlotError(ensemble.path, f"has {ensemble.n} strategies, {trajectory.path} has "
+                        f"{trajectory.n}")
     return sources[0].n
 
 
-def all_times(path_, ensemble):
-    parts = [path_.t] if path_ is not None else []
+def all_times(trajectory, ensemble):
+    parts = [trajectory.t] if trajectory is not None else []
     if ensemble is not None:
         parts += [stats["t"] for stats in ensemble.quantities.values()]
     return np.concatenate(parts)
 
 
-def trajectory_figure(path_, ensemble, style, layout):
-    """x_i(t) and y_i(t), as in the paper's Figs. 1-3."""
-    n = strategies_of(path_, ensemble)
-    times = all_times(path_, ensemble)
-    log = log_time_wanted(times, style.time_axis, tuned(path_, ensemble))
+def trajectory_figure(trajectory, ensemble=None, style=None, layout="stacked"):
+    """x_i(t) and y_i(t), as in the paper's Figs. 1-3: the trajectory as solid lines, the
+    ensemble as dashed means in shaded 5-95% bands (either may be None, not both), the x panel
+    above the y panel (layout "stacked") or beside it ("side").
+    Reads trajectory.n, t, x, y_to, lam, lambda_updates, label, path; ensemble.n, quantities,
+    label, path (see the module docstring)."""
+    style = style or Style.of("trajectory", layout)
+    n = strategies_of(trajectory, ensemble)
+    times = all_times(trajectory, ensemble)
+    log = log_time_wanted(times, style.time_axis, tuned(trajectory, ensemble))
     stacked = layout == "stacked"
     fig = new_figure(style)
     if stacked:
@@ -170,37 +204,40 @@ def trajectory_figure(path_, ensemble, style, layout):
         for i in range(n):
             color = strategy_color(i, n)
             if ensemble is not None:
-                draw_statistics(ax, ensemble.get(f"{var}{i + 1}"), color, log)
-            if path_ is not None:
-                keep = drawable(path_.t, log)
-                values = path_.x if var == "x" else path_.y_to
-                ax.plot(path_.t[keep], values[keep, i], color=color)
+                draw_statistics(ax, ensemble.quantities.get(f"{var}{i + 1}"), color, log)
+            if trajectory is not None:
+                keep = drawable(trajectory.t, log)
+                values = trajectory.x if var == "x" else trajectory.y_to
+                ax.plot(trajectory.t[keep], values[keep, i], color=color)
         ax.set_ylabel(f"${var}_i(t)$")
         set_time_axis(ax, times, log, label=not stacked or var == "y")
     axes[1].set_ylim(bottom=0)  # shares in transit are >= 0; hides rounding noise like -1e-17
     strategies = [(handle(color=strategy_color(i, n)), strategy_label(i, n))
                   for i in range(n)]
-    legends_above(legend_ax, [strategies, style_entries(path_, ensemble)])
+    legends_above(legend_ax, [strategies, style_entries(trajectory, ensemble)])
     return finish(fig, style)
 
 
-def rate_steps(path_):
+def rate_steps(trajectory):
     """lambda(t) of a trajectory as a step function: its update times and values."""
-    updates = path_.lambda_updates()
+    updates = trajectory.lambda_updates
     if updates is None:  # no summary: the changes seen on the output grid
-        change = np.concatenate(([True], np.diff(path_.lam) != 0))
-        updates = np.column_stack((path_.t[change], path_.lam[change]))
+        change = np.concatenate(([True], np.diff(trajectory.lam) != 0))
+        updates = np.column_stack((trajectory.t[change], trajectory.lam[change]))
     return updates
 
 
-def lambda_figure(path_, ensemble, style):
-    """The revision rate lambda(t): mean field steps (dots at updates), ensemble mean and band."""
-    stats = ensemble.get("lambda") if ensemble is not None else None
-    if path_ is None and stats is None:
+def lambda_figure(trajectory, ensemble=None, style=None):
+    """The revision rate lambda(t): the trajectory's steps (dots at updates), the ensemble's
+    mean and band (either may be None, not both).
+    Reads trajectory.t, lam, lambda_updates, label; ensemble.quantities, label, path."""
+    style = style or Style.of("lambda")
+    stats = ensemble.quantities.get("lambda") if ensemble is not None else None
+    if trajectory is None and stats is None:
         raise PlotError(ensemble.path, "no rows for the quantity 'lambda'")
-    times = all_times(path_, ensemble)
-    log = log_time_wanted(times, style.time_axis, tuned(path_, ensemble))
-    updates = rate_steps(path_) if path_ is not None else None
+    times = all_times(trajectory, ensemble)
+    log = log_time_wanted(times, style.time_axis, tuned(trajectory, ensemble))
+    updates = rate_steps(trajectory) if trajectory is not None else None
     start = None
     if log:  # from a decade below the first update or output time, so lambda_0 shows too
         moments = np.concatenate((times, updates[:, 0] if updates is not None else []))
@@ -223,8 +260,8 @@ def lambda_figure(path_, ensemble, style):
         ax.set_yscale("log")
     set_time_axis(ax, times, log, start=start)
     ax.set_ylabel(r"revision rate $\lambda(t)$")
-    entries = style_entries(path_, ensemble)
-    if path_ is not None:
+    entries = style_entries(trajectory, ensemble)
+    if trajectory is not None:
         entries.insert(1, (handle(color="black", marker="o", markersize=2.5,
                                   linestyle="none"), "update"))
     legends_above(ax, [entries[:2], entries[2:]])
@@ -236,13 +273,13 @@ def simplex_corners():
     return np.array([[0.0, 0.0], [1.0, 0.0], [0.5, math.sqrt(3) / 2]])
 
 
-def simplex_points(path_, shares):
-    """Points of the plane for the rows of a trajectory (see --shares)."""
-    z = path_.x + path_.y_to if shares == "committed" else path_.x
+def simplex_points(trajectory, shares):
+    """Points of the plane for the rows of a trajectory (see simplex_figure)."""
+    z = trajectory.x + trajectory.y_to if shares == "committed" else trajectory.x
     total = z.sum(axis=1, keepdims=True)
     if np.any(total <= 0):
         line = int(np.argmax(total[:, 0] <= 0)) + 2
-        raise PlotError(path_.path, f"line {line}: no agent in the game, the in-game shares "
+        raise PlotError(trajectory.path, f"line {line}: no agent in the game, the in-game shares "
                         "are undefined (try --shares committed)")
     return (z / total) @ simplex_corners()
 
@@ -262,10 +299,13 @@ def draw_simplex_frame(ax):
     ax.set_ylim(-0.1, corners[2, 1] + 0.1)
 
 
-def simplex_figure(path_, replicate, style, shares):
-    """The path of the state in the simplex: mean field (black) and one replicate (purple, a
-    color no strategy of the three has)."""
-    for source in (path_, replicate):
+def simplex_figure(trajectory, replicate=None, style=None, shares="ingame"):
+    """The path of the state in the simplex: the trajectory, e.g. the mean field (black), and a
+    replicate (purple, a color no strategy of the three has); either may be None, not both.
+    The point is x_i / sum_k x_k (shares "ingame") or x_i + y_i ("committed").
+    Reads n, x, y_to, label, path of each; both have n = 3."""
+    style = style or Style.of("simplex")
+    for source in (trajectory, replicate):
         if source is not None and source.n != 3:
             raise PlotError(source.path, f"has {source.n} strategies; the simplex plot needs 3")
     fig = new_figure(style)
@@ -275,29 +315,31 @@ def simplex_figure(path_, replicate, style, shares):
     draw_simplex_frame(ax)
     entries = []
     # The mean field first, the replicate over it: they often nearly coincide.
-    for source, color, width in ((path_, "black", 1.1), (replicate, REPLICATE_COLOR, 0.7)):
+    for source, color, width in ((trajectory, "black", 1.1), (replicate, REPLICATE_COLOR, 0.7)):
         if source is None:
             continue
         points = simplex_points(source, shares)
         ax.plot(points[:, 0], points[:, 1], color=color, linewidth=width, zorder=2)
         ax.plot(*points[0], "o", color=color, markersize=3.5, zorder=3)
         ax.plot(*points[-1], "s", color=color, markersize=3.5, zorder=3)
-        entries.append((handle(color=color, linewidth=width), source.label()))
+        entries.append((handle(color=color, linewidth=width), source.label))
     marks = [(handle(color="0.3", marker=m, linestyle="none", markersize=3.5), text)
              for m, text in (("o", "$t = 0$"), ("s", "end"))]
     legends_above(ax, [entries + marks])
     return finish(fig, style)
 
 
-def validation_figure(validation, style):
-    """Sup error against N, log-log, with 95% confidence intervals and an N^(-1/2) line."""
+def validation_figure(validation, style=None):
+    """Sup error against N, log-log, with 95% confidence intervals and an N^(-1/2) line.
+    Reads validation.N, sup_error, ci95, path_error, slope."""
+    style = style or Style.of("validation")
     fig = new_figure(style)
     ax = fig.subplots()
     N, error, ci = validation.N, validation.sup_error, validation.ci95
     # A lower end of the interval at or below 0 cannot be drawn on a log axis: stop just above.
     below = np.minimum(ci, error * (1 - 1e-3))
-    slope = (validation.summary or {}).get("slope")
-    if not is_number(slope) and len(N) >= 2:
+    slope = validation.slope
+    if slope is None and len(N) >= 2:
         slope = float(np.polyfit(np.log(N), np.log(error), 1)[0])
     fit = f" (slope {slope:.2f})".replace("-", "\u2212") if is_number(slope) else ""
     sup = ax.errorbar(N, error, yerr=(below, ci), fmt="o-", color=STRATEGY_COLORS[0],
@@ -328,7 +370,7 @@ def validation_figure(validation, style):
 # Writing figures
 
 
-def save(fig, path, fmt, style, quiet):
+def save(fig, path, fmt, dpi=300, quiet=False):
     """Writes the figure whole or not at all (a temporary file renamed into place)."""
     folder = os.path.dirname(os.path.abspath(path))
     metadata = {"png": {"Software": None}, "pdf": {"CreationDate": None, "Producer": None},
@@ -338,7 +380,7 @@ def save(fig, path, fmt, style, quiet):
         os.makedirs(folder, exist_ok=True)
         descriptor, temporary = tempfile.mkstemp(prefix=".plot-", suffix=f".{fmt}", dir=folder)
         os.close(descriptor)
-        fig.savefig(temporary, format=fmt, dpi=style.dpi, metadata=metadata)
+        fig.savefig(temporary, format=fmt, dpi=dpi, metadata=metadata)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes it private

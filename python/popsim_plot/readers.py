@@ -1,5 +1,10 @@
 """Reading popsim's output files (trajectory.csv, ensemble.csv, validation.csv, summary.json)
 into the objects that the figures draw, with a clear PlotError for a missing or malformed file.
+
+The figures read only the attributes of these objects (popsim_plot.figures lists which), so any
+object with the same attributes, e.g. a result of a Python API that never wrote a file, draws
+the same way. label, lambda_updates and slope are properties here because they come from the
+optional summary.json and are checked only when a figure asks for them.
 """
 import csv
 import json
@@ -83,7 +88,10 @@ def check_times(path, t, lines=None):
 
 
 class Trajectory:
-    """One trajectory.csv: t, x (T x n), y_to (T x n, in transit to i), lam, and its summary."""
+    """One trajectory.csv (popsim meanfield or simulate, or ensemble/replicateK) and the
+    summary.json beside it. Attributes: path; n, the number of strategies; t (T), the output
+    times; x (T x n), the shares playing i; y_to (T x n), the shares in transit to i; lam (T),
+    lambda at the output times (numpy arrays); summary (dict or None); label; lambda_updates."""
 
     def __init__(self, path):
         header, rows = read_table(path)
@@ -102,6 +110,7 @@ class Trajectory:
         self.lam = numeric_column(path, header, rows, "lambda")
         self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
 
+    @property
     def label(self):
         """What the line is: 'mean field', 'one run (N = ...)' (popsim simulate), 'replicate K'."""
         command = (self.summary or {}).get("command")
@@ -115,8 +124,10 @@ class Trajectory:
             return f"replicate {folder[len('replicate'):]}"  # ensemble/replicateK, no summary
         return "trajectory"
 
+    @property
     def lambda_updates(self):
-        """[[t, lambda], ...] from summary.json, or None when the summary has none."""
+        """The exact updates of lambda, [[t, lambda], ...] (K x 2) from summary.json, or None
+        when the summary has none."""
         updates = (self.summary or {}).get("lambda_updates")
         if updates is None:
             return None
@@ -129,7 +140,9 @@ class Trajectory:
 
 
 class Ensemble:
-    """One ensemble.csv: for each quantity, its times and statistics (mean, q05, q95, ...)."""
+    """One ensemble.csv and the summary.json beside it. Attributes: path; n, the number of
+    strategies; quantities, {name: {"t": ..., "mean": ..., "q05": ..., "q95": ...}} (numpy
+    arrays) for x1..xn, y1..yn and lambda when present; summary (dict or None); label."""
 
     def __init__(self, path):
         header, rows = read_table(path)
@@ -155,16 +168,17 @@ class Ensemble:
             check_times(path, self.quantities[name]["t"], lines[name])
         self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
 
-    def get(self, name):
-        return self.quantities.get(name)
-
+    @property
     def label(self):
+        """'mean of R runs', or 'ensemble mean' when the summary does not say R."""
         replicates = (self.summary or {}).get("replicates")
         return f"mean of {replicates} runs" if isinstance(replicates, int) else "ensemble mean"
 
 
 class Validation:
-    """validation.csv: one row per N, and the fitted slope from summary.json when present."""
+    """One validation.csv and the summary.json beside it. Attributes: path; N, sup_error,
+    ci95 (the half-width of its 95% confidence interval), path_error (NaN where empty): one
+    value per N (numpy arrays); summary (dict or None); slope."""
 
     def __init__(self, path):
         header, rows = read_table(path)
@@ -188,6 +202,12 @@ class Validation:
                 raise PlotError(path, f"line {line}, column '{name}': must be positive for "
                                 "log-log axes")
         self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
+
+    @property
+    def slope(self):
+        """The slope of log error against log N that popsim validate fitted, or None."""
+        slope = (self.summary or {}).get("slope")
+        return slope if is_number(slope) else None
 
 
 def read_summary(path):

@@ -27,9 +27,18 @@ RC_PARAMS = {
 
 
 class Style:
-    """What the command line says about the look: sizes, format, axes, title."""
+    """The look of one figure beyond the house style: its size in inches, the resolution of a
+    PNG (dots per inch), the time axis (auto: logarithmic for a tuned run over two decades or
+    more; linear; log) and a title above it (None: none)."""
 
-    def __init__(self, args, width, height):
-        self.width = args.width or width
-        self.height = args.height or height
-        self.dpi, self.time_axis, self.title = args.dpi, args.time_axis, args.title
+    def __init__(self, width, height, dpi=300, time_axis="auto", title=None):
+        self.width, self.height, self.dpi = width, height, dpi
+        self.time_axis, self.title = time_axis, title
+
+    @classmethod
+    def of(cls, figure, layout="stacked", width=None, height=None, **choices):
+        """The style of `figure` (trajectory, lambda, simplex, validation) at its default size
+        for the layout, or `width` / `height` where given; `choices` are the other arguments."""
+        side = figure == "trajectory" and layout == "side"
+        default_width, default_height = FIGURE_SIZES["trajectory-side" if side else figure]
+        return cls(width or default_width, height or default_height, **choices)
