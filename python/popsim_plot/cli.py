@@ -80,6 +80,14 @@ def add_figure(sub, name, summary, common):
     return parser
 
 
+def add_inputs(parser, source_help, second=None, second_help=None):
+    """FILE_OR_DIR, and the option of a second input that may stand in for it."""
+    parser.add_argument("source", nargs="?" if second else None, metavar="FILE_OR_DIR",
+                        help=source_help)
+    if second:
+        parser.add_argument(second, metavar="FILE_OR_DIR", help=second_help)
+
+
 def add_layout(parser):
     parser.add_argument("--layout", choices=("stacked", "side"), default="stacked",
                         help="x and y panels one above the other (default, one column wide) "
@@ -105,29 +113,22 @@ def build_parser():
     run.add_argument("--out", metavar="FIGDIR", help="where the figures go (default DIR/figures)")
     add_layout(run)
     add_shares(run)
-    out_help = "the figure file (default: FIGURE.png in the folder of the first input)"
     trajectory = add_figure(sub, "trajectory", "x_i(t) and y_i(t) panels", common)
-    trajectory.add_argument("source", nargs="?", metavar="FILE_OR_DIR",
-                            help="trajectory.csv (popsim meanfield or simulate), or its folder")
-    trajectory.add_argument("--ensemble", metavar="FILE_OR_DIR",
-                            help="ensemble.csv or its folder: dashed means, 5-95%% bands")
+    add_inputs(trajectory, "trajectory.csv (popsim meanfield or simulate), or its folder",
+               "--ensemble", "ensemble.csv or its folder: dashed means, 5-95%% bands")
     add_layout(trajectory)
     rate = add_figure(sub, "lambda", "the revision rate lambda(t)", common)
-    rate.add_argument("source", nargs="?", metavar="FILE_OR_DIR",
-                      help="trajectory.csv or its folder (with summary.json: exact update times)")
-    rate.add_argument("--ensemble", metavar="FILE_OR_DIR", help="ensemble.csv or its folder")
-    simplex = add_figure(sub, "simplex", "the path of x(t) in the simplex (3 strategies)",
-                         common)
-    simplex.add_argument("source", nargs="?", metavar="FILE_OR_DIR",
-                         help="trajectory.csv or its folder, drawn in black")
-    simplex.add_argument("--replicate", metavar="FILE_OR_DIR",
-                         help="a second trajectory, e.g. ensemble/replicate0, drawn in purple")
+    add_inputs(rate, "trajectory.csv or its folder (with summary.json: exact update times)",
+               "--ensemble", "ensemble.csv or its folder")
+    simplex = add_figure(sub, "simplex", "the path of x(t) in the simplex (3 strategies)", common)
+    add_inputs(simplex, "trajectory.csv or its folder, drawn in black",
+               "--replicate", "a second trajectory, e.g. ensemble/replicate0, drawn in purple")
     add_shares(simplex)
     validation = add_figure(sub, "validation", "sup error against N (popsim validate)", common)
-    validation.add_argument("source", metavar="FILE_OR_DIR",
-                            help="validation.csv or its folder")
+    add_inputs(validation, "validation.csv or its folder")
     for figure in (trajectory, rate, simplex, validation):
-        figure.add_argument("--out", metavar="FILE", help=out_help)
+        figure.add_argument("--out", metavar="FILE", help="the figure file (default: "
+                            "FIGURE.png in the folder of the first input)")
     return parser
 
 

@@ -1,9 +1,8 @@
 """What the commands of tools/plot.py do: read the inputs, draw, write the figure files."""
 import os
 
+from . import figures
 from .errors import PlotError
-from .figures import lambda_figure, save, simplex_figure, trajectory_figure, tuned, \
-    validation_figure
 from .readers import (ENSEMBLE_FILE, SUMMARY_FILE, TRAJECTORY_FILE, VALIDATION_FILE, Ensemble,
                       Trajectory, Validation, input_file, load_ensemble, load_trajectory,
                       load_validation, read_summary)
@@ -25,15 +24,22 @@ def output_path(out, default_folder, figure, fmt):
     return f"{out}.{fmt or 'png'}", fmt or "png"
 
 
-def style_for(args, figure):
-    return Style.of(figure, args.layout, args.width, args.height, dpi=args.dpi,
-                    time_axis=args.time_axis, title=args.title)
+def draw(args, figure, first, second=None):
+    """The Figure `figure` of its inputs (second: the ensemble or the replicate, or None), in
+    the style the command line asks for."""
+    style = Style.of(figure, args.layout, args.width, args.height, dpi=args.dpi,
+                     time_axis=args.time_axis, title=args.title)
+    if figure == "trajectory":
+        return figures.trajectory_figure(first, second, style, args.layout)
+    if figure == "lambda":
+        return figures.lambda_figure(first, second, style)
+    if figure == "simplex":
+        return figures.simplex_figure(first, second, style, args.shares)
+    return figures.validation_figure(first, style)
 
 
-def write_figure(args, figure, path, fmt, draw):
-    """Draws the figure (draw(style) -> Figure) in the style the command line asks for."""
-    style = style_for(args, figure)
-    save(draw(style), path, fmt, style.dpi, args.quiet)
+def write_figure(args, figure, path, fmt, first, second=None):
+    figures.save(draw(args, figure, first, second), path, fmt, args.dpi, args.quiet)
 
 
 def optional(loader, source):
@@ -46,34 +52,22 @@ def home_of(*sources):
     return os.path.dirname(first.path)
 
 
-def command_trajectory(args):
-    path_ = optional(load_trajectory, args.source)
-    ensemble = optional(load_ensemble, args.ensemble)
-    out, fmt = output_path(args.out, home_of(path_, ensemble), "trajectory", args.format)
-    write_figure(args, "trajectory", out, fmt,
-                 lambda style: trajectory_figure(path_, ensemble, style, args.layout))
+# What one figure reads: the loader of FILE_OR_DIR, then the option naming a second input and its
+# loader (None, None for a figure of one input).
+FIGURE_INPUTS = {"trajectory": (load_trajectory, "ensemble", load_ensemble),
+                 "lambda": (load_trajectory, "ensemble", load_ensemble),
+                 "simplex": (load_trajectory, "replicate", load_trajectory),
+                 "validation": (load_validation, None, None)}
 
 
-def command_lambda(args):
-    path_ = optional(load_trajectory, args.source)
-    ensemble = optional(load_ensemble, args.ensemble)
-    out, fmt = output_path(args.out, home_of(path_, ensemble), "lambda", args.format)
-    write_figure(args, "lambda", out, fmt, lambda style: lambda_figure(path_, ensemble, style))
-
-
-def command_simplex(args):
-    path_ = optional(load_trajectory, args.source)
-    replicate = optional(load_trajectory, args.replicate)
-    out, fmt = output_path(args.out, home_of(path_, replicate), "simplex", args.format)
-    write_figure(args, "simplex", out, fmt,
-                 lambda style: simplex_figure(path_, replicate, style, args.shares))
-
-
-def command_validation(args):
-    validation = load_validation(args.source)
-    out, fmt = output_path(args.out, os.path.dirname(validation.path), "validation", args.format)
-    write_figure(args, "validation", out, fmt,
-                 lambda style: validation_figure(validation, style))
+def command_figure(args):
+    """One figure (trajectory, lambda, simplex or validation) of the inputs that the command line
+    names, into --out or FIGURE.png beside the first input."""
+    load_first, option, load_second = FIGURE_INPUTS[args.figure]
+    first = optional(load_first, args.source)
+    second = optional(load_second, getattr(args, option)) if option else None
+    out, fmt = output_path(args.out, home_of(first, second), args.figure, args.format)
+    write_figure(args, args.figure, out, fmt, first, second)
 
 
 RUN_PARTS = (("meanfield", TRAJECTORY_FILE), ("simulate", TRAJECTORY_FILE),
@@ -107,49 +101,47 @@ def run_inputs(folder):
 def command_run(args):
     """Every figure the folder's contents allow, into FIGDIR (default DIR/figures)."""
     found = run_inputs(args.folder)
-    figures = args.out or os.path.join(args.folder, "figures")
-    if os.path.splitext(figures)[1].lower().lstrip(".") in FORMATS:
-        raise PlotError(figures, "--out of 'run' is a folder for all figures, not a file")
+    folder = args.out or os.path.join(args.folder, "figures")
+    if os.path.splitext(folder)[1].lower().lstrip(".") in FORMATS:
+        raise PlotError(folder, "--out of 'run' is a folder for all figures, not a file")
     fmt = args.format or "png"
-    path_ = optional(Trajectory, found.get("meanfield") or found.get("simulate"))
+    trajectory = optional(Trajectory, found.get("meanfield") or found.get("simulate"))
     ensemble = optional(Ensemble, found.get("ensemble"))
-    replicate = find_replicate(found, path_)
+    replicate = find_replicate(found, trajectory)
     validation = optional(Validation, found.get("validate"))  # all read before any is drawn
 
-    def write(figure, draw):
-        write_figure(args, figure, os.path.join(figures, f"{figure}.{fmt}"), fmt, draw)
+    def write(figure, first, second=None):
+        write_figure(args, figure, os.path.join(folder, f"{figure}.{fmt}"), fmt, first, second)
 
     def skip(figure, why):
         if not args.quiet:
             print(f"skipped {figure}: {why}")
 
-    if path_ is not None or ensemble is not None:
-        write("trajectory", lambda style: trajectory_figure(path_, ensemble, style, args.layout))
-        if tuned(path_, ensemble):
-            write("lambda", lambda style: lambda_figure(path_, ensemble, style))
+    if trajectory is not None or ensemble is not None:
+        write("trajectory", trajectory, ensemble)
+        if figures.tuned(trajectory, ensemble):
+            write("lambda", trajectory, ensemble)
         else:
             skip("lambda", "the revision rate never changes")
-    shown = [s for s in (path_, replicate) if s is not None]
+    shown = [s for s in (trajectory, replicate) if s is not None]
     if shown and shown[0].n == 3:
-        write("simplex", lambda style: simplex_figure(path_, replicate, style, args.shares))
+        write("simplex", trajectory, replicate)
     elif shown:
         skip("simplex", f"{shown[0].n} strategies, the simplex plot needs 3")
     if validation is not None:
-        write("validation", lambda style: validation_figure(validation, style))
+        write("validation", validation)
 
 
-def find_replicate(found, path_):
+def find_replicate(found, trajectory):
     """One stochastic run for the simplex: ensemble/replicate0, else simulate/ beside meanfield/."""
     if "ensemble" in found:
         candidate = os.path.join(os.path.dirname(found["ensemble"]), "replicate0", TRAJECTORY_FILE)
         if os.path.isfile(candidate):
             return Trajectory(candidate)
-    if "simulate" in found and path_ is not None and path_.path != found["simulate"]:
+    if "simulate" in found and trajectory is not None and trajectory.path != found["simulate"]:
         return Trajectory(found["simulate"])
     return None
 
 
-
-
-COMMANDS = {"run": command_run, "trajectory": command_trajectory, "lambda": command_lambda,
-            "simplex": command_simplex, "validation": command_validation}
+COMMANDS = {"run": command_run, "trajectory": command_figure, "lambda": command_figure,
+            "simplex": command_figure, "validation": command_figure}
