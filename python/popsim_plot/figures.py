@@ -39,23 +39,29 @@ from .errors import PlotError, missing_module
 from .readers import is_number
 from .style import BAND_ALPHA, DASHED, RC_PARAMS, REPLICATE_COLOR, STRATEGY_COLORS, Style
 
-mpl = plt = None  # matplotlib and pyplot, imported by new_figure
+mpl = plt = None  # matplotlib and pyplot, imported by pyplot()
 
 
-def new_figure(style):
-    """A figure of the style's size; matplotlib is imported on the first one, so that reading
+def pyplot():
+    """matplotlib.pyplot, imported on the first call (files only, no display) so that reading
     errors are reported without waiting for it."""
     global mpl, plt
     if plt is None:
         try:  # Debian's python3-matplotlib (tools/setup installs it)
             import matplotlib
 
-            matplotlib.use("Agg")  # files only, no display
+            matplotlib.use("Agg")
             import matplotlib.pyplot
         except ImportError:
             raise missing_module("matplotlib") from None
         mpl, plt = matplotlib, matplotlib.pyplot
-        plt.rcParams.update(RC_PARAMS)
+    return plt
+
+
+def new_figure(style):
+    """A figure of the style's size, in the house style (set in matplotlib's global rcParams, so
+    that it holds when the figure is saved)."""
+    pyplot().rcParams.update(RC_PARAMS)
     return plt.figure(figsize=(style.width, style.height))
 
 
