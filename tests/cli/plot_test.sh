@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/plot.py on the synthetic popsim output folders in tests/data/plot/ (see make_fixtures.py
 # there): the figures each folder allows, the formats, --help, and clear errors without a
-# traceback for missing or malformed input.   Usage: bash plot_test.sh <popsim-binary> <repo-root>
+# traceback for missing or malformed input; the scripts found through a link and in an installed
+# tree; tools/plot_tune_bench.py; the unit tests of python/popsim_plot.   Usage: bash plot_test.sh <popsim-binary> <repo-root>
 # (the binary is not used: plot.py reads files only).
 set -uo pipefail
 root=${2:?usage: plot_test.sh <popsim-binary> <repo-root>}
@@ -121,6 +122,36 @@ run_plot trajectory
 run_plot run "$data/fig1" --format gif
 [ "$status" -eq 2 ] || fail "--format gif: exit $status, expected 2"
 [ ! -e "$work/bad/s.png" ] || fail "a figure was written despite the error"
+
+# The package is found from the script's real location: through a link to the script, and in an
+# installed tree (PREFIX/share/popsim/tools/plot.py beside PREFIX/share/popsim/python/).
+mkdir -p "$work/bin" "$work/prefix/share/popsim/tools"
+ln -s "$plot" "$work/bin/plot.py"
+plot=$work/bin/plot.py expect_ok validation "$data/fig1/validate" --out "$work/linked.png"
+check_png "$work/linked.png"
+cp "$plot" "$root/tools/plot_tune_bench.py" "$work/prefix/share/popsim/tools/"
+cp -r "$root/python" "$work/prefix/share/popsim/python"
+plot=$work/prefix/share/popsim/tools/plot.py expect_ok run "$data/tuned" --out "$work/installed" -q
+for figure in trajectory lambda simplex; do check_png "$work/installed/$figure.png"; done
+
+# tools/plot_tune_bench.py: a figure from a small curves.csv; a clear error without one.
+mkdir -p "$work/bench"
+printf 'game,policy,mode,t,distance,transit,lambda\nrps,paper,meanfield,0,0.3,0,1\n' >"$work/bench/curves.csv"
+printf 'rps,paper,meanfield,1,0.1,0,1\nrps,paper,agents,1,0.2,0,1\nrps,paper,agents,2,0.05,0,1\n' \
+  >>"$work/bench/curves.csv"
+"$work/prefix/share/popsim/tools/plot_tune_bench.py" "$work/bench" --quiet 2>"$work/err" ||
+  { fail "plot_tune_bench.py: exit $?"; cat "$work/err" >&2; }
+[ "$(head -c 4 "$work/bench/tune_bench.png" | tail -c 3)" = PNG ] ||
+  fail "plot_tune_bench.py: no PNG written"
+"$root/tools/plot_tune_bench.py" "$work/nowhere" 2>"$work/err"
+status=$?
+[ "$status" -eq 2 ] || fail "plot_tune_bench.py without curves.csv: exit $status, expected 2"
+grep -q "^plot_tune_bench.py: .*curves.csv" "$work/err" && ! grep -q Traceback "$work/err" ||
+  { fail "plot_tune_bench.py without curves.csv: unclear message"; cat "$work/err" >&2; }
+
+# The package's unit tests: the figures draw any object with the documented attributes.
+/usr/bin/python3 "$root/tests/python/test_popsim_plot.py" >"$work/out" 2>&1 ||
+  { fail "tests/python/test_popsim_plot.py"; cat "$work/out" >&2; }
 
 if [ "$failures" -gt 0 ]; then
   echo "plot_test: $failures failure(s)" >&2

@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""Unit tests of python/popsim_plot, run by tests/cli/plot_test.sh (plain asserts, so pytest can
+collect the same test_ functions): the figures draw any object that has the attributes their
+docstrings name, as a Python API's result objects will, and the command line imports neither
+numpy nor matplotlib before it has read its arguments.
+
+    /usr/bin/python3 tests/python/test_popsim_plot.py
+"""
+import os
+import subprocess
+import sys
+import traceback
+from types import SimpleNamespace
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PACKAGE_FOLDER = os.path.join(ROOT, "python")
+DATA = os.path.join(ROOT, "tests", "data", "plot")
+sys.path.insert(0, PACKAGE_FOLDER)
+
+import numpy as np  # noqa: E402
+
+from popsim_plot import figures, readers  # noqa: E402
+
+# The attributes that the module docstring of popsim_plot.figures documents.
+TRAJECTORY = ("n", "t", "x", "y_to", "lam", "lambda_updates", "label", "path")
+ENSEMBLE = ("n", "quantities", "label", "path")
+VALIDATION = ("N", "sup_error", "ci95", "path_error", "slope")
+
+
+def only(source, names):
+    """An object with nothing but the named attributes of `source`."""
+    return SimpleNamespace(**{name: getattr(source, name) for name in names})
+
+
+def pixels(fig):
+    fig.canvas.draw()
+    image = np.asarray(fig.canvas.buffer_rgba()).copy()
+    figures.plt.close(fig)
+    return image
+
+
+def read(folder, name):
+    return getattr(readers, f"load_{name}")(os.path.join(DATA, folder))
+
+
+def test_figures_draw_objects_with_only_the_documented_attributes():
+    mean_field, ensemble = read("fig1/meanfield", "trajectory"), read("fig1/ensemble", "ensemble")
+    replicate = read("fig1/ensemble/replicate0", "trajectory")
+    tuned, tuned_ensemble = read("tuned/meanfield", "trajectory"), read("tuned/ensemble",
+                                                                         "ensemble")
+    validation = read("fig1/validate", "validation")
+    cases = {
+        "trajectory": (figures.trajectory_figure, [(mean_field, TRAJECTORY), (ensemble, ENSEMBLE)]),
+        "trajectory of a tuned run": (figures.trajectory_figure,
+                                      [(tuned, TRAJECTORY), (tuned_ensemble, ENSEMBLE)]),
+        "lambda": (figures.lambda_figure, [(tuned, TRAJECTORY), (tuned_ensemble, ENSEMBLE)]),
+        "simplex": (figures.simplex_figure, [(mean_field, TRAJECTORY), (replicate, TRAJECTORY)]),
+        "validation": (figures.validation_figure, [(validation, VALIDATION)]),
+    }
+    for what, (figure, inputs) in cases.items():
+        from_files = pixels(figure(*[source for source, _ in inputs]))
+        from_objects = pixels(figure(*[only(source, names) for source, names in inputs]))
+        assert np.array_equal(from_files, from_objects), f"{what}: the figures differ"
+
+
+def test_a_trajectory_made_in_memory_draws_in_every_figure():
+    t = np.linspace(0.0, 10.0, 101)
+    x = np.column_stack([0.4 + 0.1 * np.cos(t), 0.3 - 0.1 * np.cos(t), np.full(t.shape, 0.2)])
+    result = SimpleNamespace(n=3, t=t, x=x, y_to=np.full(x.shape, 0.1 / 3), lam=np.ones(t.shape),
+                             lambda_updates=None, label="from memory", path="<result>")
+    for figure in (figures.trajectory_figure, figures.lambda_figure, figures.simplex_figure):
+        assert pixels(figure(result)).shape[2] == 4, figure.__name__
+
+
+def test_the_command_line_imports_neither_numpy_nor_matplotlib():
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import popsim_plot.cli; "
+            "print(sorted(m for m in ('numpy', 'matplotlib') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code, PACKAGE_FOLDER], capture_output=True,
+                          text=True, check=True)
+    assert done.stdout.strip() == "[]", done.stdout
+
+
+if __name__ == "__main__":
+    tests = [test for name, test in sorted(globals().items()) if name.startswith("test_")]
+    failed = 0
+    for test in tests:
+        try:
+            test()
+        except Exception:  # every failure is reported, and the other tests still run
+            failed += 1
+            print(f"FAIL: {test.__name__}", file=sys.stderr)
+            traceback.print_exc()
+    print(f"test_popsim_plot: {len(tests) - failed} passed, {failed} failed")
+    sys.exit(1 if failed else 0)
