@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Figures from popsim's output files (trajectory.csv, ensemble.csv, validation.csv, summary.json).
 
 Reads nothing but those files, so any figure can be redrawn or restyled from the command line

@@ -39,6 +39,7 @@ def draw(args, figure, first, second=None):
 
 
 def write_figure(args, figure, path, fmt, first, second=None):
+    """Draws `figure` of its inputs and writes it to `path` in the format `fmt`."""
     figures.save(draw(args, figure, first, second), path, fmt, args.dpi, args.quiet)
 
 
