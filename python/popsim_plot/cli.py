@@ -14,7 +14,7 @@ The time axis is logarithmic for a tuned run (lambda changes) whose output times
 decades or more, e.g. Algorithm 1 over a horizon of 10^4 (--time-axis overrides); lambda is
 on a log axis whenever it changes. Strategy i has the same color in every figure.
 
-inputs: what popsim writes (see INTERFACE.md). A `popsim run` folder DIR holds
+inputs: what popsim writes (see docs/outputs.md). A `popsim run` folder DIR holds
   DIR/meanfield/   trajectory.csv, summary.json (lambda_updates: the exact update times)
   DIR/ensemble/    ensemble.csv, summary.json, replicate0/trajectory.csv (optional)
   DIR/validate/    validation.csv, summary.json (slope)

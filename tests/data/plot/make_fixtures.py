@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Regenerates the synthetic popsim output folders that tests/cli/plot_test.sh plots.
 
-Not popsim itself: a small numpy stand-in with the same file formats (INTERFACE.md, "Output
-files") and realistic content, so tools/plot.py can be developed before the simulator exists.
+Not popsim itself: a small numpy stand-in with the same file formats (docs/outputs.md) and
+realistic content, so tools/plot.py can be developed before the simulator exists.
 The model is the paper's RPS game (a = 1, b = 2) with the Smith protocol (rho = 1/4) and delays
 d_ji = |i - j|: the mean field by explicit Euler on a grid that holds the delays exactly, the
 agents by tau-leaping (multinomial switches per step, arrivals after exactly d_ji). Fixed seeds,
