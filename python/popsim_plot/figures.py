@@ -386,7 +386,9 @@ def save(fig, path, fmt, dpi=300, quiet=False):
         os.makedirs(folder, exist_ok=True)
         descriptor, temporary = tempfile.mkstemp(prefix=".plot-", suffix=f".{fmt}", dir=folder)
         os.close(descriptor)
-        fig.savefig(temporary, format=fmt, dpi=dpi, metadata=metadata)
+        # The ids inside an SVG from a fixed salt, not a random one, whatever style drew it.
+        with pyplot().rc_context({"svg.hashsalt": RC_PARAMS["svg.hashsalt"]}):
+            fig.savefig(temporary, format=fmt, dpi=dpi, metadata=metadata)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes it private
