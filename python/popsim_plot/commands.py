@@ -1,0 +1,148 @@
+"""What the commands of tools/plot.py do: read the inputs, draw, write the figure files."""
+import os
+
+from . import figures
+from .errors import PlotError
+from .readers import (ENSEMBLE_FILE, SUMMARY_FILE, TRAJECTORY_FILE, VALIDATION_FILE, Ensemble,
+                      Trajectory, Validation, input_file, load_ensemble, load_trajectory,
+                      load_validation, read_summary)
+from .style import FORMATS, Style
+
+
+def output_path(out, default_folder, figure, fmt):
+    """--out FILE (its extension, if any, decides the format) or FOLDER/FIGURE.FMT."""
+    if out is None:
+        return os.path.join(default_folder, f"{figure}.{fmt or 'png'}"), fmt or "png"
+    extension = os.path.splitext(out)[1].lower().lstrip(".")
+    if extension in FORMATS:
+        if fmt and fmt != extension:
+            raise PlotError(out, f"the extension says {extension}, --format says {fmt}")
+        return out, extension
+    if extension:
+        raise PlotError(out, f"unknown figure format '.{extension}' (allowed: "
+                        f"{', '.join(FORMATS)})")
+    return f"{out}.{fmt or 'png'}", fmt or "png"
+
+
+def draw(args, figure, first, second=None):
+    """The Figure `figure` of its inputs (second: the ensemble or the replicate, or None), in
+    the style the command line asks for."""
+    style = Style.of(figure, args.layout, args.width, args.height, dpi=args.dpi,
+                     time_axis=args.time_axis, title=args.title)
+    if figure == "trajectory":
+        return figures.trajectory_figure(first, second, style, args.layout)
+    if figure == "lambda":
+        return figures.lambda_figure(first, second, style)
+    if figure == "simplex":
+        return figures.simplex_figure(first, second, style, args.shares)
+    return figures.validation_figure(first, style)
+
+
+def write_figure(args, figure, path, fmt, first, second=None):
+    """Draws `figure` of its inputs and writes it to `path` in the format `fmt`."""
+    figures.save(draw(args, figure, first, second), path, fmt, args.dpi, args.quiet)
+
+
+def optional(loader, source):
+    return loader(source) if source is not None else None
+
+
+def home_of(*sources):
+    """The folder of the first given input: where a figure goes by default."""
+    first = next(s for s in sources if s is not None)
+    return os.path.dirname(first.path)
+
+
+# What one figure reads: the loader of FILE_OR_DIR, then the option naming a second input and its
+# loader (None, None for a figure of one input).
+FIGURE_INPUTS = {"trajectory": (load_trajectory, "ensemble", load_ensemble),
+                 "lambda": (load_trajectory, "ensemble", load_ensemble),
+                 "simplex": (load_trajectory, "replicate", load_trajectory),
+                 "validation": (load_validation, None, None)}
+
+
+def command_figure(args):
+    """One figure (trajectory, lambda, simplex or validation) of the inputs that the command line
+    names, into --out or FIGURE.png beside the first input."""
+    load_first, option, load_second = FIGURE_INPUTS[args.figure]
+    first = optional(load_first, args.source)
+    second = optional(load_second, getattr(args, option)) if option else None
+    out, fmt = output_path(args.out, home_of(first, second), args.figure, args.format)
+    write_figure(args, args.figure, out, fmt, first, second)
+
+
+RUN_PARTS = (("meanfield", TRAJECTORY_FILE), ("simulate", TRAJECTORY_FILE),
+             ("ensemble", ENSEMBLE_FILE), ("validate", VALIDATION_FILE))
+
+
+def run_inputs(folder):
+    """The output files in a `popsim run` folder (meanfield/, ensemble/, ...), or in the folder
+    of a single command; every part that is there must be complete."""
+    if not os.path.isdir(folder):
+        raise PlotError(folder, "no such folder")
+    found = {}
+    for part, name in RUN_PARTS:
+        if os.path.isdir(os.path.join(folder, part)):
+            found[part] = input_file(os.path.join(folder, part), name,
+                                     f"the {name} of popsim {part}")
+    if not found:  # a single command's folder, e.g. out/NAME/meanfield
+        summary = read_summary(os.path.join(folder, SUMMARY_FILE)) or {}
+        for part, name in RUN_PARTS:
+            if os.path.isfile(os.path.join(folder, name)) and part not in found:
+                kind = summary.get("command") if name == TRAJECTORY_FILE else part
+                found["simulate" if kind == "simulate" else part] = os.path.join(folder, name)
+                break
+    if not found:
+        raise PlotError(folder, "no popsim output here: expected the folders meanfield/, "
+                        "ensemble/, validate/ (or simulate/) that popsim run writes, or a "
+                        f"{TRAJECTORY_FILE}, {ENSEMBLE_FILE} or {VALIDATION_FILE}")
+    return found
+
+
+def command_run(args):
+    """Every figure the folder's contents allow, into FIGDIR (default DIR/figures)."""
+    found = run_inputs(args.folder)
+    folder = args.out or os.path.join(args.folder, "figures")
+    if os.path.splitext(folder)[1].lower().lstrip(".") in FORMATS:
+        raise PlotError(folder, "--out of 'run' is a folder for all figures, not a file")
+    fmt = args.format or "png"
+    trajectory = optional(Trajectory, found.get("meanfield") or found.get("simulate"))
+    ensemble = optional(Ensemble, found.get("ensemble"))
+    replicate = find_replicate(found, trajectory)
+    validation = optional(Validation, found.get("validate"))  # all read before any is drawn
+
+    def write(figure, first, second=None):
+        write_figure(args, figure, os.path.join(folder, f"{figure}.{fmt}"), fmt, first, second)
+
+    def skip(figure, why):
+        if not args.quiet:
+            print(f"skipped {figure}: {why}")
+
+    if trajectory is not None or ensemble is not None:
+        write("trajectory", trajectory, ensemble)
+        if figures.tuned(trajectory, ensemble):
+            write("lambda", trajectory, ensemble)
+        else:
+            skip("lambda", "the revision rate never changes")
+    shown = [s for s in (trajectory, replicate) if s is not None]
+    if shown and shown[0].n == 3:
+        write("simplex", trajectory, replicate)
+    elif shown:
+        skip("simplex", f"{shown[0].n} strategies, the simplex plot needs 3")
+    if validation is not None:
+        write("validation", validation)
+
+
+def find_replicate(found, trajectory):
+    """One stochastic run for the simplex: ensemble/replicate0, else simulate/ beside meanfield/."""
+    if "ensemble" in found:
+        candidate = os.path.join(os.path.dirname(found["ensemble"]), "replicate0", TRAJECTORY_FILE)
+        if os.path.isfile(candidate):
+            return Trajectory(candidate)
+    if "simulate" in found and trajectory is not None and trajectory.path != found["simulate"]:
+        return Trajectory(found["simulate"])
+    return None
+
+
+COMMANDS = {"run": command_run, "trajectory": command_figure, "lambda": command_figure,
+            "simplex": command_figure, "validation": command_figure}
