@@ -64,6 +64,7 @@ function(popsim_layer name)
                                                    $<INSTALL_INTERFACE:include>)
   target_link_libraries(popsim_${name} PUBLIC ${LAYER_PUBLIC}
                         PRIVATE ${LAYER_PRIVATE} $<BUILD_INTERFACE:popsim_warnings>)
+  set_target_properties(popsim_${name} PROPERTIES EXPORT_NAME ${name})
   set_property(GLOBAL APPEND PROPERTY POPSIM_LAYERS popsim_${name})
 endfunction()
 
@@ -89,6 +90,7 @@ popsim_layer(io PUBLIC popsim::scenario nlohmann_json::nlohmann_json PRIVATE fmt
 add_library(popsim_library INTERFACE)
 add_library(popsim::popsim ALIAS popsim_library)
 target_link_libraries(popsim_library INTERFACE popsim::io)
+set_target_properties(popsim_library PROPERTIES EXPORT_NAME popsim)
 
 file(GLOB POPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(popsim ${POPSIM_CLI_SOURCES})
@@ -116,7 +118,8 @@ install(PROGRAMS tools/plot.py tools/plot_tune_bench.py
 install(DIRECTORY python/popsim_plot DESTINATION ${CMAKE_INSTALL_DATADIR}/popsim/python
         PATTERN __pycache__ EXCLUDE)
 install(EXPORT popsimTargets NAMESPACE popsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/popsim)
-install(FILES cmake/popsimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/popsim)
+configure_file(cmake/popsimConfig.cmake.in ${PROJECT_BINARY_DIR}/popsimConfig.cmake @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/popsimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/popsim)
 
 if(POPSIM_TESTS)
   enable_testing()

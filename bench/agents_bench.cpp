@@ -1,4 +1,4 @@
-// Benchmarks of the agent simulators (issue 4):
+// Benchmarks of the agent simulators:
 //   BM_RandomFloor            one exponential1 + one uniform01: what a switch must draw
 //   BM_ExactEvent/n           one event of the exact simulator, n = 3, 10, 30, 100 strategies
 //   BM_Fig1Exact, BM_Fig1Reference   paper fig1, N = 10^6, T = 10, both simulators
@@ -12,7 +12,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../tests/agents/test_scenarios.hpp"
+#include "../tests/paper_scenarios.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 

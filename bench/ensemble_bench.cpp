@@ -1,4 +1,4 @@
-// Ensemble scaling (issue 5): R = 64 replicates of fig1 with N = 10^4 on 1 and 2 threads; the
+// Ensemble scaling: R = 64 replicates of fig1 with N = 10^4 on 1 and 2 threads; the
 // 2-thread run should take at most 1/1.8 of the 1-thread time. And the reduction: statistics
 // of a synthetic ensemble (exact quantiles over R replicates at every output time).
 //   build/popsim_bench --benchmark_filter=Ensemble

@@ -1,4 +1,4 @@
-// Benchmarks of the tau-leap simulator (issue 11):
+// Benchmarks of the tau-leap simulator:
 //   BM_TauLeapFig1/k   paper fig1, N = 10^k (k = 6, 8, 9, 10, 12), tau = 0.002, T = 30 (15000
 //                      leaps, midpoint scheme): the cost of a whole run should not depend on N
 //                      (binomial draws are O(1) in the trials)
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "../tests/agents/test_scenarios.hpp"
+#include "../tests/paper_scenarios.hpp"
 #include "popsim/agents/detail/tau_leap_engine.hpp"
 #include "popsim/agents/tau_leap.hpp"
 

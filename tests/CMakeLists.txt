@@ -24,6 +24,14 @@ endif()
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.sh
                              ${PROJECT_SOURCE_DIR})
 
+# Installing: the program finds its plotting scripts, and programs build against the headers and
+# libraries. Not in sanitizer builds, whose libraries only link into sanitized programs.
+if(NOT POPSIM_SANITIZE AND NOT POPSIM_FUZZ)
+  add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+                                ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install PROPERTIES TIMEOUT 600)
+endif()
+
 # Command-line tests: shell scripts in tests/cli/, each run with the popsim binary.
 file(GLOB POPSIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${POPSIM_CLI_TESTS})

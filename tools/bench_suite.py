@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""popsim's benchmark suite (issue 7), driven by tools/bench after a Release build.
+"""popsim's benchmark suite, driven by tools/bench after a Release build.
 
 Every measurement is its own process (a Google Benchmark filter of build/bench/popsim_bench, or
 `popsim simulate`), run K times with the repetitions interleaved so that a change of machine load
@@ -361,7 +361,7 @@ def tau_leap_rows(bench_time) -> list:
     first, last = TAU_LEAP_EXPONENTS[0], TAU_LEAP_EXPONENTS[-1]
     rows.append(Row(section, f"time per leap, N = 10^{last}", "us", 1e-6,
                     lambda v: bench_time(v[f"tauleap/{last}"]) / 15000.0))
-    for k in (9, last):  # issue 11's acceptance: 10^9 agents under 1.5 times the cost of 10^6
+    for k in (9, last):  # the tau-leap target: 10^9 agents under 1.5 times the cost of 10^6
         rows.append(Row(section, f"cost ratio, N = 10^{k} over N = 10^{first}", "x", 1.0,
                         lambda v, k=k: bench_time(v[f"tauleap/{k}"])
                         / bench_time(v[f"tauleap/{first}"]), Target("<=", 1.5, "<= 1.5")))

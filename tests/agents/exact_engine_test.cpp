@@ -8,11 +8,11 @@
 #include <cmath>
 #include <limits>
 
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/detail/reference_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
-#include "test_scenarios.hpp"
 
 namespace popsim {
 namespace {

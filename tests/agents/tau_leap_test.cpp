@@ -10,13 +10,13 @@
 #include <limits>
 #include <string>
 
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/detail/tau_leap_binomial.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/tau_leap_engine.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/load.hpp"
 #include "popsim/scenario/run.hpp"
-#include "test_scenarios.hpp"
 
 namespace popsim {
 namespace {

@@ -3,13 +3,10 @@
 # run whose stderr is not a terminal prints no progress bar.
 # Usage: ensemble_determinism.sh <popsim-binary> <repo-root>
 set -euo pipefail
-popsim=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 # The paper's Figure 1 scenario, made small and fast.
-scenario="$2/tools/scenarios/paper/fig1.toml"
 small=(--set agents.N=500 --set agents.seed=3 --set time.horizon=4 --set time.output_step=0.5 --set ensemble.replicates=12)
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/one" --threads 1 2> "$work/one.err"
 "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/two" --threads 2 2> "$work/two.err"

@@ -3,13 +3,10 @@
 # indexing them; a point gives the same bytes as the same ensemble run alone with --set.
 # Usage: ensemble_sweep.sh <popsim-binary> <repo-root>
 set -euo pipefail
-popsim=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 # The paper's Figure 1 scenario, made small and fast.
-scenario="$2/tools/scenarios/paper/fig1.toml"
 small=(--set agents.N=300 --set agents.seed=5 --set time.horizon=3 --set time.output_step=0.5 --set ensemble.replicates=6)
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/sweep" --threads 2 --quiet \
   --sweep agents.N=200,400 --sweep rate.lambda=0.5,1.5

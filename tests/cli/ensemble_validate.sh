@@ -4,13 +4,10 @@
 # run in the issue note; this test uses small N to stay fast.)
 # Usage: ensemble_validate.sh <popsim-binary> <repo-root>
 set -euo pipefail
-popsim=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 # The paper's Figure 1 scenario, made small and fast.
-scenario="$2/tools/scenarios/paper/fig1.toml"
 small=(--set agents.seed=2 --set time.horizon=5 --set time.output_step=0.1)
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 status=0
 "$popsim" validate "$scenario" "${small[@]}" --out "$work/v" --N 200,800,3200 --replicates 8 --threads 2 \

@@ -6,13 +6,8 @@
 # gone after a successful run.
 # Usage: resume_kill.sh <popsim-binary> <repo-root>
 set -euo pipefail
-popsim=$1
-work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done; rm -rf "$work"; }
-trap cleanup EXIT
-scenario="$2/tools/scenarios/paper/fig1.toml"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 
 # Replicates of ~0.15 s each on one thread: long enough to be caught mid-way, short in total.
 ens=(--set agents.N=200000 --set time.horizon=20 --set time.output_step=0.5 --seed 5 --quiet)

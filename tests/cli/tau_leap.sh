@@ -5,12 +5,9 @@
 # usage error (exit 2, message naming agents.tau) that writes nothing.
 # Usage: tau_leap.sh <popsim-binary> <repo-root>
 set -euo pipefail
-popsim=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-scenario="$2/tools/scenarios/paper/fig1.toml"
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 leap=(--set 'agents.method="tau-leap"' --set agents.tau=0.01 --set time.horizon=10)
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$popsim" simulate "$scenario" "${leap[@]}" --set agents.N=1000000000000 --out "$work/s" --quiet \
   || fail "simulate exited $?"

@@ -1,4 +1,4 @@
-// `popsim meanfield` end to end: the files INTERFACE.md promises, their columns and keys, and
+// `popsim meanfield` end to end: the files docs/outputs.md describes, their columns and keys, and
 // the first Algorithm 1 update of figure 3 checked by hand from trajectory.csv.
 #include <gtest/gtest.h>
 

@@ -57,7 +57,7 @@ TEST(PaperFigures, Fig2OscillatesLessAndKeepsLessInTransit) {
 // what was in transit arrives within d_max = 2 and the transit stays near 3.7e-5. Over long
 // horizons x creeps towards the equilibrium (dist_ne 0.27 at t = 4, 0.13 at t = 2e4).
 TEST(PaperFigures, Fig3CutsTheRateAndEmptiesTheTransit) {
-  const MeanfieldResult r = solve_meanfield(testing::fig3_scenario());
+  const MeanfieldResult r = solve_meanfield(testing::paper_fig3());
   ASSERT_EQ(r.lambda_updates.size(), 2u);
   EXPECT_LT(r.lambda_updates[1].lambda, 1e-3);
   const Band after = band_after(r.path, 6.0);
@@ -65,7 +65,7 @@ TEST(PaperFigures, Fig3CutsTheRateAndEmptiesTheTransit) {
   const Band before = band_after(r.path, 0.0);
   EXPECT_GT(before.max_y, 0.15);
 
-  Scenario long_run = testing::fig3_scenario(20000.0);
+  Scenario long_run = testing::paper_fig3(100000, 20000.0);
   long_run.time.output_step = 100.0;
   long_run.meanfield.step = 0.1;  // the delays 1 and 2 stay on the grid
   const Trajectory path = solve_meanfield(long_run).path;

@@ -34,8 +34,9 @@ void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
 TEST(MeanfieldInvariants, MassIsConservedAndTransitNonNegative) {
   Scenario tuned_nongrid = four_strategy_nongrid(100.0);
   tuned_nongrid.rate = Algorithm1Spec{.M = 0.02};  // small enough for 5 updates in the horizon
-  for (Scenario s : {paper_scenario(1.0, 100.0), paper_scenario(0.5, 100.0),
-                     testing::fig3_scenario(100.0), four_strategy_nongrid(100.0), tuned_nongrid}) {
+  for (Scenario s :
+       {paper_scenario(1.0, 100.0), paper_scenario(0.5, 100.0), testing::paper_fig3(100000, 100.0),
+        four_strategy_nongrid(100.0), tuned_nongrid}) {
     const MeanfieldResult r = solve_meanfield(s);
     expect_conserved(r, s);
     if (const auto* paper = std::get_if<Algorithm1Spec>(&s.rate); paper && paper->M) {

@@ -85,7 +85,7 @@ TEST(MeanfieldRates, FixedRateNeverChanges) {
 // Figure 3: the first update happens at the first allowed time, t = 2 d_max = 4, and its value
 // is the paper's rule evaluated at that row's state (written out here from the definitions).
 TEST(MeanfieldRates, Fig3FirstUpdateIsThePaperRuleAtThatRow) {
-  const MeanfieldResult r = solve_meanfield(testing::fig3_scenario());
+  const MeanfieldResult r = solve_meanfield(testing::paper_fig3());
   ASSERT_GE(r.lambda_updates.size(), 2u);
   const RateUpdate first = r.lambda_updates[1];
   EXPECT_DOUBLE_EQ(first.t, 4.0);

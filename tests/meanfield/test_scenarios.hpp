@@ -1,37 +1,16 @@
-// Scenarios and comparisons shared by the mean-field tests, built in code (the paper's values).
+// Scenarios and comparisons shared by the mean-field tests, built in code (the paper's game is
+// in tests/paper_scenarios.hpp).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
+#include "../paper_scenarios.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
 namespace popsim::testing {
-
-// The paper's game: RPS a = 1, b = 2; Smith rho = 1/4; d_ji = |i - j|; x0 = (0.6, 0.3, 0.1).
-inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
-  Scenario s;
-  s.name = "fig1";
-  s.source = "test";
-  s.game = Game::rps(1.0, 2.0);
-  s.protocol = Protocol{Smith{0.25}};
-  s.delays = Delays::abs_diff(3, 1.0);
-  s.x0 = Vector(3);
-  s.x0 << 0.6, 0.3, 0.1;
-  s.rate = FixedRateSpec{lambda};
-  s.time.horizon = horizon;
-  s.time.output_step = 0.1;
-  return s;
-}
-
-inline Scenario fig3_scenario(double horizon = 30.0) {
-  Scenario s = paper_scenario(1.0, horizon);
-  s.name = "fig3";
-  s.rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
-  return s;
-}
 
 // A 4-strategy matrix game with delays that are not multiples of any step; the same numbers as
 // tools/scenarios/examples/four_strategy_nongrid.toml. rho = 0.15 is admissible: the largest

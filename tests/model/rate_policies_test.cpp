@@ -1,4 +1,4 @@
-// The rate policies of issue 10 on hand-checked cases. Two strategies, x = (1, 0) and
+// The rate policies on hand-checked cases. Two strategies, x = (1, 0) and
 // p = (0, 1) with rho = 1 unless stated: S_bar = 1/2 * x_1 * 1 * (1 - 0)^2 = 0.5,
 // grad S_bar = (1/2 (1 - 0)^2, 0) = (0.5, 0), V_bar = (x_2 [0 - 1]_+ - x_1 [1 - 0]_+,
 // x_1 [1 - 0]_+ - x_2 [0 - 1]_+) = (-1, 1), grad S_bar . V_bar = -0.5.

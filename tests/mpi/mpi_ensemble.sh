@@ -1,18 +1,13 @@
 #!/usr/bin/env bash
-# MPI (issue 9): `mpirun -np 2` on loopback gives the same bytes as one process, for an
+# MPI: `mpirun -np 2` on loopback gives the same bytes as one process, for an
 # ensemble with a sweep and for a validation; a rank killed mid-way stops the job with a
 # message, and --resume continues from rank 0's checkpoint to the same bytes.
 # Registered by the root CMakeLists.txt only when POPSIM_MPI=ON.
 # Usage: mpi_ensemble.sh <popsim-binary> <repo-root> [mpirun]
 set -euo pipefail
-popsim=$1
+# shellcheck source=tests/cli/preamble.bash
+source "$(dirname "$0")/../cli/preamble.bash" "$@"
 mpirun=${3:-mpirun}
-work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done; rm -rf "$work"; }
-trap cleanup EXIT
-scenario="$2/tools/scenarios/paper/fig1.toml"
-fail() { echo "FAIL: $*" >&2; exit 1; }
 launch=("$mpirun" --oversubscribe -np 2)
 [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)  # CI runs as root
 # Loopback only, and no cross-process memory attach (often not permitted in containers).

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 

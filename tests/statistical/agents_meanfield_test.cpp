@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <string>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/run.hpp"

@@ -5,7 +5,7 @@
 // agents of 10^4); over t >= t_1 + d_max seeds 1..10 peak at 2e-4 to 4e-4, so 1e-3 has margin.
 #include <gtest/gtest.h>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 
 namespace popsim {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 
 namespace popsim {

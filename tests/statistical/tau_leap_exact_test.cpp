@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/scenario/run.hpp"

@@ -1,6 +1,6 @@
 // The tau-leap simulator's bias in tau, measured against the mean field where the noise is
 // negligible (N = 10^12: sampling noise ~ N^(-1/2) = 1e-6 on the shares), for both schemes, and
-// the acceptance case of issue 11 (N = 10^9 within 1e-3).
+// N = 10^9 within 1e-3 of the mean field.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../agents/test_scenarios.hpp"
+#include "../paper_scenarios.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/run.hpp"

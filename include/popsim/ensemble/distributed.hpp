@@ -1,6 +1,6 @@
 // Where the replicates of a batch run: on this process's oneTBB threads, or, in a build with
 // POPSIM_MPI, on every rank of MPI_COMM_WORLD. One small interface with two implementations
-// chosen by CMake (ensemble_distributed_serial.cpp, ensemble_distributed_mpi.cpp), so the
+// chosen by CMake (distributed_serial.cpp, distributed_mpi.cpp), so the
 // engine and the commands do not know which one they got.
 //
 // Balancing is dynamic in both: idle threads (and idle ranks, which ask rank 0 for a few

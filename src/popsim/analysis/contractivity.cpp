@@ -70,7 +70,7 @@ Contractivity contractivity(const Game& game) {
     result.exact = true;
     result.sample_size = 1;
   } else {
-    // Nonlinear maps: the maximum over the lattice sample of X_ext (analysis_sampling.hpp),
+    // Nonlinear maps: the maximum over the lattice sample of X_ext (sampling.hpp),
     // which always contains 0, the vertices (budget permitting) and the barycenter.
     const auto sample = detail::extended_state_sample(n, sample_budget(n));
     result.eigenvalue = -std::numeric_limits<double>::infinity();

@@ -25,14 +25,10 @@ struct GridOverrides {
   std::optional<double> horizon, output_step, meanfield_step, control_step;
 };
 
-void require(bool ok, TomlSection& s, const std::string& key, const std::string& what) {
-  if (!ok) s.fail(key, what);
-}
-
+// The value of `key` when given (it must be > 0), else the fallback.
 std::optional<double> optional_positive(TomlSection& s, const std::string& key,
                                         std::optional<double> fallback) {
-  const auto v = s.optional_number(key);
-  require(!v || *v > 0.0, s, key, fmt::format("must be > 0, got {}", v ? *v : 0.0));
+  const auto v = s.optional_positive(key);
   return v ? v : fallback;
 }
 
@@ -45,10 +41,8 @@ GridOverrides read_grid(TomlSection& s, const GridOverrides& fallback) {
 
 BenchThresholds read_thresholds(TomlSection s) {
   BenchThresholds th;
-  th.distance = s.number("distance", th.distance);
-  th.transit = s.number("transit", th.transit);
-  require(th.distance > 0.0, s, "distance", fmt::format("must be > 0, got {}", th.distance));
-  require(th.transit > 0.0, s, "transit", fmt::format("must be > 0, got {}", th.transit));
+  th.distance = s.positive("distance", th.distance);
+  th.transit = s.positive("transit", th.transit);
   s.reject_unread("distance, transit");
   return th;
 }
@@ -56,16 +50,15 @@ BenchThresholds read_thresholds(TomlSection s) {
 BenchAgents read_agents(TomlSection s, GridOverrides& grid) {
   BenchAgents agents;
   const long long N = s.integer("N", static_cast<long long>(agents.N));
-  require(N >= 1 && N <= 1'000'000'000'000, s, "N",
-          fmt::format("must be in [1, 10^12], got {}", N));
+  s.require(N >= 1 && N <= 1'000'000'000'000, "N", fmt::format("must be in [1, 10^12], got {}", N));
   agents.N = static_cast<Count>(N);
   const long long replicates = s.integer("replicates", agents.replicates);
-  require(replicates >= 0 && replicates <= 100000, s, "replicates",
-          fmt::format("must be in [0, 100000] (0: no agents), got {}", replicates));
+  s.require(replicates >= 0 && replicates <= 100000, "replicates",
+            fmt::format("must be in [0, 100000] (0: no agents), got {}", replicates));
   agents.replicates = static_cast<int>(replicates);
   agents.enabled = replicates > 0;
   const long long seed = s.integer("seed", 1);
-  require(seed >= 0, s, "seed", fmt::format("must be >= 0, got {}", seed));
+  s.require(seed >= 0, "seed", fmt::format("must be >= 0, got {}", seed));
   agents.seed = static_cast<std::uint64_t>(seed);
   grid.control_step = optional_positive(s, "control_step", grid.control_step);
   if (const auto method = s.optional_string("method")) {
@@ -123,8 +116,9 @@ std::vector<GameEntry> read_games(const toml::table& root, const TomlSource& sou
     document.set(overrides_for(mine, agents));
     games.push_back({document.scenario(Uses::kMeanfield | Uses::kAgents)});
     for (std::size_t k = 0; k + 1 < games.size(); ++k)
-      require(games[k].scenario.name != games.back().scenario.name, s, "file",
-              fmt::format("two games are named '{}' (scenario name)", games.back().scenario.name));
+      s.require(
+          games[k].scenario.name != games.back().scenario.name, "file",
+          fmt::format("two games are named '{}' (scenario name)", games.back().scenario.name));
   });
   return games;
 }
@@ -179,7 +173,7 @@ BenchSpec load_bench(const std::string& path) {
     const auto name = s.optional_string("name");
     if (!name || name->empty()) s.fail("name", "is required: the policy's label in the tables");
     for (const auto& [other, unused] : policies)
-      require(other != *name, s, "name", fmt::format("two policies are named '{}'", *name));
+      s.require(other != *name, "name", fmt::format("two policies are named '{}'", *name));
     policies.emplace_back(*name, s);
   });
   for (const GameEntry& game : games) spec.games.push_back(game.scenario.name);

@@ -29,22 +29,6 @@ namespace {
 
 using detail::TomlSection;
 
-void require(bool ok, TomlSection& section, const std::string& key, const std::string& what) {
-  if (!ok) section.fail(key, what);
-}
-
-double positive(TomlSection& s, const std::string& key, double fallback) {
-  const double v = s.number(key, fallback);
-  require(v > 0.0, s, key, fmt::format("must be > 0, got {}", v));
-  return v;
-}
-
-double non_negative(TomlSection& s, const std::string& key, double fallback) {
-  const double v = s.number(key, fallback);
-  require(v >= 0.0, s, key, fmt::format("must be >= 0, got {}", v));
-  return v;
-}
-
 Game read_game(TomlSection s) {
   if (!s.present())
     throw InputError(
@@ -52,8 +36,8 @@ Game read_game(TomlSection s) {
   const auto kind = s.optional_string("kind");
   if (!kind) s.fail("kind", "is required: \"rps\", \"matrix\" or \"congestion\"");
   if (*kind == "rps") {
-    const double a = positive(s, "a", 1.0);
-    const double b = positive(s, "b", 2.0);
+    const double a = s.positive("a", 1.0);
+    const double b = s.positive("b", 2.0);
     s.reject_unread("kind, a, b");
     return Game::rps(a, b);
   }
@@ -93,13 +77,13 @@ Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin) {
     origin.aliases["delays.d"] = "delays." + std::string(key);
   };
   if (kind == "abs_diff") {
-    const double scale = non_negative(s, "scale", 1.0);
+    const double scale = s.non_negative("scale", 1.0);
     s.reject_unread("kind, scale");
     alias("scale");
     return Delays::abs_diff(n, scale);
   }
   if (kind == "uniform") {
-    const double value = non_negative(s, "value", 1.0);
+    const double value = s.non_negative("value", 1.0);
     s.reject_unread("kind, value");
     alias("value");
     return Delays::uniform(n, value);
@@ -137,7 +121,7 @@ AgentSpec read_agents(TomlSection s) {
   AgentSpec a;
   a.N = s.integer("N", a.N);
   const long long seed = s.integer("seed", static_cast<long long>(a.seed));
-  require(seed >= 0, s, "seed", "must be >= 0");
+  s.require(seed >= 0, "seed", "must be >= 0");
   a.seed = static_cast<std::uint64_t>(seed);
   const std::string method = s.string("method", std::string(method_name(a.method)));
   const std::optional<AgentMethod> chosen = method_named(method);
@@ -154,8 +138,8 @@ AgentSpec read_agents(TomlSection s) {
 // ones check_scenario's.
 int read_count(TomlSection& s, const std::string& key, int fallback) {
   const long long value = s.integer(key, fallback);
-  require(value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max(), s,
-          key, fmt::format("must be in 1..10^7, got {}", value));
+  s.require(value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max(),
+            key, fmt::format("must be in 1..10^7, got {}", value));
   return static_cast<int>(value);
 }
 

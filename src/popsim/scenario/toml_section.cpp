@@ -115,6 +115,24 @@ long long TomlSection::integer(const std::string& key, long long fallback) {
   fail(key, "expected a whole number");
 }
 
+double TomlSection::positive(const std::string& key, double fallback) {
+  const double v = number(key, fallback);
+  require(v > 0.0, key, fmt::format("must be > 0, got {}", v));
+  return v;
+}
+
+double TomlSection::non_negative(const std::string& key, double fallback) {
+  const double v = number(key, fallback);
+  require(v >= 0.0, key, fmt::format("must be >= 0, got {}", v));
+  return v;
+}
+
+std::optional<double> TomlSection::optional_positive(const std::string& key) {
+  const auto v = optional_number(key);
+  require(!v || *v > 0.0, key, fmt::format("must be > 0, got {}", v ? *v : 0.0));
+  return v;
+}
+
 std::optional<std::string> TomlSection::optional_string(const std::string& key) {
   const toml::node* node = lookup(key);
   if (node == nullptr) return std::nullopt;

@@ -42,6 +42,16 @@ class TomlSection {
   std::optional<Matrix> matrix(const std::string& key);
   std::optional<std::vector<long long>> integers(const std::string& key);
 
+  // A number checked on reading, for the parameters that only the file has (rps's a and b, a
+  // delay scale, a bench's thresholds): failures name the key with the rule.
+  double positive(const std::string& key, double fallback);
+  double non_negative(const std::string& key, double fallback);
+  std::optional<double> optional_positive(const std::string& key);
+  // fail(key, what) unless ok.
+  void require(bool ok, const std::string& key, const std::string& what) const {
+    if (!ok) fail(key, what);
+  }
+
   // Sub-table, e.g. [game] inside the root.
   TomlSection section(const std::string& key);
 

@@ -26,7 +26,7 @@
 // Every count is an integer and in-game plus in-transit agents equal N after every step
 // (asserted in debug builds). Per step O(n^2) work and random draws, whatever N.
 //
-// The simulator interface of agents/driver.hpp: advance(limit) runs one leap when the leap ends
+// The simulator interface of driver.hpp: advance(limit) runs one leap when the leap ends
 // at or before `limit` (limits are whole multiples of tau, checked by check_tau_leap) and
 // reports it as kSwitch; the driver's count of those is the number of leaps, the number of
 // agents that departed and arrived is agent_events().

@@ -1,4 +1,4 @@
-// Feedback policies of issue 10 that watch the state and only ever lower lambda when it is not
+// Feedback policies that watch the state and only ever lower lambda when it is not
 // making progress (step-down) or raise and lower it to keep travel small (transit-target).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Algorithm 1 with its constant M measured on the trajectory instead of bounded (issue 10).
+// Algorithm 1 with its constant M measured on the trajectory instead of bounded.
 #pragma once
 
 #include "popsim/core/types.hpp"

@@ -1,4 +1,4 @@
-// Open-loop rate schedules of issue 10: lambda is a function of time only.
+// Open-loop rate schedules: lambda is a function of time only.
 #pragma once
 
 #include <utility>

@@ -1,4 +1,4 @@
-// The paper's game as scenarios built in code, for the agent tests (and the statistical ones).
+// The paper's game as scenarios built in code, shared by the tests and the benchmarks.
 #pragma once
 
 #include <string>
@@ -24,8 +24,15 @@ inline Scenario paper_fig1(Count population, double horizon = 30.0) {
   return s;
 }
 
+// Fig. 1 and 2: the same with a fixed rate lambda (the paper's fig. 2 has lambda = 1/2).
+inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
+  Scenario s = paper_fig1(100000, horizon);
+  s.rate = FixedRateSpec{lambda};
+  return s;
+}
+
 // Fig. 3: the same game with the rate tuned by Algorithm 1 (lambda0 = 1, delta = 0.25).
-inline Scenario paper_fig3(Count population, double horizon = 30.0) {
+inline Scenario paper_fig3(Count population = 100000, double horizon = 30.0) {
   Scenario s = paper_fig1(population, horizon);
   s.name = "fig3";
   s.rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# `cmake --install` into a fresh prefix, then the installed program run from another folder: it
+# finds its plotting scripts next to itself and writes the figures; and a program built against
+# the installed headers and libraries (find_package(popsim CONFIG)) runs.
+#   usage: install_test.sh BUILD_DIR ROOT
+set -u
+build=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" 2>&1 ||
+  { cat "$work/install.log"; fail "cmake --install failed"; exit 1; }
+for file in bin/popsim share/popsim/tools/plot.py share/popsim/python/popsim_plot/cli.py \
+  include/popsim/model/problem.hpp lib/cmake/popsim/popsimConfig.cmake; do
+  [ -e "$work/prefix/$file" ] || fail "not installed: $file"
+done
+
+mkdir "$work/elsewhere"
+(cd "$work/elsewhere" && "$work/prefix/bin/popsim" run "$root/tools/scenarios/paper/fig2.toml" \
+  --out fig2 --set time.horizon=5 --quiet) >"$work/run.log" 2>&1 ||
+  { cat "$work/run.log"; fail "the installed popsim run failed"; }
+for figure in trajectory simplex; do
+  [ -s "$work/elsewhere/fig2/figures/$figure.png" ] || fail "no $figure.png from the installed popsim"
+done
+
+cmake -S "$root/tests/install" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release >"$work/consumer.log" 2>&1 &&
+  cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 ||
+  { cat "$work/consumer.log"; fail "a program could not be built against the installed popsim"; }
+shares=$("$work/consumer/consumer") || fail "the consumer program failed"
+[ "$(wc -w <<<"$shares")" -eq 3 ] || fail "the consumer printed '$shares'"
+
+[ "$failures" -eq 0 ] && echo "install_test: all checks passed"
+[ "$failures" -eq 0 ]
