@@ -7,9 +7,9 @@ namespace popsim {
 
 SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                 const SimulationOptions& options) {
-  auto [policy, initial] = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
-  return with_exact_engine(problem, initial, policy.lambda(), engine, [&](auto& simulator) {
-    return run_on_grid(simulator, problem, agents, policy, options);
+  agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
+  return with_exact_engine(problem, run.initial, run.policy.lambda(), engine, [&](auto& simulator) {
+    return run_on_grid(simulator, problem, agents, run.policy, options);
   });
 }
 

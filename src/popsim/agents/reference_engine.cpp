@@ -105,9 +105,9 @@ void ReferenceEngine::in_transit_to(CountVector& out) const {
 
 SimulationResult simulate_reference(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                     const SimulationOptions& options) {
-  auto [policy, initial] = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
-  ReferenceEngine simulator(problem, initial, policy.lambda(), engine);
-  return run_on_grid(simulator, problem, agents, policy, options);
+  agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
+  ReferenceEngine simulator(problem, run.initial, run.policy.lambda(), engine);
+  return run_on_grid(simulator, problem, agents, run.policy, options);
 }
 
 }  // namespace popsim

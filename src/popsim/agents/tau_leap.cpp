@@ -61,10 +61,11 @@ void check_tau_leap(const Problem& problem, const AgentSpec& agents, Violations&
 
 SimulationResult simulate_tau_leap(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                    const SimulationOptions& options) {
-  auto [policy, initial] = agents_detail::set_up_run(problem, agents, AgentMethod::kTauLeap);
+  agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kTauLeap);
   return with_tau_leap_engine(
-      problem, initial, policy.lambda(), agents.tau, agents.scheme, engine, [&](auto& simulator) {
-        SimulationResult result = run_on_grid(simulator, problem, agents, policy, options);
+      problem, run.initial, run.policy.lambda(), agents.tau, agents.scheme, engine,
+      [&](auto& simulator) {
+        SimulationResult result = run_on_grid(simulator, problem, agents, run.policy, options);
         result.events = simulator.agent_events();  // the driver counted leaps
         return result;
       });
