@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
+#include <vector>
 
+#include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
@@ -43,6 +46,15 @@ void check_agents(const Problem& problem, const AgentSpec& agents, Violations& o
                      fmt::format("gives {:.3g} control points to time.horizon; fewer than 10^8 "
                                  "are allowed",
                                  points)});
+    else if (problem.time.output_step > 0.0 &&
+             !common_clock(problem.time.output_step, agents.control_step))
+      out.push_back(
+          {"agents.control_step",
+           fmt::format("and time.output_step ({} and {}) must be whole multiples of one step: "
+                       "their ratio must be a fraction with a denominator of at most 10^4, so "
+                       "that the simulator can tell when an output row and a control tick "
+                       "coincide (e.g. 0.1 and 0.3)",
+                       agents.control_step, problem.time.output_step)});
   }
   if (problem.time.output_step > 0.0 &&
       !(problem.time.horizon / problem.time.output_step < kMaxGridPoints))

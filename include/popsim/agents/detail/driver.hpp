@@ -2,7 +2,9 @@
 // k * output_step or a control time k * control_step, whichever comes first), then let the
 // policy observe and record the row. Events at a checkpoint's very time are processed before
 // it, so a row is the state in force at its time; a control tick at the same time as an
-// output is applied first, so the row shows the rate in force from that time on.
+// output is applied first, so the row shows the rate in force from that time on. Which comes
+// first, and whether they coincide, is decided on the grids' common clock (time_grid.hpp), so
+// that a rounding difference between the two grids' times never reorders them.
 //
 // A simulator provides advance(limit) -> AgentEvent, resync(), set_lambda(l), lambda(),
 // counts(), in_transit(), in_transit_to(CountVector&) and population().
@@ -62,6 +64,8 @@ SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const Agent
   const Index n = problem.strategies();
   const TimeGrid outputs(problem.time.output_step, problem.time.horizon);
   const TimeGrid controls(agents.control_step, problem.time.horizon);
+  // check_agents refuses steps without a common clock.
+  const GridClock clock = common_clock(problem.time.output_step, agents.control_step).value();
   const double population = static_cast<double>(sim.population());
   SimulationResult result;
   result.path = Trajectory(n);
@@ -69,26 +73,35 @@ SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const Agent
   Vector x(n), p(n), y(n);
   CountVector transit_to(n);
   std::int64_t next_output = 0, next_control = 0;
+  Time t = 0.0;  // never decreases
   while (next_output < outputs.points()) {
+    // Positions on the common clock (ticks after the last output are never used).
+    const std::int64_t output_tick = next_output * clock.first_ticks;
+    const std::int64_t control_tick = next_control * clock.second_ticks;
+    const bool output_due = output_tick <= control_tick;
+    const bool control_due = control_tick <= output_tick;
     const Time t_output = outputs.time(next_output);
-    const Time t_control = controls.time(next_control);  // ticks after the last output: unused
-    const Time t = std::min(t_output, t_control);
+    const Time t_control = controls.time(next_control);
+    // When both are due their times agree up to rounding; the later one keeps the clock from
+    // going back. Each keeps its own grid's time as its label (the mean field's rows have the
+    // output grid's).
+    t = std::max({t, output_due ? t_output : 0.0, control_due ? t_control : 0.0});
     if (!driver_detail::run_until(sim, t, result.events, options.stop)) {
       result.interrupted = true;
       break;
     }
     sim.resync();
     driver_detail::shares_of(sim, x);
-    if (t_control == t) {
+    if (control_due) {
       problem.game.payoff(x, p);
       const double in_transit = static_cast<double>(sim.in_transit()) / population;
-      if (policy.observe(Observation{t, x, p, in_transit})) sim.set_lambda(policy.lambda());
+      if (policy.observe(Observation{t_control, x, p, in_transit})) sim.set_lambda(policy.lambda());
       ++next_control;
     }
-    if (t_output == t) {
+    if (output_due) {
       sim.in_transit_to(transit_to);
       for (Index i = 0; i < n; ++i) y[i] = static_cast<double>(transit_to[i]) / population;
-      result.path.append(t, x, y, sim.lambda());
+      result.path.append(t_output, x, y, sim.lambda());
       ++next_output;
     }
   }
