@@ -2,6 +2,8 @@
 // model/protocols/*.hpp and model/game.hpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <variant>
 #include <vector>
 
@@ -71,6 +73,67 @@ TEST_P(RateKernels, SmithPowerMatchesTheProtocolMatrix) {
 
 // 3 and 7 take the direct double loop, 9 and 40 the sorted suffix sums.
 INSTANTIATE_TEST_SUITE_P(Sizes, RateKernels, ::testing::Values(3, 7, 9, 40));
+
+// Payoffs spread over many orders of magnitude, with ties, for the sorted paths (n > 8): every
+// weight must equal the plain sum of its non-negative terms to rounding relative to itself (3 n
+// ulps: each of the n - 1 steps of the running sum rounds twice), be exactly 0 where no payoff of
+// positive weight is higher, and a positive weight must never select the agent's own strategy.
+template <class Model, class Weight>
+void check_wide_payoffs(const Model& model, const Vector& x, const Vector& p, Weight&& weight) {
+  const Index n = p.size();
+  auto kernel = make_rate_kernel(model, n);
+  std::vector<double> raw(static_cast<std::size_t>(n));
+  kernel.compute(n, x, p, raw.data());
+  for (Index i = 0; i < n; ++i) {
+    double plain = 0.0;
+    for (Index j = 0; j < n; ++j) plain += weight(j) * std::max(p[j] - p[i], 0.0);
+    const double w = raw[static_cast<std::size_t>(i)];
+    if (plain == 0.0) {
+      ASSERT_EQ(w, 0.0) << "i = " << i << ": nobody better, yet a weight";
+      continue;
+    }
+    ASSERT_NEAR(w, plain, 3.0 * static_cast<double>(n) * 1.2e-16 * plain) << "i = " << i;
+    for (double u : {0.0, 0.5 * w, std::nextafter(w, 0.0)}) {
+      const Index to = kernel.destination(n, i, u, x, p);
+      ASSERT_NE(to, i) << "u = " << u;
+      ASSERT_GT(p[to], p[i]) << "u = " << u;
+    }
+  }
+}
+
+Vector wide_payoffs(Engine& engine, Index n) {
+  Vector p(n);
+  for (Index k = 0; k < n; ++k) {
+    const double magnitude = std::pow(10.0, std::floor(60.0 * uniform01(engine)) - 30.0);
+    p[k] = (uniform01(engine) < 0.5 ? -1.0 : 1.0) * magnitude * (1.0 + uniform01(engine));
+  }
+  for (Index k = 0; k + 3 < n; k += 4) p[k + 3] = p[k];  // ties
+  return p;
+}
+
+TEST(RateKernels, SortedSumsAreExactForPayoffsOfEveryMagnitude) {
+  Engine engine = stream(29, 0);
+  for (const Index n : {Index{12}, Index{40}}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vector p = wide_payoffs(engine, n);
+      Vector x(n);
+      for (Index k = 0; k < n; ++k) x[k] = uniform01(engine) < 0.2 ? 0.0 : exponential1(engine);
+      x /= x.sum();
+      check_wide_payoffs(Smith{1e-40}, x, p, [](Index) { return 1.0; });
+      check_wide_payoffs(Pairwise{1e-40}, x, p, [&](Index j) { return x[j]; });
+    }
+  }
+}
+
+TEST(RateKernels, TiedTopPayoffsGiveNoSwitchInTheSortedPath) {
+  // Seven strategies tied at the top: summing six copies of 1.1791870367106104e18 and
+  // subtracting six times the seventh leaves 1024, not 0.
+  Vector p = Vector::Constant(12, -3.0);
+  for (Index k = 0; k < 7; ++k) p[k] = 1.1791870367106104e18;
+  const Vector x = Vector::Constant(12, 1.0 / 12.0);
+  check_wide_payoffs(Smith{1e-19}, x, p, [](Index) { return 1.0; });
+  check_wide_payoffs(Pairwise{1e-19}, x, p, [&](Index j) { return x[j]; });
+}
 
 template <class Kernel>
 void check_incremental_payoffs(const Game& game, Kernel kernel, Count population) {

@@ -152,5 +152,26 @@ TEST(TransitQueues, CountsInTransitPerDestination) {
   EXPECT_EQ(queues.storage_bytes(), 4 * sizeof(TimeBlock));  // the pool's first chunk
 }
 
+#ifndef NDEBUG
+// What the FIFOs rely on, checked in debug builds (the sanitizer builds run these): arrival
+// times that never decrease per pair, and an arrival only when someone is in transit.
+TEST(TransitQueuesDeathTest, AssertTheirOrderAssumptions) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+      {
+        TransitQueues queues(Delays::abs_diff(3, 1.0));
+        queues.depart(queues.queue_of(0, 1), 0.5);
+        queues.depart(queues.queue_of(0, 1), 0.25);  // earlier than the one before
+      },
+      "arrival >= fifo.back");
+  EXPECT_DEATH(
+      {
+        TransitQueues queues(Delays::abs_diff(3, 1.0));
+        queues.arrive();
+      },
+      "total_ > 0");
+}
+#endif
+
 }  // namespace
 }  // namespace popsim

@@ -45,6 +45,8 @@ class ArrivalQueue {
   bool empty() const { return count_ == 0; }
   std::uint64_t size() const { return count_; }
   double front() const { return head_->times[head_index_]; }
+  // The last time pushed; only when not empty.
+  double back() const { return tail_->times[tail_index_ - 1]; }
 
   void push_back(double time, BlockPool& pool) {
     if (tail_index_ == kTimesPerBlock) append_block(pool);  // also when empty

@@ -172,6 +172,7 @@ class ExactEngine {
     const double within =
         std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
     const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
+    assert(to != from);  // a positive weight always has a destination other than itself
     last_from_ = from;
     last_to_ = to;
     change_count(from, -1);

@@ -4,6 +4,7 @@
 // arrives next (a scan of the fronts for few pairs, a binary heap for many: O(log n^2)).
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -34,16 +35,19 @@ class TransitQueues {
   int next_queue() const { return earliest_.queue(); }
 
   // A departure on `queue` at time t: arrives at t + delay. Times pushed on one queue must not
-  // decrease (they do not: departures are processed in time order).
+  // decrease (they do not: departures are processed in time order); a FIFO per pair is only
+  // the earliest-first order of arrivals because of that, so debug builds check it.
   void depart(int queue, double t) {
     ArrivalQueue& fifo = fifos_[queue];
     const double arrival = t + delay_[queue];
+    assert(fifo.empty() || arrival >= fifo.back());
     fifo.push_back(arrival, pool_);
     ++total_;
     if (fifo.size() == 1) earliest_.insert(queue, arrival);
   }
-  // Removes the earliest arrival and returns its queue.
+  // Removes the earliest arrival and returns its queue; only when someone is in transit.
   int arrive() {
+    assert(total_ > 0 && next_time() < std::numeric_limits<double>::infinity());
     const int queue = earliest_.queue();
     ArrivalQueue& fifo = fifos_[queue];
     fifo.pop_front(pool_);

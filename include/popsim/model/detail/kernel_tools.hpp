@@ -24,6 +24,26 @@ inline void sort_by_payoff(std::vector<Index>& order, const Vector& p) {
   }
 }
 
+// w[i] = sum over the j ranked above i in `order` (p ascending) of weight(j) (p_j - p_i). Each
+// sum comes from the one ranked just above: for i below i' (p_i <= p_i'),
+//   w_i = w_i' + W (p_i' - p_i),  W the weight ranked above i (i' included),
+// a sum of terms >= 0 that is 0 exactly when no payoff of positive weight exceeds p_i. (The
+// closed form sum_above weight_j p_j - W p_i cancels: with six payoffs of 1.18e18 and a seventh
+// tied with them it leaves 1024 where the exact sum is 0, and the agent would "switch" to its
+// own strategy.)
+template <class Weight>
+void gains_from_above(const std::vector<Index>& order, const Vector& p, Weight&& weight,
+                      double* w) {
+  std::size_t k = order.size() - 1;
+  w[order[k]] = 0.0;  // the top payoff: nobody to switch to
+  double above = weight(order[k]);
+  while (k-- > 0) {
+    const Index i = order[k], upper = order[k + 1];
+    w[i] = w[upper] + above * (p[upper] - p[i]);
+    above += weight(i);
+  }
+}
+
 // out[i] = sum_{j != i} w[j], without the cancellation of (sum - w[i]).
 inline void sums_excluding_self(Index n, const double* w, double* out) {
   double prefix = 0.0;

@@ -64,14 +64,8 @@ struct Pairwise : RevisionScale {
         return;
       }
       kernel_detail::sort_by_payoff(order_, p);
-      double above_xp = 0.0;  // sum of x_j p_j over the strategies ranked above
-      double above_x = 0.0;   // sum of x_j over the same
-      for (std::size_t k = order_.size(); k-- > 0;) {
-        const Index i = order_[k];
-        w[i] = positive_part(above_xp - above_x * p[i]);
-        above_xp += x[i] * p[i];
-        above_x += x[i];
-      }
+      kernel_detail::gains_from_above(
+          order_, p, [&](Index j) { return x[j]; }, w);
     }
     Index destination(Index n, Index i, double u, const Vector& x, const Vector& p) const {
       const double pi = p[i];

@@ -50,7 +50,7 @@ struct Smith : RevisionScale {
   // The agents' kernel (agents/detail/rate_kernels.hpp says what a kernel does): w_i = sum_j
   // [p_j - p_i]_+, scale rho. Beyond kDirectLimit strategies the payoffs are kept sorted
   // (insertion sort on the previous order, which an event barely changes) and the sums come
-  // from running sums over the strategies ranked above.
+  // from the one ranked just above (kernel_detail::gains_from_above: no cancellation).
   class Kernel {
    public:
     static constexpr bool kUsesShares = false;
@@ -72,14 +72,8 @@ struct Smith : RevisionScale {
         return;
       }
       kernel_detail::sort_by_payoff(order_, p);
-      double above_sum = 0.0;  // sum of the payoffs ranked above
-      double above = 0.0;      // how many (ties add p_j - p_i = 0, so they may count)
-      for (std::size_t k = order_.size(); k-- > 0;) {
-        const Index i = order_[k];
-        w[i] = positive_part(above_sum - above * p[i]);
-        above_sum += p[i];
-        above += 1.0;
-      }
+      kernel_detail::gains_from_above(
+          order_, p, [](Index) { return 1.0; }, w);
     }
     Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
       const double pi = p[i];
