@@ -239,5 +239,21 @@ TEST(InitialCounts, SumToNAndStayWithinOneOfNx0) {
             (CountVector(3) << 60000, 30000, 10000).finished());
 }
 
+TEST(InitialCounts, LargestRemaindersWithTiesInIndexOrder) {
+  // 7 x (0.7, 0.1, 0.1, 0.1) = (4.9, 0.7, 0.7, 0.7): floors (4, 0, 0, 0), three agents left
+  // for the remainders 0.9 > 0.7 = 0.7 = 0.7: strategies 1, 2, 3 in that order.
+  EXPECT_EQ(initial_counts((Vector(4) << 0.7, 0.1, 0.1, 0.1).finished(), 7),
+            (CountVector(4) << 5, 1, 1, 0).finished());
+  // Equal shares are treated alike wherever they stand: the same counts, moved with them.
+  EXPECT_EQ(initial_counts((Vector(4) << 0.1, 0.1, 0.7, 0.1).finished(), 7),
+            (CountVector(4) << 1, 1, 5, 0).finished());
+  // The barycenter of 3 for 100 agents: 33.3 each, the one left goes to the first.
+  const Vector third = Vector::Constant(3, 1.0 / 3.0);
+  EXPECT_EQ(initial_counts(third, 100), (CountVector(3) << 34, 33, 33).finished());
+  // 5 x (0.5, 0.5) = (2.5, 2.5): the first gets the odd agent.
+  EXPECT_EQ(initial_counts((Vector(2) << 0.5, 0.5).finished(), 5),
+            (CountVector(2) << 3, 2).finished());
+}
+
 }  // namespace
 }  // namespace popsim

@@ -95,9 +95,11 @@ void check_agents(const Problem& problem, const AgentSpec& agents, Violations& o
 // every simulator checks before running (ensembles call it before starting their threads).
 void check_agent_inputs(const Problem& problem, const AgentSpec& agents);
 
-// Initial in-game counts: cumulative rounding, c_i = round(N X_i) - round(N X_{i-1}) with
-// X_i = x0_1 + ... + x0_i (X_n taken as 1), so that they sum to N exactly and
-// |c_i - N x0_i| < 1.
+// Initial in-game counts by the largest remainder: c_i = floor(N x0_i), then the agents still
+// missing go one each to the strategies with the largest fractional parts N x0_i - c_i, equal
+// fractional parts in index order. So the counts sum to N exactly, |c_i - N x0_i| < 1, and
+// equal shares differ by at most one agent, the earlier strategy getting it: N = 7 of
+// (0.7, 0.1, 0.1, 0.1) gives (5, 1, 1, 0).
 CountVector initial_counts(const Vector& x0, Count population);
 
 }  // namespace popsim

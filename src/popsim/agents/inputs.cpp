@@ -73,17 +73,33 @@ void check_agent_inputs(const Problem& problem, const AgentSpec& agents) {
 
 CountVector initial_counts(const Vector& x0, Count population) {
   const Index n = x0.size();
-  CountVector counts(n);
   const double total = static_cast<double>(population);
-  double cumulative = 0.0;
+  const double mass = x0.sum();
+  CountVector counts(n);
+  std::vector<double> remainder(static_cast<std::size_t>(n));
   Count assigned = 0;
   for (Index i = 0; i < n; ++i) {
-    cumulative += x0[i];
-    const Count up_to = i + 1 == n
-                            ? population
-                            : static_cast<Count>(std::llround(total * std::min(cumulative, 1.0)));
-    counts[i] = std::max<Count>(up_to - assigned, 0);
+    const double exact = total * (x0[i] / mass);
+    counts[i] = std::max<Count>(static_cast<Count>(std::floor(exact)), 0);
+    remainder[static_cast<std::size_t>(i)] = exact - static_cast<double>(counts[i]);
     assigned += counts[i];
+  }
+  // Largest remainders first; equal remainders in index order (stable_sort), so that equal
+  // shares get equal treatment whatever their place.
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return remainder[static_cast<std::size_t>(a)] > remainder[static_cast<std::size_t>(b)];
+  });
+  // Rounding in total * x_i can leave the floors a few agents off N either way; the same order
+  // settles that too (from the back when agents must be taken away).
+  for (std::size_t k = 0; assigned < population; ++k, ++assigned) ++counts[order[k % order.size()]];
+  for (std::size_t k = order.size(); assigned > population;) {
+    k = (k == 0 ? order.size() : k) - 1;
+    if (counts[order[k]] > 0) {
+      --counts[order[k]];
+      --assigned;
+    }
   }
   return counts;
 }
