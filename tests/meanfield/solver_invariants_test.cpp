@@ -27,7 +27,7 @@ void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
     lowest = std::min(lowest, r.path.y(row).minCoeff());
   }
   EXPECT_LE(worst, 1e-12) << s.name;  // the bound; rounding alone is ~1e-14
-  EXPECT_GE(lowest, -1e-15) << s.name;
+  EXPECT_GE(lowest, 0.0) << s.name;   // rounding-level negatives are written as 0
 }
 
 // Also across rate changes, with delays on the step grid and off it.
@@ -42,6 +42,19 @@ TEST(MeanfieldInvariants, MassIsConservedAndTransitNonNegative) {
     if (const auto* paper = std::get_if<Algorithm1Spec>(&s.rate); paper && paper->M) {
       EXPECT_GE(r.lambda_updates.size(), 5u);
     }
+  }
+}
+
+// Where the flows into a strategy stop, its share in transit is written as 0, never as the
+// -2e-21 that rounding leaves in the running sum; mass stays conserved to 1e-12 all the same.
+TEST(MeanfieldInvariants, StoppedFlowsLeaveNoNegativeTransit) {
+  for (const Protocol& protocol : {Protocol{Smith{0.05}}, Protocol{Pairwise{0.2}},
+                                   Protocol{Bnn{0.08}}, Protocol{Logit{0.05}}}) {
+    const Scenario s = testing::four_sites(protocol);
+    const MeanfieldResult r = solve_meanfield(s);
+    expect_conserved(r, s);
+    for (Index row = 0; row < r.path.rows(); ++row)
+      ASSERT_GE(r.path.y(row).minCoeff(), 0.0) << protocol.kind() << " at t = " << r.path.time(row);
   }
 }
 

@@ -39,6 +39,28 @@ inline Scenario four_strategy_nongrid(double horizon = 100.0) {
   return s;
 }
 
+// A 4-site congestion game with travel times off every step grid; site 3 is empty at the
+// equilibrium, so the flows into it stop and their running sums end at rounding level (they
+// reached -2.2e-21 before shares in transit were clamped at output).
+inline Scenario four_sites(const Protocol& protocol, double horizon = 200.0) {
+  Scenario s;
+  s.name = "four_sites";
+  s.source = "test";
+  s.game = Game::congestion((Vector(4) << 1.0, 1.5, 2.0, 0.5).finished(),
+                            (Vector(4) << 2.0, 1.0, 3.0, 4.0).finished(), 1.0);
+  s.protocol = protocol;
+  Matrix d(4, 4);
+  d << 0.0, 0.7, 1.3, 2.1,  //
+      0.7, 0.0, 0.9, 1.7,   //
+      1.3, 0.9, 0.0, 0.45,  //
+      2.1, 1.7, 0.45, 0.0;
+  s.delays = Delays{d};
+  s.x0 = (Vector(4) << 0.7, 0.1, 0.1, 0.1).finished();
+  s.time.horizon = horizon;
+  s.time.output_step = 0.5;
+  return s;
+}
+
 inline MeanfieldResult solve_with_step(const Scenario& s, double step) {
   MeanfieldOptions options = meanfield_options(s, s.meanfield);
   options.step = step;

@@ -18,6 +18,16 @@ constexpr double kMinStep = 1e-9;
 constexpr double kMaxSteps = 1e9;
 // The solver keeps the departures of every step within the longest delay.
 constexpr double kMaxHistorySteps = 1e7;
+// A share in transit is a running sum of departures minus arrivals, so where the flows stop it
+// can end a few roundings below 0 (-5e-20 seen with BNN). Such values are written as 0; anything
+// more negative is left as it is, for the checks to see.
+constexpr double kRoundingLevel = 1e-13;
+
+Vector clamped_at_rounding_level(Vector y) {
+  for (Index i = 0; i < y.size(); ++i)
+    if (y[i] < 0.0 && y[i] >= -kRoundingLevel) y[i] = 0.0;
+  return y;
+}
 
 // The limits on the work a step implies. Steps never exceed the smallest positive delay, which
 // then bounds them; its violations are keyed delays.d (the scenario reader names the key that
@@ -129,7 +139,9 @@ MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& 
   MeanfieldResult result;
   result.path = Trajectory(problem.strategies());
   result.path.reserve(static_cast<Index>(options.horizon / options.output_step) + 2);
-  auto record = [&](const MeanfieldSample& s) { result.path.append(s.t, s.x, s.y_to, s.lambda); };
+  auto record = [&](const MeanfieldSample& s) {
+    result.path.append(s.t, s.x, clamped_at_rounding_level(s.y_to), s.lambda);
+  };
   result.stats = integrate_meanfield(problem.game, problem.protocol, problem.delays, problem.x0,
                                      policy, options, record);
   result.steps = result.stats.steps;
