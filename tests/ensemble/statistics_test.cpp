@@ -132,7 +132,8 @@ TEST(Statistics, TinyEnsembleByHand) {
 }
 
 TEST(Statistics, UndefinedQuantitiesAreEmptyInTheCsv) {
-  // Logit has no storage function and no equilibria are given: both columns stay empty.
+  // No equilibria are given: dist_ne stays empty. Logit's storage column is S-bar with rho = 1,
+  // the quantity step-down watches: 1/2 x1 x2^2, twice the values of rho = 0.5 above.
   const Game game = second_pays();
   const Protocol protocol{Logit{0.1}};
   const std::vector<Vector> none;
@@ -140,7 +141,8 @@ TEST(Statistics, UndefinedQuantitiesAreEmptyInTheCsv) {
       ensemble_statistics(tiny_store(), QuantityContext{game, protocol, none}, 1);
   const std::string csv = ensemble_csv(stats);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,quantity,mean,sd,q05,q50,q95");
-  EXPECT_NE(csv.find("\n0.5,storage,,,,,\n"), std::string::npos);
+  EXPECT_NEAR(stats.at(1, 6).q50, 0.036, kTol);
+  EXPECT_NEAR(stats.at(1, 6).mean, (0.05 + 0.036 + 0.0135) / 3.0, kTol);
   EXPECT_NE(csv.find("\n0.5,dist_ne,,,,,\n"), std::string::npos);
   EXPECT_NE(csv.find("\n0,x1,0.5,0,0.5,0.5,0.5\n"), std::string::npos);
   // 2 rows x 8 quantities + header.

@@ -1,6 +1,7 @@
 // The quantities reported at every output time of a path: x_1..x_n, y_1..y_n, then the derived
-// y (the share in transit), lambda, storage (Smith's S-bar, NaN for other protocols) and dist_ne
-// (the distance to the nearest Nash equilibrium, NaN when none is known).
+// y (the share in transit), lambda, storage (Smith's S-bar with storage_rho, the quantity the
+// step-down policy watches) and dist_ne (the distance to the nearest Nash equilibrium, NaN when
+// none is known).
 #pragma once
 
 #include <string>
@@ -18,6 +19,12 @@ struct QuantityContext {
   const Protocol& protocol;
   const std::vector<Vector>& nash_equilibria;
 };
+
+// The rho of the storage function S-bar(x, p) = 1/2 sum_ij x_i rho [p_j - p_i]_+^2 that the
+// outputs report and step-down watches: the protocol's for smith, 1 for the other protocols.
+// S-bar is zero exactly where every strategy in use is a best response, so it measures
+// disequilibrium whatever the protocol.
+double storage_rho(const Protocol& protocol);
 
 // Their names: x1..xn, y1..yn, y, lambda, storage, dist_ne.
 std::vector<std::string> trajectory_quantities(Index strategies);

@@ -16,6 +16,11 @@ std::vector<std::string> trajectory_quantities(Index strategies) {
   return names;
 }
 
+double storage_rho(const Protocol& protocol) {
+  const auto* smith = std::get_if<Smith>(&protocol.model());
+  return smith != nullptr ? smith->rho : 1.0;
+}
+
 double distance_to_nearest(const Vector& x, const std::vector<Vector>& equilibria) {
   double best = std::numeric_limits<double>::quiet_NaN();
   for (const Vector& z : equilibria) {
@@ -34,9 +39,7 @@ void trajectory_quantities_row(const Trajectory& path, Index r, const QuantityCo
   for (Index i = 0; i < n; ++i) out[n + i] = y[i];
   out[2 * n] = y.sum();
   out[2 * n + 1] = path.lambda(r);
-  out[2 * n + 2] = std::numeric_limits<double>::quiet_NaN();
-  if (const auto* smith = std::get_if<Smith>(&context.protocol.model()))
-    out[2 * n + 2] = smith_storage(x, context.game.payoff(x), smith->rho);
+  out[2 * n + 2] = smith_storage(x, context.game.payoff(x), storage_rho(context.protocol));
   out[2 * n + 3] = distance_to_nearest(x, context.nash_equilibria);
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "popsim/analysis/algorithm1_constants.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/error.hpp"
 
 namespace popsim {
@@ -58,13 +59,12 @@ struct Build {
     return RatePolicy(policy);
   }
   RatePolicy operator()(const StepDownSpec& s) const {
-    const auto* smith = std::get_if<Smith>(&problem.protocol.model());
     return RatePolicy(StepDown{.lambda0 = s.lambda,
                                .gamma = s.gamma,
                                .factor = s.factor,
                                .period = period_or(s.period, problem, 2.0),
                                .lambda_min = s.lambda_min,
-                               .rho = smith != nullptr ? smith->rho : 1.0});
+                               .rho = storage_rho(problem.protocol)});
   }
   RatePolicy operator()(const TransitTargetSpec& s) const {
     return RatePolicy(TransitTarget{.lambda0 = s.lambda,
