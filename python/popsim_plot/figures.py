@@ -138,12 +138,27 @@ def drawable(t, log):
     return t > 0 if log else np.ones(t.shape, dtype=bool)
 
 
+def has_spread(stats):
+    """Whether the 5-95% band of an ensemble quantity has any width. An ensemble of one
+    replicate has none (q05 = q95 = its value): it gets no band, rather than one that claims
+    a spread of runs that was never measured."""
+    low, high = stats["q05"], stats["q95"]
+    finite = np.isfinite(low) & np.isfinite(high)
+    return bool(np.any(high[finite] > low[finite]))
+
+
+def ensemble_has_spread(ensemble):
+    return any(has_spread(stats) for stats in ensemble.quantities.values())
+
+
 def draw_statistics(ax, stats, color, log):
-    """An ensemble quantity: the mean as a dashed line over its shaded 5-95% band."""
+    """An ensemble quantity: the mean as a dashed line over its shaded 5-95% band (no band
+    when it has no width anywhere, see has_spread)."""
     keep = drawable(stats["t"], log) & np.isfinite(stats["mean"])
     t = stats["t"][keep]
     low, high = stats["q05"][keep], stats["q95"][keep]
-    ax.fill_between(t, low, high, color=color, alpha=BAND_ALPHA, linewidth=0)
+    if has_spread(stats):
+        ax.fill_between(t, low, high, color=color, alpha=BAND_ALPHA, linewidth=0)
     ax.plot(t, stats["mean"][keep], color=color, linestyle=DASHED, linewidth=1.0)
 
 
@@ -155,8 +170,9 @@ def style_entries(trajectory, ensemble):
     if ensemble is not None:
         entries.append((handle(color="0.25", linestyle=DASHED, linewidth=1.0),
                         ensemble.label))
-        band = mpl.patches.Patch(color="0.25", alpha=BAND_ALPHA, linewidth=0)
-        entries.append((band, "5\u201395% of runs"))
+        if ensemble_has_spread(ensemble):
+            band = mpl.patches.Patch(color="0.25", alpha=BAND_ALPHA, linewidth=0)
+            entries.append((band, "5\u201395% of runs"))
     return entries
 
 

@@ -34,11 +34,11 @@ TEST(Statistics, SummaryOfFiveValuesByHand) {
   EXPECT_NEAR(s.q95, 8.8, kTol);
 }
 
-TEST(Statistics, OneReplicateHasZeroSdAndItsValueAsEveryQuantile) {
+TEST(Statistics, OneReplicateHasAnUndefinedSdAndItsValueAsEveryQuantile) {
   std::vector<double> values{0.7};
   const Summary s = summarize(values);
   EXPECT_EQ(s.mean, 0.7);
-  EXPECT_EQ(s.sd, 0.0);
+  EXPECT_TRUE(std::isnan(s.sd)) << s.sd;  // written as an empty field
   EXPECT_EQ(s.q05, 0.7);
   EXPECT_EQ(s.q50, 0.7);
   EXPECT_EQ(s.q95, 0.7);

@@ -72,6 +72,28 @@ def test_a_trajectory_made_in_memory_draws_in_every_figure():
         assert pixels(figure(result)).shape[2] == 4, figure.__name__
 
 
+def test_an_ensemble_of_one_replicate_gets_no_band():
+    t = np.linspace(0.0, 10.0, 11)
+    one = {"t": t, "mean": np.full(t.shape, 0.3), "q05": np.full(t.shape, 0.3),
+           "q95": np.full(t.shape, 0.3)}
+    quantities = {name: dict(one) for name in ("x1", "x2", "y1", "y2", "lambda")}
+    single = SimpleNamespace(n=2, quantities=quantities, label="mean of 1 runs", path="<one>")
+    spread = dict(one, q95=one["q95"] + 0.1)
+    several = SimpleNamespace(n=2, quantities=dict(quantities, x1=spread), label="mean of 2 runs",
+                              path="<two>")
+    for figure in (figures.trajectory_figure, figures.lambda_figure):
+        fig = figure(None, single)
+        bands = [c for ax in fig.axes for c in ax.collections]
+        texts = [text.get_text() for legend in fig.findobj(figures.mpl.legend.Legend)
+                 for text in legend.get_texts()]
+        assert not bands, f"{figure.__name__}: a band for one replicate"
+        assert not any("95%" in text for text in texts), texts
+        figures.plt.close(fig)
+    fig = figures.trajectory_figure(None, several)
+    assert len([c for ax in fig.axes for c in ax.collections]) == 1, "x1's band is missing"
+    figures.plt.close(fig)
+
+
 def test_the_command_line_imports_neither_numpy_nor_matplotlib():
     code = ("import sys; sys.path.insert(0, sys.argv[1]); import popsim_plot.cli; "
             "print(sorted(m for m in ('numpy', 'matplotlib') if m in sys.modules))")

@@ -2,7 +2,8 @@
 //
 // Definitions (R values v_0..v_{R-1}):
 //   mean  sum in replicate index order (Neumaier-compensated) divided by R;
-//   sd    sample standard deviation, sqrt(sum (v - mean)^2 / (R - 1)), two-pass; 0 when R = 1;
+//   sd    sample standard deviation, sqrt(sum (v - mean)^2 / (R - 1)), two-pass; NaN (written
+//         as an empty field) when R = 1: the spread of one value is undefined, not zero;
 //   q_p   exact quantile, Hyndman & Fan type 7 (R's default, numpy's "linear"): with the
 //         values sorted, h = (R - 1) p, q_p = v_(floor h) + (h - floor h)(v_(floor h + 1) -
 //         v_(floor h)).

@@ -77,7 +77,7 @@ Summary summarize(std::vector<double>& values) {
   const double mean = compensated_sum(values) / count;
   double squares = 0.0;
   for (double v : values) squares += (v - mean) * (v - mean);
-  const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : 0.0;
+  const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : kNaN;
   const std::vector<double> q = quantiles_by_selection(values, {0.05, 0.5, 0.95});
   return {mean, sd, q[0], q[1], q[2]};
 }
