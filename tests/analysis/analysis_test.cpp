@@ -168,6 +168,32 @@ TEST(Nash, CongestionGameByExtragradientEqualizesPayoffsOnTheSupport) {
   EXPECT_LT(p[1], p[0]);
 }
 
+TEST(Nash, RationalEquilibriaAreReportedAsTheirFractions) {
+  // Four sites, costs alpha_i + beta_i x_i: without site 3, 1 + 2 x1 = 1.5 + x2 = 0.5 + 4 x4 = L
+  // with mass 1 gives L = 25/14, x = (11/28, 2/7, 0, 9/28); site 3 costs 2 > L. The search
+  // alone left 1e-14 of noise (0.3928571428571235); the fractions are exact.
+  const Game game =
+      Game::congestion(Vector{{1.0, 1.5, 2.0, 0.5}}, Vector{{2.0, 1.0, 3.0, 4.0}}, 1.0);
+  const auto equilibria = nash_equilibria(game);
+  ASSERT_EQ(equilibria.size(), 1u);
+  EXPECT_EQ(equilibria[0], (Vector{{11.0 / 28.0, 2.0 / 7.0, 0.0, 9.0 / 28.0}}));
+  // The same by support enumeration: F = A x + c with A = -diag(beta), c = -alpha.
+  const Game linear = Game::matrix(-Matrix(Vector{{2.0, 1.0, 3.0, 4.0}}.asDiagonal()),
+                                   -Vector{{1.0, 1.5, 2.0, 0.5}});
+  const auto enumerated = nash_equilibria(linear);
+  ASSERT_EQ(enumerated.size(), 1u);
+  EXPECT_EQ(enumerated[0], equilibria[0]);
+}
+
+TEST(Nash, IrrationalEquilibriaAreLeftAsSolved) {
+  // Costs x1^2 = 2 x2^2: x1 = sqrt(2) x2, x2 = 1 / (1 + sqrt 2); no fraction solves it.
+  const Game game = Game::congestion(Vector{{0.0, 0.0}}, Vector{{1.0, 2.0}}, 2.0);
+  const auto equilibria = nash_equilibria(game);
+  ASSERT_EQ(equilibria.size(), 1u);
+  const double x2 = 1.0 / (1.0 + std::sqrt(2.0));
+  expect_vector_near(equilibria[0], Vector{{1.0 - x2, x2}}, 1e-12);
+}
+
 TEST(Nash, NonlinearCongestionGame) {
   // Costs x1^2 = 4 x2^2: x1 = 2 x2, so (2/3, 1/3).
   const Game game = Game::congestion(Vector{{0.0, 0.0}}, Vector{{1.0, 4.0}}, 2.0);

@@ -64,11 +64,12 @@ NashResult find_nash_equilibria(const Game& game) {
     result.equilibria = nash_by_support_enumeration(*linear);
     result.exhaustive = true;
     result.method = "support enumeration";
-    return result;
+  } else {
+    result.equilibria = nash_by_extragradient(game);
+    result.exhaustive = !result.equilibria.empty() && equilibrium_is_unique(game);
+    result.method = "extragradient";
   }
-  result.equilibria = nash_by_extragradient(game);
-  result.exhaustive = !result.equilibria.empty() && equilibrium_is_unique(game);
-  result.method = "extragradient";
+  for (Vector& x : result.equilibria) x = detail::polished_to_fractions(game, x);
   return result;
 }
 

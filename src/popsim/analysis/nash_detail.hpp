@@ -18,6 +18,12 @@ namespace popsim::detail {
 std::optional<Vector> equalize_on_support(const Game& game, const std::vector<Index>& support,
                                           const Vector& start);
 
+// x with every nonzero entry replaced by the double nearest the simplest fraction p / q
+// (q <= 10^6) within 1e-9 relative, when that point is an equilibrium whose support system
+// (equal payoffs on the support, mass 1) holds at least as well, to rounding; x itself
+// otherwise, e.g. when an entry is irrational.
+Vector polished_to_fractions(const Game& game, const Vector& x);
+
 // Appends x unless an equilibrium within 1e-9 (max norm) is already listed.
 void add_unique(std::vector<Vector>& equilibria, const Vector& x);
 
