@@ -37,7 +37,7 @@ struct EnsembleOptions : CommandOptions {
 struct Plan {
   Scenario base;
   EnsemblePlan batch;
-  int threads = 1;
+  ThreadCount threads;
 };
 
 Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
@@ -48,8 +48,8 @@ Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   plan.base = document.scenario(Uses::kAgents | Uses::kEnsemble, limits);
   std::vector<SweepAxis> axes;
   for (const std::string& sweep : options.sweeps) axes.push_back(parse_sweep(sweep));
-  plan.batch = plan_ensembles(document, axes, options.replicates, limits);
-  plan.threads = options.thread_count();
+  plan.batch = plan_ensembles(document, axes, options.replicate_count(), limits);
+  plan.threads = thread_count(options.threads, global.quiet);
   return plan;
 }
 
@@ -71,7 +71,7 @@ nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wal
   const Scenario& scenario = e.scenario;
   nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
   summary["replicates"] = e.replicates;
-  summary["threads"] = plan.threads;
+  put_threads(summary, plan.threads);
   summary["seed"] = scenario.agents.seed;
   summary["N"] = scenario.agents.N;
   summary["store_bytes"] = run.stores[k].bytes();
@@ -84,7 +84,7 @@ nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wal
 nlohmann::ordered_json sweep_summary(const Plan& plan, double wall_s, const AgentEnsembles& run) {
   nlohmann::ordered_json summary = summary_header("ensemble", plan.base, wall_s);
   summary["replicates"] = plan.batch.replicates();
-  summary["threads"] = plan.threads;
+  put_threads(summary, plan.threads);
   summary["seed"] = plan.base.agents.seed;
   summary["events"] = run.events;
   summary["points"] = nlohmann::ordered_json::array();
@@ -103,7 +103,7 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
     const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
     statistics.push_back(ensemble_statistics(
         run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
-        plan.threads));
+        plan.threads.used));
   }
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const auto point_folder = folder / ensembles[k].point.folder;
@@ -124,7 +124,7 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
   const auto folder = output_folder(options.out, plan.base, "ensemble");
   BatchCheckpoint checkpoint(folder, "ensemble", checkpoint_plan(plan), options, global);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(runs, plan.batch.replicates(), plan.threads, global.quiet);
+      checkpoint.run(runs, plan.batch.replicates(), plan.threads.used, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   const double wall_s =
@@ -138,7 +138,7 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
         "ensemble: {} replicates{} on {} thread{}{}, {} events in {:.3f} s; wrote {}\n", total,
         plan.batch.axes.empty() ? ""
                                 : fmt::format(" over {} sweep points", plan.batch.ensembles.size()),
-        plan.threads, plan.threads == 1 ? "" : "s",
+        plan.threads.used, plan.threads.used == 1 ? "" : "s",
         process_count() > 1 ? fmt::format(" x {} ranks", process_count()) : "", run->events, wall_s,
         folder.string());
   return kSuccess;

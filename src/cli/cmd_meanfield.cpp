@@ -41,7 +41,9 @@ CommandRunner install_meanfield(CLI::App& app, const GlobalOptions& global) {
   auto path = std::make_shared<std::string>();
   auto out = std::make_shared<std::optional<std::string>>();
   sub->add_option("SCENARIO", *path, "scenario file (TOML)")->required();
-  sub->add_option("--out", *out, "output folder (default out/<name>/meanfield)");
+  sub->add_option("--out", *out, "output folder (default out/<name>/meanfield)")
+      ->type_name("DIR")
+      ->check(non_empty_folder());
   return [path, out, &global] {
     const auto start = std::chrono::steady_clock::now();
     const Scenario scenario = load_for_command(*path, global, Uses::kMeanfield);

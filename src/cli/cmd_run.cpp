@@ -28,8 +28,8 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::optional<std::string> out;
-  std::optional<int> threads;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> threads;  // passed on as typed: the parts read them
+  std::optional<std::string> seed;
   std::string format = "png";
   bool figures = true;
 };
@@ -40,8 +40,8 @@ class PartRunner {
     for (const std::string& set : global.sets) common_.insert(common_.end(), {"--set", set});
     if (global.quiet) common_.push_back("--quiet");
     if (global.force) common_.push_back("--force");
-    if (options.seed) seed_ = {"--seed", std::to_string(*options.seed)};
-    if (options.threads) threads_ = {"--threads", std::to_string(*options.threads)};
+    if (options.seed) seed_ = {"--seed", *options.seed};
+    if (options.threads) threads_ = {"--threads", *options.threads};
     scenario_ = options.scenario;
   }
 
@@ -65,8 +65,10 @@ class PartRunner {
 };
 
 int run_all(const RunOptions& options, const GlobalOptions& global) {
-  std::vector<Override> extra;
-  if (options.seed) extra.push_back({"agents.seed", std::to_string(*options.seed)});
+  CommandOptions seeded;
+  seeded.seed = options.seed;
+  const std::vector<Override> extra = seeded.seed_override();
+  if (options.threads) thread_count(options.threads, true);  // checked before any part runs
   // Load once up front: a bad scenario stops here, before any folder is made.
   const Scenario scenario = document_for_command(options.scenario, global, extra).read();
   require_valid(scenario, uses_of_run(scenario), limits_for(global));
@@ -110,9 +112,12 @@ const RegisterCommand registration{Command{
           "everything the scenario asks for (mean field; ensemble and validation when it has "
           "[ensemble] / [validate] sections), then the figures");
       sub->add_option("SCENARIO", options->scenario, "scenario file (TOML)")->required();
-      sub->add_option("--out", options->out, "output folder (default out/<name>/run)");
-      sub->add_option("--threads", options->threads, "threads for ensemble and validation");
-      sub->add_option("--seed", options->seed, "override agents.seed");
+      sub->add_option("--out", options->out, "output folder (default out/<name>/run)")
+          ->type_name("DIR")
+          ->check(non_empty_folder());
+      sub->add_option("--threads", options->threads, "threads for ensemble and validation")
+          ->type_name("K");
+      sub->add_option("--seed", options->seed, "override agents.seed")->type_name("S");
       sub->add_option("--format", options->format, "figure format")
           ->check(CLI::IsMember({"png", "pdf", "svg"}));
       sub->add_flag("!--no-figures", options->figures, "skip the figures");

@@ -24,6 +24,19 @@
 namespace popsim::cli {
 namespace {
 
+double per_second(std::uint64_t count, double wall_s) {
+  return wall_s > 0.0 ? static_cast<double>(count) / wall_s : 0.0;
+}
+
+// What the run did, for the line popsim prints.
+std::string work_done(const Scenario& scenario, const SimulationResult& result) {
+  if (scenario.agents.method == AgentMethod::kTauLeap)
+    return fmt::format("{} leaps in {:.3f} s ({:.3g} leaps/s), {} agents moved", result.leaps,
+                       result.wall_s, per_second(result.leaps, result.wall_s), result.events);
+  return fmt::format("{} events in {:.3f} s ({:.3g} events/s)", result.events, result.wall_s,
+                     per_second(result.events, result.wall_s));
+}
+
 nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
                                         const QuantityContext& context, double wall_s) {
   nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
@@ -31,8 +44,14 @@ nlohmann::ordered_json simulate_summary(const Scenario& scenario, const Simulati
   summary["N"] = scenario.agents.N;
   summary["method"] = method_name(scenario.agents.method);
   summary["events"] = result.events;
-  summary["events_per_s"] =
-      result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
+  summary["events_per_s"] = per_second(result.events, result.wall_s);
+  if (scenario.agents.method == AgentMethod::kTauLeap) {
+    // A leap moves many agents at once: agents per second says nothing about the simulator's
+    // speed, leaps per second does.
+    summary["agents_moved"] = result.events;
+    summary["leaps"] = result.leaps;
+    summary["leaps_per_s"] = per_second(result.leaps, result.wall_s);
+  }
   summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
   summary["final"] = final_row_json(result.path, context);
   return summary;
@@ -58,9 +77,7 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   write_json_atomically(folder / "summary.json",
                         simulate_summary(scenario, result, context, wall_s));
   if (!global.quiet)
-    fmt::print("simulate: N = {}, {} events in {:.3f} s ({:.3g} events/s); wrote {}\n",
-               scenario.agents.N, result.events, result.wall_s,
-               result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0,
+    fmt::print("simulate: N = {}, {}; wrote {}\n", scenario.agents.N, work_done(scenario, result),
                folder.string());
   return kSuccess;
 }

@@ -28,7 +28,7 @@ namespace {
 struct TuneBenchOptions {
   std::string bench;
   std::optional<std::string> out;
-  std::optional<int> threads;
+  std::optional<std::string> threads;
   std::string format = "png";
   bool figures = true;
 };
@@ -48,22 +48,23 @@ int run_tune_bench(const TuneBenchOptions& options, const GlobalOptions& global)
                      "tune-bench takes its settings from the bench file, not from --set");
   const auto start = std::chrono::steady_clock::now();
   const BenchSpec spec = load_bench(options.bench);
-  const int threads = options.threads.value_or(default_threads());
-  check_threads(threads, "--threads");
+  const ThreadCount threads = thread_count(options.threads, global.quiet);
   const std::filesystem::path dir = options.out
                                         ? std::filesystem::path(*options.out)
                                         : std::filesystem::path("out") / spec.name / "tune-bench";
   const long total =
       spec.agents.enabled ? static_cast<long>(spec.cases.size()) * spec.agents.replicates : 0;
   const auto progress = Progress::on_terminal(global.quiet, "tune-bench agents", total);
-  const BenchResults results = run_bench(spec, threads, progress.get());
+  const BenchResults results = run_bench(spec, threads.used, progress.get());
   if (progress) progress->finish();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(dir / "tune_bench.csv", bench_csv(spec, results));
   write_file_atomically(dir / "tune_bench.md", bench_markdown(spec, results));
   write_file_atomically(dir / "curves.csv", bench_curves_csv(spec, results));
-  write_json_atomically(dir / "summary.json", bench_summary_json(spec, results, threads, wall_s));
+  nlohmann::ordered_json summary = bench_summary_json(spec, results, threads.used, wall_s);
+  summary["threads_requested"] = threads.requested;
+  write_json_atomically(dir / "summary.json", summary);
   if (options.figures && !draw_figure(dir, options.format, global.quiet))
     throw RuntimeFailure(fmt::format(
         "the figure could not be drawn (tools/plot_tune_bench.py {}); the tables are complete",
@@ -83,8 +84,11 @@ const RegisterCommand registration{Command{
           "compare rate policies on a set of games (mean field and agents): time to reach the "
           "equilibria, travel on the way, final lambda");
       sub->add_option("BENCH", options->bench, "bench file (TOML), see docs/tuning.md")->required();
-      sub->add_option("--out", options->out, "output folder (default out/<name>/tune-bench)");
-      sub->add_option("--threads", options->threads, "threads (default: all cores)");
+      sub->add_option("--out", options->out, "output folder (default out/<name>/tune-bench)")
+          ->type_name("DIR")
+          ->check(non_empty_folder());
+      sub->add_option("--threads", options->threads, "threads (default: all cores)")
+          ->type_name("K");
       sub->add_option("--format", options->format, "figure format")
           ->check(CLI::IsMember({"png", "pdf", "svg"}));
       sub->add_flag("!--no-figures", options->figures, "skip the figure");

@@ -26,13 +26,13 @@ namespace popsim::cli {
 namespace {
 
 struct ValidateOptions : CommandOptions {
-  std::vector<Count> sizes;
+  std::vector<std::string> sizes;     // --N, read by whole_option
   std::optional<std::string> method;  // overrides agents.method
 };
 
 nlohmann::ordered_json validate_summary(const Scenario& scenario,
                                         const std::vector<ValidationRow>& rows,
-                                        const ValidationVerdict& verdict, int threads,
+                                        const ValidationVerdict& verdict, ThreadCount threads,
                                         double wall_s) {
   nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
   nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
@@ -52,7 +52,7 @@ nlohmann::ordered_json validate_summary(const Scenario& scenario,
   summary["errors_decrease"] = verdict.errors_decrease;
   summary["pass"] = verdict.pass;
   summary["replicates"] = rows.front().replicates;
-  summary["threads"] = threads;
+  put_threads(summary, threads);
   summary["seed"] = scenario.agents.seed;
   summary["method"] = method_name(scenario.agents.method);
   return summary;
@@ -76,7 +76,7 @@ struct ValidatePlan {
   std::vector<Count> sizes;
   std::vector<Scenario> scenarios;
   int replicates = 0;
-  int threads = 1;
+  ThreadCount threads;
 };
 
 ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& global) {
@@ -86,12 +86,17 @@ ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& glob
   const ScenarioDocument document = document_for_command(options.scenario, global, extra);
   const ScenarioLimits limits = limits_for(global);
   plan.base = document.scenario(Uses::kMeanfield | Uses::kAgents | Uses::kValidation, limits);
-  plan.sizes =
-      validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
-  plan.replicates = options.replicates.value_or(plan.base.validate.replicates);
+  std::vector<Count> sizes = plan.base.validate.N;
+  if (!options.sizes.empty()) {
+    sizes.clear();
+    for (const std::string& size : options.sizes)
+      sizes.push_back(whole_option(size, "--N", 1, 1'000'000'000'000));
+  }
+  plan.sizes = validation_sizes(sizes, "--N");
+  plan.replicates = options.replicate_count().value_or(plan.base.validate.replicates);
   check_validation_replicates(plan.replicates,
                               options.replicates ? "--replicates" : "validate.replicates");
-  plan.threads = options.thread_count();
+  plan.threads = thread_count(options.threads, global.quiet);
   plan.scenarios = plan_validation(document, plan.sizes, limits);
   return plan;
 }
@@ -118,7 +123,7 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   BatchCheckpoint checkpoint(folder, "validate", plan_ensembles(plan), options, global);
   const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(runs, replicates, plan.threads, global.quiet);
+      checkpoint.run(runs, replicates, plan.threads.used, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   std::vector<ValidationRow> rows;
@@ -134,8 +139,8 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);
-    fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads,
-               plan.threads == 1 ? "" : "s", folder.string());
+    fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads.used,
+               plan.threads.used == 1 ? "" : "s", folder.string());
   }
   return verdict.pass ? kSuccess : kValidationFailed;
 }

@@ -4,13 +4,16 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/core/version.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/scenario/number_text.hpp"
 
 extern char** environ;
 
@@ -86,15 +89,61 @@ std::filesystem::path output_folder(const std::optional<std::string>& out, const
   return std::filesystem::path("out") / scenario.name / command;
 }
 
-std::vector<Override> CommandOptions::seed_override() const {
-  if (seed_option == nullptr || seed_option->count() == 0) return {};
-  return {{"agents.seed", std::to_string(seed)}};
+long long whole_option(const std::string& text, const std::string& option, long long low,
+                       long long high) {
+  const std::optional<long long> value = parse_whole_number(text);
+  if (!value || *value < low || *value > high) {
+    const std::string range = high == std::numeric_limits<long long>::max()
+                                  ? fmt::format(">= {}", low)
+                                  : fmt::format("in {}..{}", low, high);
+    throw InputError(InputLocation{"command line", 0, option},
+                     fmt::format("expected a whole number {} (written as in a scenario file: "
+                                 "1000, 1_000 or 1e3), got '{}'",
+                                 range, text));
+  }
+  return *value;
 }
 
-int CommandOptions::thread_count() const {
-  const int count = threads.value_or(default_threads());
-  check_threads(count, "--threads");
+ThreadCount thread_count(const std::optional<std::string>& option, bool quiet) {
+  ThreadCount count;
+  const int cores = default_threads();
+  count.requested = option ? static_cast<int>(whole_option(*option, "--threads", 1, 1024)) : cores;
+  count.used = std::min(count.requested, cores);
+  static bool noted = false;  // `popsim run` asks once per part
+  if (count.used < count.requested && !noted && !quiet && is_output_rank()) {
+    noted = true;
+    fmt::print(stderr,
+               "popsim: note: --threads {} asks for more threads than the {} core{} this process "
+               "may use; running {} (the results do not depend on it)\n",
+               count.requested, cores, cores == 1 ? "" : "s", count.used);
+  }
   return count;
+}
+
+void put_threads(nlohmann::ordered_json& summary, ThreadCount threads) {
+  summary["threads"] = threads.used;
+  summary["threads_requested"] = threads.requested;
+}
+
+CLI::Validator non_empty_folder() {
+  return CLI::Validator(
+      [](const std::string& folder) -> std::string {
+        return folder.empty() ? "an empty output folder would write into the current folder; "
+                                "name one (e.g. --out results)"
+                              : "";
+      },
+      "DIR");
+}
+
+std::vector<Override> CommandOptions::seed_override() const {
+  if (!seed) return {};
+  constexpr long long kLargest = std::numeric_limits<long long>::max();
+  return {{"agents.seed", std::to_string(whole_option(*seed, "--seed", 0, kLargest))}};
+}
+
+std::optional<int> CommandOptions::replicate_count(int low) const {
+  if (!replicates) return std::nullopt;
+  return static_cast<int>(whole_option(*replicates, "--replicates", low, 10'000'000));
 }
 
 void add_command_options(CLI::App* sub, CommandOptions& options, const std::string& command,
@@ -102,17 +151,17 @@ void add_command_options(CLI::App* sub, CommandOptions& options, const std::stri
   const bool batch = set == OptionSet::batch;
   sub->add_option("SCENARIO", options.scenario, "scenario file (TOML)")->required();
   sub->add_option("--out", options.out, "output folder (default out/<name>/" + command + ")")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder());
   if (batch) {
     sub->add_option("--replicates", options.replicates, replicates_help)->type_name("R");
     sub->add_option("--threads", options.threads,
                     "worker threads (per MPI rank; default: all cores)")
         ->type_name("K");
   }
-  options.seed_option =
-      sub->add_option("--seed", options.seed,
-                      std::string(batch ? "master" : "random") + " seed (overrides agents.seed)")
-          ->type_name("S");
+  sub->add_option("--seed", options.seed,
+                  std::string(batch ? "master" : "random") + " seed (overrides agents.seed)")
+      ->type_name("S");
   if (batch)
     sub->add_flag("--resume", options.resume,
                   "continue an interrupted run from DIR/.checkpoint (the same command and "

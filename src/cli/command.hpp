@@ -79,21 +79,42 @@ std::string plotting_script(const std::string& name, const char* override_variab
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
                                     const std::string& command);
 
+// A whole number given to `option` (read as a scenario file reads numbers: 1000, 1_000, 1e3),
+// within [low, high]; throws InputError naming the option and the range otherwise.
+long long whole_option(const std::string& text, const std::string& option, long long low,
+                       long long high);
+
+// --threads as asked for and as run: oneTBB never runs more threads than the cores this process
+// may use, so more are not promised (summary.json records both).
+struct ThreadCount {
+  int requested = 1;
+  int used = 1;
+};
+// --threads (default: every core), checked; more than there are cores are cut down to the cores,
+// with a note on stderr once per process (not with `quiet`, nor on MPI ranks other than 0).
+ThreadCount thread_count(const std::optional<std::string>& option, bool quiet);
+
+// "threads" (used) and "threads_requested" (--threads) of a summary.json.
+void put_threads(nlohmann::ordered_json& summary, ThreadCount threads);
+
+// CLI11 validator for --out: an empty folder would write into the current one.
+CLI::Validator non_empty_folder();
+
 // The options of the commands that simulate agents: SCENARIO, --out and --seed (simulate), plus
-// --replicates, --threads and --resume for the batch commands (ensemble, validate).
+// --replicates, --threads and --resume for the batch commands (ensemble, validate). Numbers are
+// kept as typed and read by whole_option, so that they take the forms scenario files take.
 struct CommandOptions {
   std::string scenario;
   std::optional<std::string> out;
-  std::uint64_t seed = 0;
-  CLI::Option* seed_option = nullptr;
-  std::optional<int> replicates;
-  std::optional<int> threads;
+  std::optional<std::string> seed;
+  std::optional<std::string> replicates;
+  std::optional<std::string> threads;
   bool resume = false;
 
   // {agents.seed = S} when --seed was given, else nothing: the override --seed stands for.
   std::vector<Override> seed_override() const;
-  // --threads, or all cores; checked.
-  int thread_count() const;
+  // --replicates, checked (at least `low`), when given.
+  std::optional<int> replicate_count(int low = 1) const;
 };
 
 enum class OptionSet { single_run, batch };

@@ -15,6 +15,22 @@
 #include "popsim/core/version.hpp"
 
 namespace popsim::cli {
+namespace {
+
+// CLI11's own errors in popsim's words: the prefix of every popsim error, then the usage line of
+// the command being parsed and where its options are listed.
+void print_usage_error(const CLI::App& app, const CLI::ParseError& error, const std::string& word) {
+  const CLI::App* command = nullptr;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == word) command = sub;
+  const std::string name = command != nullptr ? "popsim " + word : "popsim";
+  std::string usage = CLI::Formatter().make_usage(command != nullptr ? command : &app, name);
+  if (!usage.empty() && usage.back() == '\n') usage.pop_back();
+  fmt::print(stderr, "popsim: error: {}\n{}\n  ({} --help lists the options)\n", error.what(),
+             usage, name);
+}
+
+}  // namespace
 
 int run_popsim(int argc, const char* const* argv) {
   CLI::App app{
@@ -62,7 +78,7 @@ int run_popsim(int argc, const char* const* argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    print_usage_error(app, e, argc > 1 ? argv[1] : "");
     return kBadInput;
   }
 

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# popsim ensemble: ensemble.csv is the same bytes on 1 and 2 threads, the seed matters, and a
-# run whose stderr is not a terminal prints no progress bar.
+# popsim ensemble: ensemble.csv is the same bytes on 1 and 2 threads, the seed matters, a run
+# whose stderr is not a terminal prints no progress bar, more threads than cores are cut down to
+# the cores (summary.json records both numbers, popsim says so once, oneTBB says nothing), and
+# one replicate has no sd (an empty field, not 0).
 # Usage: ensemble_determinism.sh <popsim-binary> <repo-root>
 set -euo pipefail
 # shellcheck source=tests/cli/preamble.bash
@@ -28,6 +30,27 @@ PY
 cmp -s "$work/one/ensemble.csv" "$work/seed/ensemble.csv" && fail "--seed 4 gave seed 3's bytes"
 "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/fewer" --replicates 5 --quiet
 grep -q '"replicates": 5' "$work/fewer/summary.json" || fail "--replicates 5"
+
+cores=$(nproc)
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/many" --threads 1000 2> "$work/many.err"
+cmp "$work/one/ensemble.csv" "$work/many/ensemble.csv" || fail "--threads 1000 changed the bytes"
+grep -q "TBB" "$work/many.err" && fail "oneTBB's own warning: $(cat "$work/many.err")"
+[ "$(grep -c "^popsim: note: --threads 1000 asks for more threads than the $cores core" \
+  "$work/many.err")" -eq 1 ] || fail "no single note about --threads 1000: $(cat "$work/many.err")"
+python3 - "$work/many/summary.json" "$cores" <<'PY' || fail "summary.json threads"
+import json, sys
+s, cores = json.load(open(sys.argv[1])), int(sys.argv[2])
+assert s["threads"] == min(cores, 1000) and s["threads_requested"] == 1000, s
+PY
+
+"$popsim" ensemble "$scenario" "${small[@]}" --out "$work/single" --replicates 1 --quiet
+python3 - "$work/single/ensemble.csv" <<'PY' || fail "one replicate: sd should be empty"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert rows and all(r["sd"] == "" for r in rows), [r for r in rows if r["sd"] != ""][:3]
+# The quantiles of one value are that value.
+assert all(r["q05"] == r["q50"] == r["q95"] == r["mean"] for r in rows), rows[:3]
+PY
 
 status=0; "$popsim" ensemble "$scenario" "${small[@]}" --out "$work/bad" --threads 0 2>/dev/null || status=$?
 [ "$status" -eq 2 ] || fail "--threads 0 exited $status, expected 2"

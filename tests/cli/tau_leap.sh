@@ -18,13 +18,18 @@ import csv, json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))
 assert s["command"] == "simulate" and s["method"] == "tau-leap" and s["N"] == 10**12, s
 assert s["events"] > 10**10, s["events"]  # agents departed + arrived, not leaps
+# A leap moves many agents: its speed is in leaps, 10 / 0.01 of them.
+assert s["leaps"] == 1000 and s["agents_moved"] == s["events"] and s["leaps_per_s"] > 0, s
 for row in csv.DictReader(open(sys.argv[1] + "/trajectory.csv")):
     total = sum(float(row[f"x{i}"]) + float(row[f"y{i}"]) for i in (1, 2, 3))
     assert abs(total - 1.0) < 1e-12, (row["t"], total)
 PY
 
-# Same seed, same bytes.
-"$popsim" simulate "$scenario" "${leap[@]}" --out "$work/s2" --quiet
+# Same seed, same bytes; the line printed counts leaps.
+"$popsim" simulate "$scenario" "${leap[@]}" --out "$work/s2" > "$work/s2.out"
+grep -q "1000 leaps in .* leaps/s), [0-9]* agents moved" "$work/s2.out" ||
+  fail "simulate's line: $(cat "$work/s2.out")"
+grep -q "events/s" "$work/s2.out" && fail "tau-leap reports events/s: $(cat "$work/s2.out")"
 "$popsim" simulate "$scenario" "${leap[@]}" --out "$work/s3" --quiet
 cmp -s "$work/s2/trajectory.csv" "$work/s3/trajectory.csv" || fail "not reproducible"
 

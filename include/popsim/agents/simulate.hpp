@@ -57,6 +57,7 @@ struct SimulationResult {
   Trajectory path;                         // shares of N: x (in game), y_to (in transit to i)
   std::vector<RateUpdate> lambda_updates;  // starting with [0, lambda_0]
   std::uint64_t events = 0;                // switches + arrivals (tau-leap: agents moved)
+  std::uint64_t leaps = 0;                 // tau-leap: leaps taken; 0 for the event simulators
   double wall_s = 0.0;                     // of the simulation loop alone
   bool interrupted = false;                // stopped by SimulationOptions::stop; path is partial
 };

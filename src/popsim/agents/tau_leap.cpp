@@ -67,6 +67,7 @@ SimulationResult simulate_tau_leap(const Problem& problem, const AgentSpec& agen
       [&](auto& simulator) {
         SimulationResult result = run_on_grid(simulator, problem, agents, run.policy, options);
         result.events = simulator.agent_events();  // the driver counted leaps
+        result.leaps = simulator.steps();
         return result;
       });
 }

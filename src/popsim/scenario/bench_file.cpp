@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "input_file.hpp"
 #include "popsim/analysis/problem_check.hpp"
 #include "popsim/core/error.hpp"
-#include "popsim/core/file_bytes.hpp"
 #include "popsim/scenario/bench_file.hpp"
 #include "popsim/scenario/document.hpp"
 #include "rate_reader.hpp"
@@ -138,14 +138,10 @@ void check_policy(const Problem& problem, TomlSection& section) {
 }  // namespace
 
 BenchSpec load_bench(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(InputLocation{path, 0, ""}, "no such bench file");
-  const std::optional<std::string> text = read_file_bytes(path);
-  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the bench file");
+  const std::string text = detail::read_input_file(path, "bench");
   toml::table table;
   try {
-    table = toml::parse(*text, path);
+    table = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(InputLocation{path, static_cast<long>(e.source().begin.line), ""},
                      fmt::format("not valid TOML: {}", e.description()));

@@ -9,9 +9,9 @@
 
 #include <filesystem>
 
+#include "input_file.hpp"
 #include "overrides.hpp"
 #include "popsim/core/error.hpp"
-#include "popsim/core/file_bytes.hpp"
 #include "popsim/core/registry.hpp"
 #include "rate_reader.hpp"
 #include "toml_fields.hpp"
@@ -206,12 +206,7 @@ ScenarioDocument ScenarioDocument::from_text(const std::string& text, const std:
 }
 
 ScenarioDocument ScenarioDocument::from_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(InputLocation{path, 0, ""}, "no such scenario file");
-  const std::optional<std::string> text = read_file_bytes(path);
-  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
-  return from_text(*text, path);
+  return from_text(detail::read_input_file(path, "scenario"), path);
 }
 
 void ScenarioDocument::set(const Override& override) {

@@ -102,16 +102,20 @@ std::optional<double> TomlSection::optional_number(const std::string& key) {
   return as_number(*node, key);
 }
 
-long long TomlSection::integer(const std::string& key, long long fallback) {
-  const toml::node* node = lookup(key);
-  if (node == nullptr) return fallback;
-  if (const auto* i = node->as_integer()) return i->get();
-  // 1e6 is a float in TOML; accept it when it is a whole number a user meant as an integer.
-  if (const auto* f = node->as_floating_point()) {
+std::optional<long long> whole_number(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return i->get();
+  if (const auto* f = node.as_floating_point()) {
     const double v = f->get();
     if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.0e15)
       return static_cast<long long>(v);
   }
+  return std::nullopt;
+}
+
+long long TomlSection::integer(const std::string& key, long long fallback) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return fallback;
+  if (const auto value = whole_number(*node)) return *value;
   fail(key, "expected a whole number");
 }
 

@@ -24,6 +24,10 @@ struct TomlSource {
   ScenarioOrigin* origin = nullptr;
 };
 
+// A TOML integer, or a float that is a whole number below 9e15 in magnitude (1e6 is a float in
+// TOML; a user writing it means an integer); nullopt for anything else.
+std::optional<long long> whole_number(const toml::node& node);
+
 class TomlSection {
  public:
   // `table` may be null (section absent: every key takes its default).
