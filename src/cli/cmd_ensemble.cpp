@@ -49,6 +49,7 @@ Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   std::vector<SweepAxis> axes;
   for (const std::string& sweep : options.sweeps) axes.push_back(parse_sweep(sweep));
   plan.batch = plan_ensembles(document, axes, options.replicate_count(), limits);
+  print_notes(plan.batch.notes, global);
   plan.threads = thread_count(options.threads, global.quiet);
   return plan;
 }

@@ -37,6 +37,7 @@ struct RunOptions {
 class PartRunner {
  public:
   PartRunner(const RunOptions& options, const GlobalOptions& global) {
+    for (const std::string& key : global.unsets) common_.insert(common_.end(), {"--unset", key});
     for (const std::string& set : global.sets) common_.insert(common_.end(), {"--set", set});
     if (global.quiet) common_.push_back("--quiet");
     if (global.force) common_.push_back("--force");

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
+#include <set>
 
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
@@ -41,8 +42,17 @@ ScenarioDocument document_for_command(const std::string& path, const GlobalOptio
   std::vector<Override> overrides = parse_overrides(global.sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   ScenarioDocument document = ScenarioDocument::from_file(path);
+  document.unset(global.unsets);
   document.set(overrides);
+  print_notes(document.notes(), global);
   return document;
+}
+
+void print_notes(const std::vector<std::string>& notes, const GlobalOptions& global) {
+  static std::set<std::string> printed;
+  if (global.quiet || !is_output_rank()) return;
+  for (const std::string& note : notes)
+    if (printed.insert(note).second) fmt::print(stderr, "popsim: note: {}\n", note);
 }
 
 ScenarioLimits limits_for(const GlobalOptions& global) {
@@ -184,6 +194,7 @@ BatchCheckpoint::BatchCheckpoint(const std::filesystem::path& folder, const std:
   plan["version"] = version();
   plan["scenario_file_fnv1a"] = file_hash(options.scenario);
   plan["set"] = global.sets;
+  if (!global.unsets.empty()) plan["unset"] = global.unsets;  // absent before --unset existed
   plan["ensembles"] = std::move(ensembles);
   log_ = std::make_unique<CheckpointLog>(folder, plan, options.resume);
   if (log_->resumed_records() > 0 && !global.quiet)

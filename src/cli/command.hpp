@@ -27,7 +27,8 @@ inline constexpr int kInterrupted = 130;
 
 // Options every command takes.
 struct GlobalOptions {
-  std::vector<std::string> sets;  // --set KEY=VALUE, repeatable
+  std::vector<std::string> sets;    // --set KEY=VALUE, repeatable
+  std::vector<std::string> unsets;  // --unset KEY, repeatable; applied before the --set values
   bool quiet = false;
   bool force = false;  // --force: lift the limits of ScenarioLimits (absurdly many rows)
 };
@@ -56,7 +57,12 @@ struct RegisterCommand {
 // throws InputError naming the option when one has no '='.
 std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
 
-// The scenario file as a document with the --set overrides applied, then `extra` (which wins).
+// Prints each note once per process ("popsim: note: ..." on stderr), not with --quiet and not on
+// MPI ranks other than 0: `popsim run` loads the scenario once per part.
+void print_notes(const std::vector<std::string>& notes, const GlobalOptions& global);
+
+// The scenario file as a document with the --unset keys removed, the --set overrides applied,
+// then `extra` (which wins); the notes of kind changes are printed.
 ScenarioDocument document_for_command(const std::string& path, const GlobalOptions& global,
                                       const std::vector<Override>& extra = {});
 // The limits of the scenario checks (--force lifts them).

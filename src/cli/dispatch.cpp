@@ -41,8 +41,12 @@ int run_popsim(int argc, const char* const* argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --set, --quiet may follow the command name
   GlobalOptions global;
-  app.add_option("--set", global.sets, "override a scenario key, KEY=VALUE (repeatable)")
+  app.add_option("--set", global.sets,
+                 "override a scenario key, KEY=VALUE (repeatable); changing a kind drops the "
+                 "file's keys that only the old kind uses")
       ->type_name("KEY=VALUE");
+  app.add_option("--unset", global.unsets, "remove a key or section of the scenario (repeatable)")
+      ->type_name("KEY");
   app.add_flag("--quiet", global.quiet, "print nothing but errors");
   app.add_flag("--force", global.force,
                "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "

@@ -91,6 +91,8 @@ TEST(FuzzRegressions, OverrideLinesAreRead) {
   EXPECT_EQ(overrides[0].value, "1");
   EXPECT_EQ(overrides[1].key, "c");
   EXPECT_EQ(overrides[1].value, "[1, 2]");
+  const auto unsets = fuzz::unsets_in("#@unset protocol.rho\n#@set a=1\n#@unset rate\n");
+  EXPECT_EQ(unsets, (std::vector<std::string>{"protocol.rho", "rate"}));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // inputs the fuzzer once crashed on (regressions_test.cpp). An input is a scenario file; its
 // lines "#@set KEY=VALUE" (TOML comments, so they do not change the file) are --set overrides.
 // A scenario the loader rejects must be rejected with an InputError that names where; one it
+// lines "#@unset KEY" are --unset keys (applied first, as on the command line). One it
 // accepts must satisfy the loader's promises (scenario.hpp, delays.hpp), must be analysable
 // without exceptions, NaN or infinities where the analysis promises numbers, and, cut down to a
 // tiny run (tiny() below), must give a mean field and a simulation with finite shares that
@@ -16,13 +17,14 @@
 #include <string_view>
 #include <vector>
 
+#include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/analysis/analysis.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/meanfield/solver.hpp"
-#include "popsim/scenario/load.hpp"
+#include "popsim/scenario/document.hpp"
 #include "popsim/scenario/run.hpp"
 #include "popsim/scenario/scenario.hpp"
 
@@ -40,24 +42,35 @@ inline void expect(bool ok, const std::string& what) {
 // every input takes milliseconds (support enumeration is exhaustive up to 10 strategies).
 inline constexpr Index kMaxExercisedStrategies = 10;
 
-inline std::vector<Override> overrides_in(std::string_view text) {
-  constexpr std::string_view kMarker = "#@set ";
-  std::vector<Override> overrides;
+// What follows `marker` on each line that starts with it.
+inline std::vector<std::string_view> marked_lines(std::string_view text, std::string_view marker) {
+  std::vector<std::string_view> entries;
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(start, end - start);
-    if (line.substr(0, kMarker.size()) == kMarker) {
-      const std::string_view entry = line.substr(kMarker.size());
-      const std::size_t equals = entry.find('=');
-      if (equals != std::string_view::npos && equals > 0)
-        overrides.push_back(
-            {std::string(entry.substr(0, equals)), std::string(entry.substr(equals + 1))});
-    }
+    if (line.substr(0, marker.size()) == marker) entries.push_back(line.substr(marker.size()));
     start = end + 1;
   }
+  return entries;
+}
+
+inline std::vector<Override> overrides_in(std::string_view text) {
+  std::vector<Override> overrides;
+  for (const std::string_view entry : marked_lines(text, "#@set ")) {
+    const std::size_t equals = entry.find('=');
+    if (equals != std::string_view::npos && equals > 0)
+      overrides.push_back(
+          {std::string(entry.substr(0, equals)), std::string(entry.substr(equals + 1))});
+  }
   return overrides;
+}
+
+inline std::vector<std::string> unsets_in(std::string_view text) {
+  std::vector<std::string> keys;
+  for (const std::string_view entry : marked_lines(text, "#@unset ")) keys.emplace_back(entry);
+  return keys;
 }
 
 inline bool finite_nonnegative(const Matrix& m) {
@@ -128,6 +141,9 @@ inline Scenario tiny(Scenario s) {
       [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
   s.agents.N = std::min<Count>(s.agents.N, 50);
   s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
+  // The clamped steps must keep a common clock (check_agents), as the loaded ones had.
+  if (!common_clock(s.time.output_step, s.agents.control_step))
+    s.agents.control_step = s.time.output_step;
   std::visit(
       [](auto& spec) {
         if constexpr (requires { spec.lambda; }) spec.lambda = std::min(spec.lambda, 10.0);
@@ -183,7 +199,10 @@ inline bool exercise(std::string_view input) {
   const std::string text(input);
   Scenario scenario;
   try {
-    scenario = parse_scenario(text, "fuzz.toml", overrides_in(text));
+    ScenarioDocument document = ScenarioDocument::from_text(text, "fuzz.toml");
+    document.unset(unsets_in(text));
+    document.set(overrides_in(text));
+    scenario = document.scenario();
   } catch (const InputError& e) {
     check_rejection(e);
     return false;

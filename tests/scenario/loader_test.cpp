@@ -211,6 +211,17 @@ TEST(Scenario, OverrideErrorsNameTheOption) {
   EXPECT_NE(std::string(bad.what()).find("not a TOML value"), std::string::npos);
 }
 
+// toml++ copies no source positions with a table, and a document is copied when overridden:
+// an error in a key of the file must still name its line after any --set.
+TEST(Scenario, FileLinesSurviveOverrides) {
+  const std::string text = kMinimal + "[protocol]\nrho = 9\n";  // rho on line 4
+  EXPECT_EQ(parse_error(text).where().line, 4);
+  const InputError e = parse_error(text, {{"agents.N", "100"}});
+  EXPECT_EQ(e.where().file, "s.toml");
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_EQ(e.where().key, "protocol.rho");
+}
+
 TEST(Scenario, AnOverrideIsOneValue) {
   const InputError e = parse_error(kMinimal, {{"agents.N", "5\nseed = 3"}});
   EXPECT_EQ(e.where().key, "--set agents.N");

@@ -22,8 +22,15 @@ class ScenarioDocument {
 
   // VALUE parsed as a TOML value (1e6, [0.5, 0.5], "smith", true; a bare word is a string) and
   // put at the dotted KEY, creating tables on the way. Throws InputError naming "--set KEY".
+  // An override that changes a kind (game.kind, protocol.kind, delays.kind, rate.policy) drops
+  // the file's keys that only the old kind uses and says so in notes().
   void set(const Override& override);
   void set(const std::vector<Override>& overrides);
+  // Removes dotted keys or tables (`--unset KEY`); throws InputError naming "--unset KEY" for a
+  // key the document does not have.
+  void unset(const std::vector<std::string>& keys);
+  // One line per kind change that dropped keys of the file, for the user to read.
+  const std::vector<std::string>& notes() const;
 
   // The scenario as written: every key's type, every kind and unknown keys are checked (throws
   // InputError naming the file, line and key), the values are not (that is check_scenario's).

@@ -24,6 +24,7 @@ struct PlannedEnsemble {
 struct EnsemblePlan {
   std::vector<SweepAxis> axes;
   std::vector<PlannedEnsemble> ensembles;
+  std::vector<std::string> notes;  // of the points' kind changes (ScenarioDocument::notes), once
 
   std::vector<AgentRun> runs() const;
   std::vector<int> replicates() const;

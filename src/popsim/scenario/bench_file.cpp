@@ -146,7 +146,8 @@ BenchSpec load_bench(const std::string& path) {
     throw InputError(InputLocation{path, static_cast<long>(e.source().begin.line), ""},
                      fmt::format("not valid TOML: {}", e.description()));
   }
-  const TomlSource source{path, {}};
+  const detail::KeyLines lines = detail::key_lines(table);
+  const TomlSource source{path, {}, nullptr, &lines};
   toml::table top = table;  // the arrays of tables are read separately
   top.erase("games");
   top.erase("policies");

@@ -22,7 +22,9 @@ namespace popsim {
 struct ScenarioDocument::Content {
   toml::table table;
   std::string source;
-  std::set<std::string> overridden;
+  // The lines of the file as parsed: copies of `table` lose them (toml++ copies no positions).
+  std::shared_ptr<const detail::KeyLines> lines;
+  detail::OverrideLog log;  // the keys given with --set, and the notes of kind changes
 };
 
 namespace {
@@ -161,12 +163,12 @@ ValidateSpec read_validate(TomlSection s) {
 }
 
 Scenario read_scenario(const toml::table& table, const std::string& path,
-                       const std::set<std::string>& overridden) {
+                       const std::set<std::string>& overridden, const detail::KeyLines* lines) {
   Scenario sc;
   sc.source = path;
   sc.origin.file = path;
   sc.origin.overridden = overridden;
-  const detail::TomlSource source{path, overridden, &sc.origin};
+  const detail::TomlSource source{path, overridden, &sc.origin, lines};
   TomlSection root(&table, "", source);
   sc.name = root.string("name", std::filesystem::path(path).stem().string());
   sc.game = read_game(root.section("game"));
@@ -196,8 +198,11 @@ ScenarioDocument::ScenarioDocument(std::shared_ptr<const Content> content)
 ScenarioDocument ScenarioDocument::from_text(const std::string& text, const std::string& source) {
   auto content = std::make_shared<Content>();
   content->source = source;
+  content->log.file = source;
   try {
     content->table = toml::parse(text, source);
+    content->lines = std::make_shared<const detail::KeyLines>(detail::key_lines(content->table));
+    content->log.lines = content->lines.get();
   } catch (const toml::parse_error& e) {
     throw InputError(InputLocation{source, static_cast<long>(e.source().begin.line), ""},
                      fmt::format("not valid TOML: {}", e.description()));
@@ -210,20 +215,30 @@ ScenarioDocument ScenarioDocument::from_file(const std::string& path) {
 }
 
 void ScenarioDocument::set(const Override& override) {
-  auto changed = std::make_shared<Content>(*content_);
-  detail::apply_overrides(changed->table, {override}, changed->overridden);
-  content_ = std::move(changed);
+  set(std::vector<Override>{override});
 }
 
 void ScenarioDocument::set(const std::vector<Override>& overrides) {
   if (overrides.empty()) return;
   auto changed = std::make_shared<Content>(*content_);
-  detail::apply_overrides(changed->table, overrides, changed->overridden);
+  detail::apply_overrides(changed->table, overrides, changed->log);
   content_ = std::move(changed);
 }
 
+void ScenarioDocument::unset(const std::vector<std::string>& keys) {
+  if (keys.empty()) return;
+  auto changed = std::make_shared<Content>(*content_);
+  detail::apply_unsets(changed->table, keys);
+  content_ = std::move(changed);
+}
+
+const std::vector<std::string>& ScenarioDocument::notes() const {
+  return content_->log.notes;
+}
+
 Scenario ScenarioDocument::read() const {
-  return read_scenario(content_->table, content_->source, content_->overridden);
+  return read_scenario(content_->table, content_->source, content_->log.overridden,
+                       content_->lines.get());
 }
 
 Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) const {

@@ -1,7 +1,12 @@
 #include "overrides.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <optional>
+
+#include "kind_keys.hpp"
 #include "popsim/core/error.hpp"
 
 namespace popsim::detail {
@@ -43,10 +48,55 @@ toml::node_view<toml::node> parse_value(toml::table& holder, const Override& o) 
   return holder["value"];
 }
 
+// "file:line" of a key of the file, or the file alone when its line is not known.
+std::string where_in_file(const OverrideLog& log, const std::string& dotted) {
+  if (log.lines != nullptr)
+    if (const auto found = log.lines->find(dotted); found != log.lines->end())
+      return fmt::format("{}:{}", log.file, found->second);
+  return log.file;
+}
+
+// The string value of a kind key, or nullopt when it is something else.
+std::optional<std::string> kind_text(const toml::node* node) {
+  if (node == nullptr) return std::nullopt;
+  if (const auto* text = node->as_string()) return text->get();
+  return std::nullopt;
+}
+
+// When `o` changes the kind of its section, removes the keys of the file that only the old
+// kind reads and records a note; keys given on the command line stay (they are the user's to
+// get right).
+void drop_keys_of_old_kind(toml::table& root, const Override& o,
+                           const std::vector<std::string>& parts, const toml::node& value,
+                           OverrideLog& log) {
+  if (parts.size() != 2 || kind_key(parts[0]) != parts[1]) return;
+  const std::string& section = parts[0];
+  toml::table* table = root[section].as_table();
+  const std::optional<std::string> new_kind = kind_text(&value);
+  const std::string old_kind =
+      kind_text(table != nullptr ? table->get(parts[1]) : nullptr).value_or(default_kind(section));
+  if (table == nullptr || !new_kind || *new_kind == old_kind) return;
+  const auto old_keys = keys_of_kind(section, old_kind);
+  const auto new_keys = keys_of_kind(section, *new_kind);
+  if (!old_keys || !new_keys) return;  // an unknown kind: the reader will say so
+  std::vector<std::string> dropped;
+  for (const std::string& key : *old_keys) {
+    const std::string dotted = section + "." + key;
+    const toml::node* node = table->get(key);
+    if (node == nullptr || log.overridden.count(dotted) > 0 ||
+        std::find(new_keys->begin(), new_keys->end(), key) != new_keys->end())
+      continue;
+    dropped.push_back(fmt::format("{} ({})", dotted, where_in_file(log, dotted)));
+    table->erase(key);
+  }
+  if (!dropped.empty())
+    log.notes.push_back(fmt::format("{} = \"{}\" drops the file's {}, which {} does not use", o.key,
+                                    *new_kind, fmt::join(dropped, ", "), *new_kind));
+}
+
 }  // namespace
 
-void apply_overrides(toml::table& table, const std::vector<Override>& overrides,
-                     std::set<std::string>& overridden) {
+void apply_overrides(toml::table& table, const std::vector<Override>& overrides, OverrideLog& log) {
   for (const Override& o : overrides) {
     const std::vector<std::string> parts = split_key(o.key);
     toml::table* node = &table;
@@ -59,8 +109,27 @@ void apply_overrides(toml::table& table, const std::vector<Override>& overrides,
     }
     toml::table holder;
     auto value = parse_value(holder, o);
+    drop_keys_of_old_kind(table, o, parts, *value.node(), log);
     node->insert_or_assign(parts.back(), *value.node());
-    overridden.insert(o.key);
+    log.overridden.insert(o.key);
+  }
+}
+
+void apply_unsets(toml::table& table, const std::vector<std::string>& keys) {
+  for (const std::string& key : keys) {
+    const InputLocation where{"command line", 0, "--unset " + key};
+    std::vector<std::string> parts;
+    try {
+      parts = split_key(key);
+    } catch (const InputError&) {
+      throw InputError(where, "expected a dotted key such as protocol.rho, or a section");
+    }
+    toml::table* node = &table;
+    for (std::size_t k = 0; node != nullptr && k + 1 < parts.size(); ++k)
+      node = (*node)[parts[k]].as_table();
+    if (node == nullptr || !node->contains(parts.back()))
+      throw InputError(where, "the scenario has no such key (nothing to remove)");
+    node->erase(parts.back());
   }
 }
 

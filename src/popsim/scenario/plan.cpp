@@ -1,5 +1,6 @@
 #include "popsim/scenario/plan.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "popsim/core/error.hpp"
@@ -11,13 +12,16 @@ namespace {
 constexpr Uses kEnsembleUses = Uses::kAgents | Uses::kEnsemble;
 constexpr Uses kValidationUses = Uses::kMeanfield | Uses::kAgents | Uses::kValidation;
 
-// A sweep point's scenario; a bad swept key or value is reported against --sweep.
+// A sweep point's scenario; a bad swept key or value is reported against --sweep. The notes of
+// the point's kind changes are added to `notes` (each once).
 Scenario point_scenario(const ScenarioDocument& document, const SweepPoint& point,
-                        const ScenarioLimits& limits) {
+                        const ScenarioLimits& limits, std::vector<std::string>& notes) {
   if (point.overrides.empty()) return document.scenario(kEnsembleUses, limits);
   try {
     ScenarioDocument at_point = document;
     at_point.set(point.overrides);
+    for (const std::string& note : at_point.notes())
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
     return at_point.scenario(kEnsembleUses, limits);
   } catch (const InputError& e) {
     throw InputError(InputLocation{"command line", 0, "--sweep"},
@@ -44,7 +48,7 @@ EnsemblePlan plan_ensembles(const ScenarioDocument& document, const std::vector<
   EnsemblePlan plan;
   plan.axes = axes;
   for (SweepPoint& point : expand_sweep(axes)) {
-    Scenario scenario = point_scenario(document, point, limits);
+    Scenario scenario = point_scenario(document, point, limits, plan.notes);
     const int count = replicates.value_or(scenario.ensemble.replicates);
     check_replicates(count, replicates ? "--replicates" : "ensemble.replicates");
     plan.ensembles.push_back({std::move(point), std::move(scenario), count});

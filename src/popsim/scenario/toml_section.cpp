@@ -30,12 +30,40 @@ const char* type_name(const toml::node& node) {
   }
 }
 
+void collect_lines(const toml::node& node, const std::string& path, KeyLines& lines) {
+  if (!path.empty()) lines[path] = static_cast<long>(node.source().begin.line);
+  if (const toml::table* table = node.as_table()) {
+    for (const auto& [key, child] : *table)
+      collect_lines(child,
+                    path.empty() ? std::string(key.str()) : path + "." + std::string(key.str()),
+                    lines);
+  } else if (const toml::array* array = node.as_array()) {
+    for (std::size_t k = 0; k < array->size(); ++k)
+      if ((*array)[k].is_table())
+        collect_lines((*array)[k], path + "[" + std::to_string(k + 1) + "]", lines);
+  }
+}
+
 }  // namespace
+
+KeyLines key_lines(const toml::table& table) {
+  KeyLines lines;
+  collect_lines(table, "", lines);
+  return lines;
+}
+
+long TomlSource::line_of(const std::string& dotted, const toml::node* node) const {
+  if (node != nullptr && node->source().begin.line > 0)
+    return static_cast<long>(node->source().begin.line);
+  if (lines == nullptr) return 0;
+  const auto found = lines->find(dotted);
+  return found != lines->end() ? found->second : 0;
+}
 
 TomlSection::TomlSection(const toml::table* table, std::string prefix, const TomlSource& source)
     : table_(table), prefix_(std::move(prefix)), source_(source) {
   if (table_ != nullptr && source_.origin != nullptr && !prefix_.empty())
-    source_.origin->lines[prefix_] = static_cast<long>(table_->source().begin.line);
+    source_.origin->lines[prefix_] = source_.line_of(prefix_, table_);
 }
 
 std::string TomlSection::dotted(const std::string& key) const {
@@ -52,15 +80,15 @@ InputLocation TomlSection::where(const std::string& key) const {
   long line = 0;
   if (table_ != nullptr) {
     if (const toml::node* node = table_->get(key))
-      line = static_cast<long>(node->source().begin.line);
+      line = source_.line_of(dotted, node);
     else
-      line = static_cast<long>(table_->source().begin.line);
+      line = source_.line_of(prefix_, table_);
   }
   return {source_.file, line, dotted};
 }
 
 InputLocation TomlSection::where() const {
-  const long line = table_ != nullptr ? static_cast<long>(table_->source().begin.line) : 0;
+  const long line = table_ != nullptr ? source_.line_of(prefix_, table_) : 0;
   return {source_.file, line, prefix_};
 }
 
@@ -72,7 +100,7 @@ const toml::node* TomlSection::lookup(const std::string& key) {
   read_.insert(key);
   const toml::node* node = table_ != nullptr ? table_->get(key) : nullptr;
   if (node != nullptr && source_.origin != nullptr)
-    source_.origin->lines[dotted(key)] = static_cast<long>(node->source().begin.line);
+    source_.origin->lines[dotted(key)] = source_.line_of(dotted(key), node);
   return node;
 }
 

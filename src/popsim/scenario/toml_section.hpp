@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -16,12 +17,23 @@
 
 namespace popsim::detail {
 
-// Shared by the sections of one file: its name, the keys set on the command line and, when the
-// file is a scenario, the origin that records the line of every key read.
+// The 1-based line of every key and table of a parsed file, by dotted path ("game.a";
+// "games[1].file" inside an array of tables). toml++ does not copy source positions with a
+// table, and a document is copied when it is overridden: the lines are taken once, at parsing.
+using KeyLines = std::map<std::string, long>;
+KeyLines key_lines(const toml::table& table);
+
+// Shared by the sections of one file: its name, the keys set on the command line, the lines of
+// the parsed file and, when the file is a scenario, the origin that records the line of every
+// key read.
 struct TomlSource {
   std::string file;
   std::set<std::string> overridden;  // dotted keys given with --set
   ScenarioOrigin* origin = nullptr;
+  const KeyLines* lines = nullptr;
+
+  // The line of `node` at `dotted`: its own source position when it has one, else the file's.
+  long line_of(const std::string& dotted, const toml::node* node) const;
 };
 
 // A TOML integer, or a float that is a whole number below 9e15 in magnitude (1e6 is a float in
