@@ -93,7 +93,10 @@ def scenario_section(folder):
     val = folder / "validate" / "summary.json"
     if val.exists():
         v = read_json(val)
-        lines.append(f"| validation slope of log sup error vs log N | {fmt(v.get('slope'))} ({'pass' if v.get('pass') else 'FAIL'}) | |")
+        ci = v.get("slope_ci") or [None, None]
+        verdict = v.get("verdict", "pass" if v.get("pass") else "fail")
+        lines.append(f"| validation slope of log sup error vs log N | {fmt(v.get('slope'))}, "
+                     f"95% interval [{fmt(ci[0])}, {fmt(ci[1])}] ({verdict}) | |")
     lines.append("")
     for png in sorted((folder / "figures").glob("*.png")):
         lines.append(f"![{name} {png.stem}]({name}/figures/{png.name})")

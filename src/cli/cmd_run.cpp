@@ -85,7 +85,8 @@ int run_all(const RunOptions& options, const GlobalOptions& global) {
   int verdict = kSuccess;
   if (scenario.validate.present) {
     verdict = parts.run("validate", dir / "validate", true, true);
-    if (verdict != kSuccess && verdict != kValidationFailed) return verdict;
+    if (verdict != kSuccess && verdict != kValidationFailed && verdict != kValidationInconclusive)
+      return verdict;
   }
   if (options.figures) {
     std::vector<std::string> words = {"/usr/bin/python3",

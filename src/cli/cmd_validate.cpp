@@ -2,10 +2,12 @@
 //                 [--seed S] [--resume] [--method exact|tau-leap]
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
-// and the slope of log error against log N. Exit status 1 unless the slope lies in
-// [-0.65, -0.35] and the errors decrease with N (the mean field's N^(-1/2) law).
+// and the slope of log error against log N with its 95% interval, judged against the mean
+// field's N^(-1/2) law (judge_validation): exit status 0 pass, 1 fail, 4 inconclusive (more
+// replicates).
 #include <fmt/format.h>
 
+#include <cctype>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -48,8 +50,12 @@ nlohmann::ordered_json validate_summary(const Scenario& scenario,
   summary["sup_error_ci95"] = cis;
   summary["mean_path_error"] = mean_paths;
   summary["slope"] = verdict.slope;
+  summary["slope_ci"] = {verdict.slope_ci_low, verdict.slope_ci_high};
   summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
   summary["errors_decrease"] = verdict.errors_decrease;
+  summary["errors_decrease_beyond_noise"] = verdict.decrease_beyond_noise;
+  summary["verdict"] = outcome_name(verdict.outcome);
+  summary["reason"] = verdict.reason;
   summary["pass"] = verdict.pass;
   summary["replicates"] = rows.front().replicates;
   put_threads(summary, threads);
@@ -64,9 +70,13 @@ void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict
   for (const ValidationRow& row : rows)
     fmt::print("{:>10} {:>10} {:>15.6g} {:>15.6g} {:>16.6g}\n", row.N, row.replicates,
                row.sup_error_mean, row.sup_error_ci95, row.mean_path_error);
-  fmt::print("slope of log error vs log N: {:.4f} (pass: [{}, {}]); errors decrease: {}; {}\n",
-             verdict.slope, SlopeRange{}.low, SlopeRange{}.high,
-             verdict.errors_decrease ? "yes" : "no", verdict.pass ? "PASS" : "FAIL");
+  fmt::print(
+      "slope of log error vs log N: {:.4f}, 95% interval [{:.4f}, {:.4f}] (the law: [{}, {}])\n",
+      verdict.slope, verdict.slope_ci_low, verdict.slope_ci_high, SlopeRange{}.low,
+      SlopeRange{}.high);
+  std::string outcome(outcome_name(verdict.outcome));
+  for (char& c : outcome) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  fmt::print("{}: {}\n", outcome, verdict.reason);
 }
 
 // What to run: the scenario once per size (through the loader, so that agents.N gets its
@@ -142,13 +152,22 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
     fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads.used,
                plan.threads.used == 1 ? "" : "s", folder.string());
   }
-  return verdict.pass ? kSuccess : kValidationFailed;
+  switch (verdict.outcome) {
+    case VerdictOutcome::kPass:
+      return kSuccess;
+    case VerdictOutcome::kInconclusive:
+      return kValidationInconclusive;
+    default:
+      return kValidationFailed;
+  }
 }
 
 const RegisterCommand registration{Command{
     "validate", 50, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
       auto* sub = app.add_subcommand(
-          "validate", "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not)");
+          "validate",
+          "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not, 4 if the "
+          "replicates cannot tell)");
       auto options = std::make_shared<ValidateOptions>();
       add_command_options(sub, *options, "validate", OptionSet::batch,
                           "replicates per N (default: the scenario's validate.replicates)");

@@ -23,6 +23,8 @@ namespace popsim::cli {
 inline constexpr int kSuccess = 0;
 inline constexpr int kValidationFailed = 1;
 inline constexpr int kBadInput = 2;
+inline constexpr int kInternalError = 3;
+inline constexpr int kValidationInconclusive = 4;  // too few replicates to decide
 inline constexpr int kInterrupted = 130;
 
 // Options every command takes.

@@ -52,8 +52,8 @@ int run_popsim(int argc, const char* const* argv) {
                "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "
                "10^6)");
   app.footer(
-      "Exit status: 0 success; 1 a validation did not pass; 2 bad input or usage; 130 "
-      "interrupted.");
+      "Exit status: 0 success; 1 a validation failed; 2 bad input or usage; 3 internal error; 4 a "
+      "validation was inconclusive (more replicates); 130 interrupted.");
 
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(),
@@ -100,7 +100,7 @@ int run_popsim(int argc, const char* const* argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "popsim: internal error: {}\n", e.what());
-    return 3;
+    return kInternalError;
   }
   return kBadInput;
 }

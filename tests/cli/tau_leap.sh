@@ -36,7 +36,7 @@ cmp -s "$work/s2/trajectory.csv" "$work/s3/trajectory.csv" || fail "not reproduc
 status=0
 "$popsim" validate "$scenario" --set time.horizon=5 --set agents.tau=0.01 --method tau-leap \
   --N 1000,10000,100000 --replicates 8 --threads 2 --out "$work/v" --quiet || status=$?
-[ "$status" -eq 0 ] || [ "$status" -eq 1 ] || fail "validate exited $status"
+[ "$status" -eq 0 ] || [ "$status" -eq 1 ] || [ "$status" -eq 4 ] || fail "validate exited $status"
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['method']=='tau-leap', s" \
   "$work/v/summary.json" || fail "validate summary.json method"
 

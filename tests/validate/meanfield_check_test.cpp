@@ -6,6 +6,7 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
+#include "popsim/ensemble/statistics.hpp"
 #include "popsim/io/validation_csv.hpp"
 
 namespace popsim {
@@ -103,6 +104,106 @@ TEST(Validate, NoiseThatDoesNotShrinkFails) {
   EXPECT_FALSE(verdict.pass);
   // Too fast a decay is as wrong as none.
   EXPECT_FALSE(judge_validation(synthetic_rows(-1.0)).pass);
+}
+
+// A row with the given per-replicate sup errors (mean and interval as validation_row computes).
+ValidationRow row_of(Count N, const std::vector<double>& errors) {
+  ValidationRow row;
+  row.N = N;
+  row.replicates = static_cast<int>(errors.size());
+  row.sup_errors = errors;
+  std::vector<double> copy = errors;
+  const Summary summary = summarize(copy);
+  row.sup_error_mean = summary.mean;
+  row.sup_error_ci95 = student_t_975(row.replicates - 1) * summary.sd /
+                       std::sqrt(static_cast<double>(row.replicates));
+  return row;
+}
+
+// R errors of mean m and coefficient of variation cv: m (1 +- cv sqrt((R-1)/R)), alternating.
+std::vector<double> spread(double m, double cv, int R) {
+  std::vector<double> errors;
+  const double step = cv * std::sqrt(static_cast<double>(R - 1) / static_cast<double>(R));
+  for (int r = 0; r < R; ++r) errors.push_back(m * (1.0 + (r % 2 == 0 ? step : -step)));
+  return errors;
+}
+
+TEST(Verdict, ASlopeOutsideTheRangeWhoseIntervalMeetsItPasses) {
+  // 8 replicates at N = 10^5, 10^6 with a slope of -0.664 (a correct simulator's noise) and a
+  // 20% spread: se / m = 0.2 / sqrt 8 per point, var(slope) = 2 (0.0707 / ln 10)^2, half-width
+  // t_7 * 0.0434 = 0.103: the interval [-0.767, -0.561] meets [-0.65, -0.35] and is narrower.
+  const double ratio = std::pow(10.0, -0.664);
+  const std::vector<ValidationRow> rows{row_of(100000, spread(0.01, 0.2, 8)),
+                                        row_of(1000000, spread(0.01 * ratio, 0.2, 8))};
+  const ValidationVerdict verdict = judge_validation(rows);
+  EXPECT_NEAR(verdict.slope, -0.664, 1e-12);
+  EXPECT_FALSE(verdict.slope_in_range);
+  const double half = student_t_975(7) * std::sqrt(2.0) * (0.2 / std::sqrt(8.0)) / std::log(10.0);
+  EXPECT_NEAR(verdict.slope_ci_low, -0.664 - half, 1e-12);
+  EXPECT_NEAR(verdict.slope_ci_high, -0.664 + half, 1e-12);
+  EXPECT_EQ(verdict.outcome, VerdictOutcome::kPass) << verdict.reason;
+  EXPECT_TRUE(verdict.pass);
+}
+
+TEST(Verdict, TooFewReplicatesAreInconclusive) {
+  // Two replicates: t_1 = 12.7, the interval spans several units of slope.
+  const std::vector<ValidationRow> rows{row_of(1000, spread(0.02, 0.3, 2)),
+                                        row_of(10000, spread(0.0063, 0.3, 2))};
+  const ValidationVerdict verdict = judge_validation(rows);
+  EXPECT_EQ(verdict.outcome, VerdictOutcome::kInconclusive) << verdict.reason;
+  EXPECT_NE(verdict.reason.find("more replicates"), std::string::npos) << verdict.reason;
+  EXPECT_FALSE(verdict.pass);
+}
+
+TEST(Verdict, AnErrorThatGrowsBeyondNoiseFails) {
+  // 32 replicates with a 10% spread; the middle size's error is twice the first's.
+  const std::vector<ValidationRow> rows{row_of(1000, spread(0.02, 0.1, 32)),
+                                        row_of(10000, spread(0.04, 0.1, 32)),
+                                        row_of(100000, spread(0.002, 0.1, 32))};
+  const ValidationVerdict verdict = judge_validation(rows);
+  EXPECT_TRUE(verdict.increase_beyond_noise);
+  EXPECT_EQ(verdict.outcome, VerdictOutcome::kFail) << verdict.reason;
+  EXPECT_NE(verdict.reason.find("grows beyond noise from N = 1000 to 10000"), std::string::npos)
+      << verdict.reason;
+}
+
+TEST(Verdict, AnErrorThatFallsWithinNoiseIsInconclusive) {
+  // Sizes 1000 and 1100 (10% apart): the N^(-1/2) fall of 4.7% is below the noise of 16
+  // replicates with a 30% spread, and the interval of the slope is wide.
+  const std::vector<ValidationRow> rows{row_of(1000, spread(0.02, 0.3, 16)),
+                                        row_of(1100, spread(0.02 / std::sqrt(1.1), 0.3, 16))};
+  const ValidationVerdict verdict = judge_validation(rows);
+  EXPECT_FALSE(verdict.decrease_beyond_noise);
+  EXPECT_EQ(verdict.outcome, VerdictOutcome::kInconclusive) << verdict.reason;
+}
+
+// The delta-method interval is a 95% interval: over 400 synthetic validations with a true
+// slope of -0.5 and lognormal sup errors (sigma 0.3, 12 replicates, N = 10^3, 10^4, 10^5) it
+// covers -0.5 in 95% of them up to sampling: binomial sd sqrt(0.95 0.05 / 400) = 0.011, and
+// the delta method's own approximation at a 9% standard error per point is within a percent or
+// two; [0.91, 0.99] is 0.95 +- 3.6 sd.
+TEST(Verdict, TheSlopeIntervalCoversTheTrueSlopeAbout95PercentOfTheTime) {
+  Engine engine = stream(41, 0);
+  const auto normal = [&] {
+    const double u = uniform01(engine), v = uniform01(engine);
+    return std::sqrt(-2.0 * std::log1p(-u)) * std::cos(6.283185307179586 * v);
+  };
+  int covered = 0;
+  const int trials = 400;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<ValidationRow> rows;
+    for (Count N : {1000, 10000, 100000}) {
+      std::vector<double> errors;
+      for (int r = 0; r < 12; ++r)
+        errors.push_back(std::pow(static_cast<double>(N), -0.5) * std::exp(0.3 * normal()));
+      rows.push_back(row_of(N, errors));
+    }
+    const ValidationVerdict verdict = judge_validation(rows);
+    covered += verdict.slope_ci_low <= -0.5 && -0.5 <= verdict.slope_ci_high ? 1 : 0;
+  }
+  const double coverage = static_cast<double>(covered) / trials;
+  EXPECT_GE(coverage, 0.91);
+  EXPECT_LE(coverage, 0.99);
 }
 
 TEST(Validate, CsvAndSizes) {

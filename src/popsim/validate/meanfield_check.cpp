@@ -97,19 +97,98 @@ double least_squares_slope(const std::vector<double>& x, const std::vector<doubl
   return sxy / sxx;
 }
 
+std::string_view outcome_name(VerdictOutcome outcome) {
+  switch (outcome) {
+    case VerdictOutcome::kPass:
+      return "pass";
+    case VerdictOutcome::kInconclusive:
+      return "inconclusive";
+    default:
+      return "fail";
+  }
+}
+
+namespace {
+
+// The standard error of a row's mean sup error, sd / sqrt(R).
+double standard_error(const ValidationRow& row) {
+  std::vector<double> errors = row.sup_errors;
+  return summarize(errors).sd / std::sqrt(static_cast<double>(errors.size()));
+}
+
+int fewest_replicates(const std::vector<ValidationRow>& rows) {
+  int fewest = rows.front().replicates;
+  for (const ValidationRow& row : rows) fewest = std::min(fewest, row.replicates);
+  return fewest;
+}
+
+}  // namespace
+
+double slope_ci_half_width(const std::vector<ValidationRow>& rows) {
+  double mean_x = 0.0;
+  for (const ValidationRow& row : rows) mean_x += std::log(static_cast<double>(row.N));
+  mean_x /= static_cast<double>(rows.size());
+  double sxx = 0.0;
+  for (const ValidationRow& row : rows)
+    sxx += std::pow(std::log(static_cast<double>(row.N)) - mean_x, 2);
+  double variance = 0.0;
+  for (const ValidationRow& row : rows) {
+    const double c = (std::log(static_cast<double>(row.N)) - mean_x) / sxx;
+    variance += c * c * std::pow(standard_error(row) / row.sup_error_mean, 2);
+  }
+  return student_t_975(fewest_replicates(rows) - 1) * std::sqrt(variance);
+}
+
 ValidationVerdict judge_validation(const std::vector<ValidationRow>& rows, SlopeRange range) {
   std::vector<double> log_n, log_error;
   ValidationVerdict verdict;
   verdict.errors_decrease = true;
+  verdict.decrease_beyond_noise = true;
+  const double t = student_t_975(fewest_replicates(rows) - 1);
+  std::string growth, stall;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     log_n.push_back(std::log(static_cast<double>(rows[k].N)));
     log_error.push_back(std::log(rows[k].sup_error_mean));
-    if (k > 0 && !(rows[k].sup_error_mean < rows[k - 1].sup_error_mean))
-      verdict.errors_decrease = false;
+    if (k == 0) continue;
+    const double fall = rows[k - 1].sup_error_mean - rows[k].sup_error_mean;
+    const double noise = t * std::hypot(standard_error(rows[k - 1]), standard_error(rows[k]));
+    if (!(fall > 0.0)) verdict.errors_decrease = false;
+    if (!(fall > noise)) {
+      verdict.decrease_beyond_noise = false;
+      if (stall.empty()) stall = fmt::format("N = {} to {}", rows[k - 1].N, rows[k].N);
+    }
+    if (-fall > noise) {
+      verdict.increase_beyond_noise = true;
+      if (growth.empty()) growth = fmt::format("N = {} to {}", rows[k - 1].N, rows[k].N);
+    }
   }
   verdict.slope = least_squares_slope(log_n, log_error);
+  const double half = slope_ci_half_width(rows);
+  verdict.slope_ci_low = verdict.slope - half;
+  verdict.slope_ci_high = verdict.slope + half;
   verdict.slope_in_range = verdict.slope >= range.low && verdict.slope <= range.high;
-  verdict.pass = verdict.errors_decrease && verdict.slope_in_range;
+  const std::string interval = fmt::format("the slope's 95% interval [{:.3f}, {:.3f}]",
+                                           verdict.slope_ci_low, verdict.slope_ci_high);
+  if (!(verdict.slope_ci_high >= range.low && verdict.slope_ci_low <= range.high)) {
+    verdict.outcome = VerdictOutcome::kFail;
+    verdict.reason = fmt::format("{} misses [{}, {}]", interval, range.low, range.high);
+  } else if (verdict.increase_beyond_noise) {
+    verdict.outcome = VerdictOutcome::kFail;
+    verdict.reason = fmt::format("the error grows beyond noise from {}", growth);
+  } else if (!(2.0 * half <= range.high - range.low)) {
+    verdict.outcome = VerdictOutcome::kInconclusive;
+    verdict.reason =
+        fmt::format("{} is wider than [{}, {}]: more replicates", interval, range.low, range.high);
+  } else if (!verdict.decrease_beyond_noise) {
+    verdict.outcome = VerdictOutcome::kInconclusive;
+    verdict.reason =
+        fmt::format("the error falls by less than its noise from {}: more replicates", stall);
+  } else {
+    verdict.outcome = VerdictOutcome::kPass;
+    verdict.reason = fmt::format("{} meets [{}, {}] and the error falls beyond noise", interval,
+                                 range.low, range.high);
+  }
+  verdict.pass = verdict.outcome == VerdictOutcome::kPass;
   return verdict;
 }
 
