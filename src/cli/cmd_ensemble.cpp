@@ -20,6 +20,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/ensemble/statistics.hpp"
 #include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
@@ -122,6 +123,9 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
   const Plan plan = make_plan(options, global);
   const std::vector<AgentRun> runs = plan.batch.runs();
   check_agent_ensembles(runs);  // every input error before the checkpoint exists
+  const BatchMemory memory = batch_memory(runs, plan.batch.replicates(), plan.threads.used);
+  guard_memory("this ensemble", plan.base, memory.total(), memory.transit,
+               plan.base.origin.locate("agents.N"), global);
   const auto folder = output_folder(options.out, plan.base, "ensemble");
   BatchCheckpoint checkpoint(folder, "ensemble", checkpoint_plan(plan), options, global);
   const std::optional<AgentEnsembles> run =

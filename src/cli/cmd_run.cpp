@@ -21,6 +21,7 @@
 
 #include "command.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -65,14 +66,38 @@ class PartRunner {
   std::vector<std::string> common_, seed_, threads_;
 };
 
+// The memory guard of the ensemble and validation parts, before any folder is made (each part
+// checks again when it runs).
+void guard_parts(const Scenario& scenario, int threads, const GlobalOptions& global) {
+  if (scenario.ensemble.present) {
+    const BatchMemory memory =
+        batch_memory({scenario.agent_run()}, {scenario.ensemble.replicates}, threads);
+    guard_memory("this ensemble", scenario, memory.total(), memory.transit,
+                 scenario.origin.locate("agents.N"), global);
+  }
+  if (scenario.validate.present) {
+    std::vector<AgentRun> runs;
+    for (Count N : scenario.validate.N) {
+      runs.push_back(scenario.agent_run());
+      runs.back().agents.N = N;
+    }
+    const std::vector<int> replicates(runs.size(), scenario.validate.replicates);
+    const BatchMemory memory = batch_memory(runs, replicates, threads);
+    guard_memory("this validation", scenario, memory.total(), memory.transit,
+                 scenario.origin.locate("validate.N"), global);
+  }
+}
+
 int run_all(const RunOptions& options, const GlobalOptions& global) {
   CommandOptions seeded;
   seeded.seed = options.seed;
   const std::vector<Override> extra = seeded.seed_override();
-  if (options.threads) thread_count(options.threads, true);  // checked before any part runs
+  // Checked before any part runs.
+  const int threads = thread_count(options.threads, true).used;
   // Load once up front: a bad scenario stops here, before any folder is made.
   const Scenario scenario = document_for_command(options.scenario, global, extra).read();
   require_valid(scenario, uses_of_run(scenario), limits_for(global));
+  guard_parts(scenario, threads, global);
   const std::filesystem::path dir = output_folder(options.out, scenario, "run");
   const PartRunner parts(options, global);
   int status = parts.run("meanfield", dir / "meanfield", false, false);

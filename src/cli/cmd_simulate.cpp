@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "popsim/agents/memory_estimate.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/analysis/nash.hpp"
 #include "popsim/core/atomic_file.hpp"
@@ -61,6 +62,9 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario =
       load_for_command(options.scenario, global, Uses::kAgents, options.seed_override());
+  const SimulationMemory memory = simulation_memory(scenario, scenario.agents);
+  guard_memory("this simulation", scenario, memory.total(), memory.transit,
+               scenario.origin.locate("agents.N"), global);
 
   Engine engine = stream(scenario.agents.seed, 0);
   // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes

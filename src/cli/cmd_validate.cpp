@@ -18,6 +18,7 @@
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -125,13 +126,18 @@ nlohmann::ordered_json plan_ensembles(const ValidatePlan& plan) {
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const ValidatePlan plan = make_plan(options, global);
-  const Trajectory meanfield = solve_meanfield(plan.base, plan.base.meanfield).path;
   std::vector<AgentRun> runs;
   for (const Scenario& scenario : plan.scenarios) runs.push_back(scenario.agent_run());
   check_agent_ensembles(runs);  // every input error before the checkpoint exists
+  const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
+  const BatchMemory memory = batch_memory(runs, replicates, plan.threads.used);
+  guard_memory("this validation", plan.base, memory.total(), memory.transit,
+               options.sizes.empty() ? plan.base.origin.locate("validate.N")
+                                     : InputLocation{"command line", 0, "--N"},
+               global);
+  const Trajectory meanfield = solve_meanfield(plan.base, plan.base.meanfield).path;
   const auto folder = output_folder(options.out, plan.base, "validate");
   BatchCheckpoint checkpoint(folder, "validate", plan_ensembles(plan), options, global);
-  const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
   const std::optional<AgentEnsembles> run =
       checkpoint.run(runs, replicates, plan.threads.used, global.quiet);
   if (!run) return kInterrupted;

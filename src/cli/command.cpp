@@ -1,6 +1,7 @@
 #include "command.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -12,6 +13,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/core/system_memory.hpp"
 #include "popsim/core/version.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/scenario/number_text.hpp"
@@ -128,6 +130,24 @@ ThreadCount thread_count(const std::optional<std::string>& option, bool quiet) {
                count.requested, cores, cores == 1 ? "" : "s", count.used);
   }
   return count;
+}
+
+void guard_memory(const std::string& command, const Scenario& scenario, double total,
+                  double transit, const InputLocation& where, const GlobalOptions& global) {
+  if (global.force) return;
+  const std::optional<std::uint64_t> available = available_memory_bytes();
+  if (!available || total <= static_cast<double>(*available)) return;
+  std::vector<std::string> remedies;
+  if (scenario.agents.method == AgentMethod::kExact)
+    remedies.emplace_back("agents.method = \"tau-leap\" (its memory does not grow with N)");
+  remedies.emplace_back(transit >= 0.5 * total ? "fewer agents"
+                                               : "fewer replicates or a larger time.output_step");
+  remedies.emplace_back("--force to run anyway");
+  throw InputError(
+      where, fmt::format("{} would need an estimated {} ({} of it for the agents in "
+                         "transit), more than the {} available; use {}",
+                         command, byte_text(total), byte_text(transit),
+                         byte_text(static_cast<double>(*available)), fmt::join(remedies, ", or ")));
 }
 
 void put_threads(nlohmann::ordered_json& summary, ThreadCount threads) {

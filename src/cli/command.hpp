@@ -32,7 +32,7 @@ struct GlobalOptions {
   std::vector<std::string> sets;    // --set KEY=VALUE, repeatable
   std::vector<std::string> unsets;  // --unset KEY, repeatable; applied before the --set values
   bool quiet = false;
-  bool force = false;  // --force: lift the limits of ScenarioLimits (absurdly many rows)
+  bool force = false;  // --force: lift the limits of ScenarioLimits and the memory guard
 };
 
 using CommandRunner = std::function<int()>;
@@ -104,6 +104,13 @@ ThreadCount thread_count(const std::optional<std::string>& option, bool quiet);
 
 // "threads" (used) and "threads_requested" (--threads) of a summary.json.
 void put_threads(nlohmann::ordered_json& summary, ThreadCount threads);
+
+// Refuses a run whose estimated peak memory (`total` bytes, `transit` of them for the agents in
+// transit) exceeds what the machine has available (core/system_memory.hpp), unless --force:
+// InputError at `where` (the key that sets the size), saying the estimate and what would shrink
+// it, agents.method = "tau-leap" first for an exact run.
+void guard_memory(const std::string& command, const Scenario& scenario, double total,
+                  double transit, const InputLocation& where, const GlobalOptions& global);
 
 // CLI11 validator for --out: an empty folder would write into the current one.
 CLI::Validator non_empty_folder();

@@ -50,7 +50,7 @@ int run_popsim(int argc, const char* const* argv) {
   app.add_flag("--quiet", global.quiet, "print nothing but errors");
   app.add_flag("--force", global.force,
                "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "
-               "10^6)");
+               "10^6), and runs whose estimated memory exceeds what is available");
   app.footer(
       "Exit status: 0 success; 1 a validation failed; 2 bad input or usage; 3 internal error; 4 a "
       "validation was inconclusive (more replicates); 130 interrupted.");

@@ -1,0 +1,58 @@
+#include "popsim/agents/memory_estimate.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <type_traits>
+#include <variant>
+
+#include "popsim/agents/detail/arrival_queue.hpp"
+#include "popsim/agents/detail/tau_leap_buckets.hpp"
+#include "popsim/agents/detail/time_grid.hpp"
+
+namespace popsim {
+namespace {
+
+// The largest rate a policy can set: its lambda_0 for the policies that only lower it or never
+// raise it above lambda_0, a table's largest entry, and no bound for Algorithm 1 (its next rate
+// comes from the state).
+double largest_rate(const RateSpec& rate) {
+  return std::visit(
+      [](const auto& spec) {
+        using Spec = std::decay_t<decltype(spec)>;
+        if constexpr (std::is_same_v<Spec, RateTableSpec>) {
+          double largest = 0.0;
+          for (const auto& [t, lambda] : spec.table) largest = std::max(largest, lambda);
+          return largest;
+        } else if constexpr (std::is_same_v<Spec, Algorithm1Spec> ||
+                             std::is_same_v<Spec, MeasuredAlgorithm1Spec>) {
+          return std::numeric_limits<double>::infinity();
+        } else {
+          return spec.lambda;
+        }
+      },
+      rate);
+}
+
+}  // namespace
+
+SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agents) {
+  SimulationMemory memory;
+  const Index n = problem.strategies();
+  const double rows =
+      static_cast<double>(TimeGrid(problem.time.output_step, problem.time.horizon).points());
+  memory.path = rows * static_cast<double>(2 * n + 2) * sizeof(double);
+  if (agents.method == AgentMethod::kTauLeap) {
+    memory.transit = TransitBuckets::slots_needed(problem.delays, agents.tau) * sizeof(double);
+    return memory;
+  }
+  const double d_max = problem.delays.max();
+  if (!(d_max > 0.0)) return memory;
+  const double share = std::min(1.0, largest_rate(problem.rate) * d_max);
+  const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
+  const double pairs = static_cast<double>(n * (n - 1));
+  memory.transit =
+      1.25 * (share * static_cast<double>(agents.N) * per_agent + 2.0 * pairs * sizeof(TimeBlock));
+  return memory;
+}
+
+}  // namespace popsim

@@ -1,0 +1,64 @@
+// The memory estimates of the guard (simulate, ensemble, validate refuse runs that cannot fit)
+// against what a run really takes: never below it, and not so far above that runs which fit are
+// refused.
+#include <gtest/gtest.h>
+
+#include "../paper_scenarios.hpp"
+#include "popsim/agents/detail/driver.hpp"
+#include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/run_setup.hpp"
+#include "popsim/agents/detail/tau_leap_buckets.hpp"
+#include "popsim/agents/memory_estimate.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
+#include "popsim/ensemble/replicate_store.hpp"
+
+namespace popsim {
+namespace {
+
+// The transit pool of a whole exact run: it only grows, so at the end it is the peak.
+double measured_transit_bytes(const Scenario& s) {
+  Engine rng = stream(1, 0);
+  agents_detail::RunSetup run = agents_detail::set_up_run(s, s.agents, AgentMethod::kExact);
+  return with_exact_engine(s, run.initial, run.policy.lambda(), rng, [&](auto& sim) {
+    run_on_grid(sim, s, s.agents, run.policy, SimulationOptions{});
+    return static_cast<double>(sim.transit_bytes());
+  });
+}
+
+TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
+  // fig1 (lambda = 1) and fig2 (lambda = 0.5): at most a quarter of the agents travel at once,
+  // the bound min(1, lambda d_max) = 1 counts all of them: within a factor 10 of the peak.
+  for (double lambda : {1.0, 0.5}) {
+    Scenario s = testing::paper_scenario(lambda, 30.0);
+    s.agents.N = 200000;
+    const double measured = measured_transit_bytes(s);
+    const SimulationMemory estimate = simulation_memory(s, s.agents);
+    EXPECT_GE(estimate.transit, measured) << lambda;
+    EXPECT_LE(estimate.transit, 10.0 * measured) << lambda;
+    EXPECT_EQ(estimate.path, 301.0 * 8 * sizeof(double));  // 301 rows of t, x, y, lambda
+  }
+}
+
+TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
+  // lambda d_max = 0.01 * 2: at most 2% of the agents can be in transit.
+  Scenario s = testing::paper_scenario(0.01, 30.0);
+  s.agents.N = 1'000'000'000'000;
+  const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
+  EXPECT_NEAR(simulation_memory(s, s.agents).transit, 1.25 * 0.02 * 1e12 * per_agent, 1e9);
+  s.agents.method = AgentMethod::kTauLeap;  // buckets only, whatever N
+  EXPECT_EQ(simulation_memory(s, s.agents).transit,
+            TransitBuckets::slots_needed(s.delays, s.agents.tau) * sizeof(double));
+}
+
+TEST(MemoryEstimate, ABatchStoresEveryReplicateAndRunsThreadsAtOnce) {
+  Scenario s = testing::paper_scenario(1.0, 30.0);
+  s.agents.N = 1000;
+  const SimulationMemory one = simulation_memory(s, s.agents);
+  const BatchMemory batch = batch_memory({s.agent_run(), s.agent_run()}, {64, 3}, 8);
+  EXPECT_EQ(batch.store, static_cast<double>(ReplicateStore::bytes_needed(67, 301, 3)));
+  EXPECT_EQ(batch.simulations, 8 * one.total());
+  EXPECT_EQ(batch_memory({s.agent_run()}, {2}, 8).simulations, 2 * one.total());
+}
+
+}  // namespace
+}  // namespace popsim
