@@ -137,4 +137,7 @@ if(POPSIM_MPI AND POPSIM_TESTS)
   add_test(NAME mpi_ensemble COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_ensemble.sh
                                      $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_ensemble PROPERTIES TIMEOUT 600)
+  add_test(NAME mpi_run COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_run.sh
+                                $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_run PROPERTIES TIMEOUT 600)
 endif()

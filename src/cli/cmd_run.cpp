@@ -9,6 +9,8 @@
 // The ensemble and validation parts run with --resume: a run that was interrupted (SIGINT, a
 // killed job) continues from their checkpoints when started again, to the same bytes; a
 // checkpoint of a different plan is refused with a message saying which folder to delete.
+// A part that finished (DIR/.run/<part>.json matches) is not run again. Under mpirun the ranks
+// share the ensemble and the validation; rank 0 alone runs the rest and writes.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -21,7 +23,9 @@
 
 #include "command.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/memory_estimate.hpp"
+#include "run_stages.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -35,9 +39,16 @@ struct RunOptions {
   bool figures = true;
 };
 
+// Runs the parts as the commands of the same name, each once: a part whose stage record
+// (run_stages.hpp) matches is skipped. Under MPI every rank takes part in the batch parts
+// (ensemble, validate), which share their replicates; rank 0 alone runs the serial ones (the
+// mean field, replicate 0) and writes, and every rank learns from rank 0 what was done and
+// with which exit status, so that all of them go on, or stop, alike.
 class PartRunner {
  public:
-  PartRunner(const RunOptions& options, const GlobalOptions& global) {
+  PartRunner(const RunOptions& options, const GlobalOptions& global,
+             const std::filesystem::path& dir)
+      : stages_(dir, options.scenario), quiet_(global.quiet) {
     for (const std::string& key : global.unsets) common_.insert(common_.end(), {"--unset", key});
     for (const std::string& set : global.sets) common_.insert(common_.end(), {"--set", set});
     if (global.quiet) common_.push_back("--quiet");
@@ -47,21 +58,39 @@ class PartRunner {
     scenario_ = options.scenario;
   }
 
+  enum class Kind { serial, batch };
+
   // popsim COMMAND SCENARIO --out DIR [--seed S] [--threads K --resume] [--set ...] [--quiet]
-  // Seeded parts take --seed; batch parts (ensemble, validate) take --threads and --resume.
-  int run(const std::string& command, const std::filesystem::path& out, bool seeded,
-          bool batch) const {
+  // Seeded parts take --seed; batch parts take --threads and --resume. `part` names the stage.
+  int run(const std::string& part, const std::string& command, const std::filesystem::path& out,
+          bool seeded, Kind kind) const {
     std::vector<std::string> words = {"popsim", command, scenario_, "--out", out.string()};
     if (seeded) words.insert(words.end(), seed_.begin(), seed_.end());
-    if (batch) {
+    if (kind == Kind::batch) {
       words.insert(words.end(), threads_.begin(), threads_.end());
       words.push_back("--resume");
     }
     words.insert(words.end(), common_.begin(), common_.end());
-    return run_popsim(words);
+    constexpr int kNotDone = -1;
+    std::optional<int> done;
+    if (is_output_rank()) done = stages_.finished(part, words, out);
+    const int recorded = value_of_output_rank(done.value_or(kNotDone));
+    if (recorded != kNotDone) {
+      if (!quiet_ && is_output_rank())
+        fmt::print("run: {} is done ({}), not run again\n", part, out.string());
+      return recorded;
+    }
+    int status = kind == Kind::batch || is_output_rank() ? run_popsim(words) : kSuccess;
+    status = value_of_output_rank(status);  // batch parts judge and write on rank 0 only
+    const bool finished =
+        status == kSuccess || status == kValidationFailed || status == kValidationInconclusive;
+    if (finished && is_output_rank()) stages_.record(part, words, out, status);
+    return status;
   }
 
  private:
+  StageRecords stages_;
+  bool quiet_;
   std::string scenario_;
   std::vector<std::string> common_, seed_, threads_;
 };
@@ -99,35 +128,43 @@ int run_all(const RunOptions& options, const GlobalOptions& global) {
   require_valid(scenario, uses_of_run(scenario), limits_for(global));
   guard_parts(scenario, threads, global);
   const std::filesystem::path dir = output_folder(options.out, scenario, "run");
-  const PartRunner parts(options, global);
-  int status = parts.run("meanfield", dir / "meanfield", false, false);
+  const PartRunner parts(options, global, dir);
+  using Kind = PartRunner::Kind;
+  int status = parts.run("meanfield", "meanfield", dir / "meanfield", false, Kind::serial);
   if (status != kSuccess) return status;
   if (scenario.ensemble.present) {
-    if ((status = parts.run("ensemble", dir / "ensemble", true, true)) != kSuccess) return status;
+    if ((status = parts.run("ensemble", "ensemble", dir / "ensemble", true, Kind::batch)) !=
+        kSuccess)
+      return status;
     const auto replicate0 = dir / "ensemble" / "replicate0";
-    if ((status = parts.run("simulate", replicate0, true, false)) != kSuccess) return status;
+    if ((status = parts.run("replicate0", "simulate", replicate0, true, Kind::serial)) != kSuccess)
+      return status;
   }
   int verdict = kSuccess;
   if (scenario.validate.present) {
-    verdict = parts.run("validate", dir / "validate", true, true);
+    verdict = parts.run("validate", "validate", dir / "validate", true, Kind::batch);
     if (verdict != kSuccess && verdict != kValidationFailed && verdict != kValidationInconclusive)
       return verdict;
   }
   if (options.figures) {
-    std::vector<std::string> words = {"/usr/bin/python3",
-                                      plotting_script("plot.py", "POPSIM_PLOT"),
-                                      "run",
-                                      dir.string(),
-                                      "--format",
-                                      options.format};
-    if (global.quiet) words.push_back("--quiet");
-    if (run_program(words) != 0)
+    int drawn = 0;
+    if (is_output_rank()) {
+      std::vector<std::string> words = {"/usr/bin/python3",
+                                        plotting_script("plot.py", "POPSIM_PLOT"),
+                                        "run",
+                                        dir.string(),
+                                        "--format",
+                                        options.format};
+      if (global.quiet) words.push_back("--quiet");
+      drawn = run_program(words);
+    }
+    if (value_of_output_rank(drawn) != 0)
       throw RuntimeFailure(
           fmt::format("the figures could not be drawn (tools/plot.py run {}); "
                       "the results themselves are complete in {}",
                       dir.string(), dir.string()));
   }
-  if (!global.quiet) fmt::print("run: wrote {}\n", dir.string());
+  if (!global.quiet && is_output_rank()) fmt::print("run: wrote {}\n", dir.string());
   return verdict;
 }
 

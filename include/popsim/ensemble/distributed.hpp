@@ -50,6 +50,11 @@ inline bool is_output_rank() {
   return process_rank() == 0;
 }
 
+// Rank 0's `value`, on every rank: each rank calls it at the same point (MPI_Bcast); in one
+// process, `value` itself. For what only rank 0 knows and every rank must act on alike (whether
+// a part of `popsim run` is to run, the exit status of a part only rank 0 ran).
+int value_of_output_rank(int value);
+
 // Runs every task in `tasks` once (rank 0's list; other ranks pass the same list and receive
 // tasks from rank 0) on `threads` threads per rank, and hands each result to `sink` on rank 0.
 // The first exception (including Interrupted) stops the handing out of tasks and is rethrown

@@ -205,9 +205,11 @@ DistributedSession::DistributedSession(int& argc, char**& argv) {
 
 int DistributedSession::finish(int status) {
   if (!g_initialized) return status;
+  // 1 and 4 are a validation's verdicts (failed, inconclusive): every rank returns them after
+  // the exchange, nobody waits.
+  const bool verdict = status == 0 || status == 1 || status == 4;
   const bool others_may_wait =
-      g_exchange == Exchange::open ||
-      (g_exchange == Exchange::never && status != 0 && status != 1 && g_count > 1);
+      g_exchange == Exchange::open || (g_exchange == Exchange::never && !verdict && g_count > 1);
   if (others_may_wait) MPI_Abort(MPI_COMM_WORLD, status);
   MPI_Finalize();
   return status;
@@ -219,6 +221,21 @@ int process_rank() {
 
 int process_count() {
   return g_count;
+}
+
+int value_of_output_rank(int value) {
+  if (!g_initialized || g_count == 1) return value;
+  // Waiting ranks poll gently: a blocking broadcast spins, and would take a core from rank 0,
+  // which may be running a part on its own (the mean field) meanwhile.
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  int done = 0;
+  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  while (!done) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  }
+  return value;
 }
 
 void execute_tasks(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,

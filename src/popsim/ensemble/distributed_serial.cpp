@@ -17,6 +17,10 @@ int process_count() {
   return 1;
 }
 
+int value_of_output_rank(int value) {
+  return value;
+}
+
 void execute_tasks(const std::vector<ReplicateTask>& tasks, int threads, const TaskRunner& run,
                    const RecordSink& sink) {
   run_task_list(tasks, threads, run, sink);
