@@ -101,6 +101,13 @@ TEST(CheckScenario, ACommandChecksOnlyWhatItUses) {
   Engine engine = stream(1, 0);
   EXPECT_NO_THROW(simulate_agents(s, engine));
 
+  // Output and control steps without a common clock: the agents refuse them, the mean field
+  // (which has no control step) does not look.
+  s = coordination();
+  s.agents.control_step = s.time.output_step / 3.14159265358979;
+  EXPECT_TRUE(check_scenario(s, Uses::kMeanfield).empty());
+  EXPECT_TRUE(has_key(check_scenario(s, Uses::kAgents), "agents.control_step"));
+
   s = coordination();
   s.ensemble.replicates = 0;
   s.validate.N = {100};

@@ -12,6 +12,7 @@ namespace popsim {
 struct SimulationMemory {
   double transit = 0.0;  // exact: arrival times of the agents in transit; tau-leap: buckets
   double path = 0.0;     // the rows of the output path
+  Index rows = 0;        // output rows
   double total() const { return transit + path; }
 };
 

@@ -38,9 +38,9 @@ double largest_rate(const RateSpec& rate) {
 SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agents) {
   SimulationMemory memory;
   const Index n = problem.strategies();
-  const double rows =
-      static_cast<double>(TimeGrid(problem.time.output_step, problem.time.horizon).points());
-  memory.path = rows * static_cast<double>(2 * n + 2) * sizeof(double);
+  memory.rows =
+      static_cast<Index>(TimeGrid(problem.time.output_step, problem.time.horizon).points());
+  memory.path = static_cast<double>(memory.rows) * static_cast<double>(2 * n + 2) * sizeof(double);
   if (agents.method == AgentMethod::kTauLeap) {
     memory.transit = TransitBuckets::slots_needed(problem.delays, agents.tau) * sizeof(double);
     return memory;

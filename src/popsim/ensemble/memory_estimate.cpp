@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
 
 namespace popsim {
@@ -14,11 +13,9 @@ BatchMemory batch_memory(const std::vector<AgentRun>& runs, const std::vector<in
   long total = 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Problem& problem = runs[k].problem;
-    const auto rows =
-        static_cast<Index>(TimeGrid(problem.time.output_step, problem.time.horizon).points());
-    memory.store += static_cast<double>(
-        ReplicateStore::bytes_needed(replicates[k], rows, problem.strategies()));
     const SimulationMemory one = simulation_memory(problem, runs[k].agents);
+    memory.store += static_cast<double>(
+        ReplicateStore::bytes_needed(replicates[k], one.rows, problem.strategies()));
     if (one.total() > largest.total()) largest = one;
     total += replicates[k];
   }
