@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/ensemble.hpp"
@@ -192,8 +194,18 @@ TEST(ResumedBatch, GivesTheSameStatisticsBytesAndRunsOnlyTheMissingReplicates) {
                    },
                    std::move(first)),
                std::runtime_error);
-  ASSERT_GE(kept.size(), 7u);  // one thread: every task before (1, 3) finished
-  ASSERT_LT(kept.size(), 12u);
+  // One thread takes the tasks in list order: all 7 of ensemble 0, then replicates 0, 1, 2 of
+  // ensemble 1 finished before (1, 3) failed, and nothing after it ran.
+  ASSERT_EQ(kept.size(), 10u);
+  std::sort(kept.begin(), kept.end(), [](const ReplicateRecord& a, const ReplicateRecord& b) {
+    return std::pair(a.ensemble, a.replicate) < std::pair(b.ensemble, b.replicate);
+  });
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const int ensemble = k < 7 ? 0 : 1;
+    const int replicate = k < 7 ? static_cast<int>(k) : static_cast<int>(k) - 7;
+    EXPECT_EQ(kept[k].ensemble, ensemble) << k;
+    EXPECT_EQ(kept[k].replicate, replicate) << k;
+  }
 
   std::atomic<int> reruns{0};
   const std::size_t kept_count = kept.size();

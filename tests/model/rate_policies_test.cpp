@@ -47,12 +47,27 @@ TEST(StepDown, NeverBelowLambdaMin) {
   EXPECT_FALSE(policy.observe(stuck.at(4.0)));  // already at the floor
 }
 
+// x = (1, 0) and p = (0, g): S_bar = 1/2 g^2 (rho = 1).
+State storage_of(double S) {
+  return State(1.0, 0.0, 0.0, std::sqrt(2.0 * S));
+}
+
 TEST(StepDown, EquilibriumIsProgress) {
+  // S_0 = 0.5, then 1e-13 (progress by the factor), then 2e-13: more than 0.95 * 1e-13, so no
+  // progress by the factor, but at most 1e-12 S_0: an equilibrium up to rounding, where
+  // lambda must not step down.
   RatePolicy policy(StepDown{.lambda0 = 1.0, .period = 2.0});
-  const State equal(0.5, 0.5, 1.0, 1.0);  // equal payoffs: S_bar = 0
-  policy.observe(equal.at(0.0));
-  EXPECT_FALSE(policy.observe(equal.at(2.0)));
+  EXPECT_FALSE(policy.observe(storage_of(0.5).at(0.0)));
+  EXPECT_FALSE(policy.observe(storage_of(1e-13).at(2.0)));
+  EXPECT_FALSE(policy.observe(storage_of(2e-13).at(4.0)));
   EXPECT_DOUBLE_EQ(policy.lambda(), 1.0);
+  // The same storage values relative to a small S_0 = 1e-3 (1e-12 S_0 = 1e-15): 2e-13 after
+  // 1e-13 is a stall, and lambda halves. So the clause, not the factor, kept lambda above.
+  RatePolicy small(StepDown{.lambda0 = 1.0, .period = 2.0});
+  EXPECT_FALSE(small.observe(storage_of(1e-3).at(0.0)));
+  EXPECT_FALSE(small.observe(storage_of(1e-13).at(2.0)));
+  EXPECT_TRUE(small.observe(storage_of(2e-13).at(4.0)));
+  EXPECT_DOUBLE_EQ(small.lambda(), 0.5);
 }
 
 TEST(TransitTarget, MultiplicativeControlTowardsAShrinkingTarget) {

@@ -5,14 +5,8 @@
 # Registered by the root CMakeLists.txt only when POPSIM_MPI=ON.
 # Usage: mpi_ensemble.sh <popsim-binary> <repo-root> [mpirun]
 set -euo pipefail
-# shellcheck source=tests/cli/preamble.bash
-source "$(dirname "$0")/../cli/preamble.bash" "$@"
-mpirun=${3:-mpirun}
-launch=("$mpirun" --oversubscribe -np 2)
-[ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)  # CI runs as root
-# Loopback only, and no cross-process memory attach (often not permitted in containers).
-export OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+# shellcheck source=tests/mpi/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 
 ens=(--set agents.N=3000 --set time.horizon=10 --set time.output_step=0.5 --seed 8 --quiet)
 sweep=(--sweep rate.lambda=0.5,1 --replicates 9)
@@ -29,10 +23,14 @@ mpi_status=0; "${launch[@]}" "$popsim" validate "$scenario" "${val[@]}" --out "$
 [ "$one_status" -eq "$mpi_status" ] || fail "validate exit $mpi_status on 2 ranks, $one_status on one"
 cmp "$work/vone/validation.csv" "$work/vmpi/validation.csv" || fail "2 ranks: validation.csv differs"
 
-# A rank that dies: SIGKILL rank 1 once rank 0's checkpoint holds records; then resume.
-big=(--set agents.N=200000 --set time.horizon=20 --set time.output_step=0.5 --seed 5 --replicates 16 --quiet)
-"$popsim" ensemble "$scenario" "${big[@]}" --out "$work/ref" --threads 2
-"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 \
+# A rank that dies: SIGKILL rank 1 once rank 0's checkpoint holds records; mpirun then stops the
+# job. What popsim must do: write no ensemble.csv, keep in its checkpoint every replicate rank 0
+# had received (whole records, 48 bytes of header and counts plus 41 rows of t, 3 x, 3 y and
+# lambda each), and on --resume load exactly those and run only the others, to the same bytes.
+big=(--set agents.N=200000 --set time.horizon=20 --set time.output_step=0.5 --seed 5 --replicates 16)
+record=$((48 + 41 * 8 * 8))
+"$popsim" ensemble "$scenario" "${big[@]}" --out "$work/ref" --threads 2 --quiet
+"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 --quiet \
   > "$work/dead.out" 2> "$work/dead.err" &
 job=$!; pids+=("$job")
 log="$work/dead/.checkpoint/replicates.log"
@@ -46,9 +44,14 @@ done
 kill -9 "$rank1"
 status=0; wait "$job" || status=$?
 [ "$status" -ne 0 ] || fail "the job succeeded although rank 1 was killed"
-grep -qi "rank 1\|signal 9\|killed" "$work/dead.err" "$work/dead.out" ||
-  fail "no message about the dead rank: $(cat "$work/dead.err")"
 [ -e "$work/dead/ensemble.csv" ] && fail "a job with a dead rank wrote ensemble.csv"
-"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 --resume
+kept=$(($(stat -c %s "$log") / record))
+[ "$kept" -ge 1 ] && [ "$kept" -lt 16 ] || fail "$kept whole records in the checkpoint"
+"${launch[@]}" "$popsim" ensemble "$scenario" "${big[@]}" --out "$work/dead" --threads 1 --resume \
+  > "$work/resume.out" 2> "$work/resume.err"
+grep -q "^ensemble: resuming from .*/dead/.checkpoint ($kept finished replicates" "$work/resume.err" ||
+  fail "the resume did not load the $kept records rank 0 had: $(cat "$work/resume.err")"
+grep -q "^ensemble: 16 replicates on 1 thread x 2 ranks" "$work/resume.out" ||
+  fail "resume: $(cat "$work/resume.out")"
 cmp "$work/ref/ensemble.csv" "$work/dead/ensemble.csv" || fail "resumed MPI run differs"
 echo "mpi ensemble: ok"

@@ -5,13 +5,8 @@
 # Registered by the root CMakeLists.txt only when POPSIM_MPI=ON.
 # Usage: mpi_run.sh <popsim-binary> <repo-root> [mpirun]
 set -euo pipefail
-# shellcheck source=tests/cli/preamble.bash
-source "$(dirname "$0")/../cli/preamble.bash" "$@"
-mpirun=${3:-mpirun}
-launch=("$mpirun" --oversubscribe -np 2)
-[ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)  # CI runs as root
-export OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+# shellcheck source=tests/mpi/preamble.bash
+source "$(dirname "$0")/preamble.bash" "$@"
 
 small=(--set agents.N=3000 --set time.horizon=10 --set time.output_step=0.5 --seed 8
        --set ensemble.replicates=6 --set validate.N=[1000,4000] --set validate.replicates=6
