@@ -1,7 +1,10 @@
-// popsim check SCENARIO [--json]: the game analysis a user runs before simulating. Checks every
-// section of the scenario (so that a scenario check accepts runs with every command), then
-// prints a readable report, or with --json one JSON object (docs/outputs.md lists the keys).
-// Writes no files.
+// popsim check SCENARIO [--json] [--sweep KEY=V1,V2,...]...: the game analysis a user runs
+// before simulating. Checks every section of the scenario (so that a scenario check accepts
+// runs with every command), then prints a readable report, or with --json one JSON object
+// (docs/outputs.md lists the keys). With sweeps, the analysis of every point, one line each
+// (or a JSON object with one entry per point); a point that a command would refuse (an
+// inadmissible rho, say) is reported as such, not as an error, so that admissibility or
+// contractivity can be mapped over a parameter. Writes no files.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -14,7 +17,10 @@
 
 #include "command.hpp"
 #include "popsim/analysis/analysis.hpp"
+#include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
+#include "popsim/scenario/plan.hpp"
+#include "popsim/scenario/sweep.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -148,6 +154,81 @@ std::string check_report(const Scenario& scenario, const GameAnalysis& a) {
   return out;
 }
 
+struct PointCheck {
+  SweepPoint point;
+  Scenario scenario;
+  Violations refused;  // what a command that runs everything would refuse, in order
+  GameAnalysis analysis;
+};
+
+// Every point read and checked; the analysis needs a well-formed problem, so a point whose game,
+// protocol or delays are malformed is an error naming the point.
+std::vector<PointCheck> check_points(const std::string& path,
+                                     const std::vector<std::string>& sweeps,
+                                     const GlobalOptions& global) {
+  const ScenarioDocument document = document_for_command(path, global);
+  std::vector<SweepAxis> axes;
+  for (const std::string& sweep : sweeps) axes.push_back(parse_sweep(sweep));
+  std::vector<std::string> notes;
+  std::vector<PointCheck> checks;
+  for (const SweepPoint& point : expand_sweep(axes)) {
+    PointCheck check{point, {}, {}, {}};
+    try {
+      check.scenario = point_document(document, point, notes).read();
+      Violations structure;
+      check_problem_structure(check.scenario, structure);
+      if (!structure.empty())
+        throw InputError(check.scenario.origin.locate(structure.front().key),
+                         structure.front().message);
+    } catch (const InputError& e) {
+      throw sweep_point_error(point, e);
+    }
+    check.refused = check_scenario(check.scenario, Uses::kEverything, limits_for(global));
+    check.analysis = analyze(check.scenario.game, check.scenario.protocol, check.scenario.delays);
+    checks.push_back(std::move(check));
+  }
+  print_notes(notes, global);
+  return checks;
+}
+
+std::string point_line(const PointCheck& c) {
+  const GameAnalysis& a = c.analysis;
+  const Protocol& protocol = c.scenario.protocol;
+  std::string line = fmt::format(
+      "  {}: contractive {} ({}), rho_max {}, {} = {} {}, {} equilibri{}", c.point.folder,
+      a.contractivity.contractive ? "yes" : "no", format_number(a.contractivity.eigenvalue),
+      number_text(a.rho_max), scale_name(protocol), format_number(protocol.scale()),
+      a.rho_admissible ? "admissible" : "NOT admissible", a.nash_equilibria.size(),
+      a.nash_equilibria.size() == 1 ? "um" : "a");
+  if (!c.refused.empty())
+    line += fmt::format("; refused: {}: {}", c.refused.front().key, c.refused.front().message);
+  return line + "\n";
+}
+
+int run_check_sweep(const std::string& path, const std::vector<std::string>& sweeps, bool as_json,
+                    const GlobalOptions& global) {
+  const std::vector<PointCheck> checks = check_points(path, sweeps, global);
+  if (as_json) {
+    Json points = Json::array();
+    for (const PointCheck& c : checks) {
+      Json entry;
+      entry["sweep"] = sweep_point_json(c.point);
+      entry["accepted"] = c.refused.empty();
+      entry["refused"] = c.refused.empty() ? Json(nullptr)
+                                           : Json{{"key", c.refused.front().key},
+                                                  {"message", c.refused.front().message}};
+      entry["check"] = check_json(c.scenario, c.analysis);
+      points.push_back(std::move(entry));
+    }
+    fmt::print("{}\n", Json{{"scenario", path}, {"points", points}}.dump(2));
+  } else if (!global.quiet) {
+    fmt::print("popsim check: {} ({}), {} sweep points\n", checks.front().scenario.name, path,
+               checks.size());
+    for (const PointCheck& c : checks) fmt::print("{}", point_line(c));
+  }
+  return kSuccess;
+}
+
 CommandRunner install_check(CLI::App& app, const GlobalOptions& global) {
   auto* sub =
       app.add_subcommand("check",
@@ -155,9 +236,16 @@ CommandRunner install_check(CLI::App& app, const GlobalOptions& global) {
                          "Algorithm 1 constants");
   auto path = std::make_shared<std::string>();
   auto as_json = std::make_shared<bool>(false);
+  auto sweeps = std::make_shared<std::vector<std::string>>();
   sub->add_option("SCENARIO", *path, "scenario file (TOML)")->required();
   sub->add_flag("--json", *as_json, "print one JSON object (also with --quiet)");
-  return [path, as_json, &global] {
+  sub->add_option("--sweep", *sweeps,
+                  "analyse every point, KEY=V1,V2,... (repeatable: cartesian product); points "
+                  "a command would refuse are reported, not errors")
+      ->type_name("KEY=V1,V2,...")
+      ->allow_extra_args(false);
+  return [path, as_json, sweeps, &global] {
+    if (!sweeps->empty()) return run_check_sweep(*path, *sweeps, *as_json, global);
     const Scenario scenario = load_for_command(*path, global, Uses::kEverything);
     const GameAnalysis analysis = analyze(scenario.game, scenario.protocol, scenario.delays);
     if (*as_json)

@@ -24,6 +24,7 @@
 #include "popsim/ensemble/statistics.hpp"
 #include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
+#include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/sweep_table.hpp"
 #include "popsim/scenario/plan.hpp"
 
@@ -32,6 +33,7 @@ namespace {
 
 struct EnsembleOptions : CommandOptions {
   std::vector<std::string> sweeps;
+  SweepMetricFlags metric_flags;
 };
 
 // The plan of the batch and the threads it runs on.
@@ -39,6 +41,7 @@ struct Plan {
   Scenario base;
   EnsemblePlan batch;
   ThreadCount threads;
+  SweepMetricOptions metrics;
 };
 
 Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
@@ -52,6 +55,7 @@ Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   plan.batch = plan_ensembles(document, axes, options.replicate_count(), limits);
   print_notes(plan.batch.notes, global);
   plan.threads = thread_count(options.threads, global.quiet);
+  plan.metrics = sweep_metric_options(options.metric_flags, !axes.empty());
   return plan;
 }
 
@@ -68,7 +72,7 @@ nlohmann::ordered_json checkpoint_plan(const Plan& plan) {
 }
 
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
-                                     const AgentEnsembles& run) {
+                                     const AgentEnsembles& run, const PointMetrics& metrics) {
   const PlannedEnsemble& e = plan.batch.ensembles[k];
   const Scenario& scenario = e.scenario;
   nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
@@ -77,9 +81,10 @@ nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wal
   summary["seed"] = scenario.agents.seed;
   summary["N"] = scenario.agents.N;
   summary["store_bytes"] = run.stores[k].bytes();
-  nlohmann::ordered_json sweep = nlohmann::ordered_json::object();
-  for (const Override& o : e.point.overrides) sweep[o.key] = o.value;
-  if (!plan.batch.axes.empty()) summary["sweep"] = sweep;
+  if (!plan.batch.axes.empty()) {
+    summary["sweep"] = sweep_point_json(e.point);
+    summary["metrics"] = ensemble_metrics_json(metrics, plan.metrics);
+  }
   return summary;
 }
 
@@ -99,6 +104,7 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
   const std::vector<PlannedEnsemble>& ensembles = plan.batch.ensembles;
   std::vector<EnsembleStatistics> statistics;
   std::vector<SweepPoint> points;
+  std::vector<PointMetrics> metrics;
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const Scenario& scenario = ensembles[k].scenario;
     points.push_back(ensembles[k].point);
@@ -106,14 +112,20 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
     statistics.push_back(ensemble_statistics(
         run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
         plan.threads.used));
+    if (!plan.batch.axes.empty())
+      metrics.push_back(ensemble_point_metrics(run.stores[k], equilibria, plan.metrics));
   }
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const auto point_folder = folder / ensembles[k].point.folder;
-    write_file_atomically(point_folder / "ensemble.csv", ensemble_csv(statistics[k]));
-    write_json_atomically(point_folder / "summary.json", point_summary(plan, k, wall_s, run));
+    write_file_atomically(point_folder / "ensemble.csv",
+                          ensemble_csv(statistics[k], ensembles[k].point.overrides));
+    write_json_atomically(
+        point_folder / "summary.json",
+        point_summary(plan, k, wall_s, run, metrics.empty() ? PointMetrics{} : metrics[k]));
   }
   if (!plan.batch.axes.empty()) {
-    write_file_atomically(folder / "sweep.csv", sweep_csv(plan.batch.axes, points, statistics));
+    write_file_atomically(folder / "sweep.csv",
+                          sweep_csv(plan.batch.axes, points, statistics, metrics));
     write_json_atomically(folder / "summary.json", sweep_summary(plan, wall_s, run));
   }
 }
@@ -162,6 +174,7 @@ const RegisterCommand registration{Command{
                       "cartesian product)")
           ->type_name("KEY=V1,V2,...")
           ->allow_extra_args(false);  // one KEY=... per --sweep; commas are ours to split
+      add_sweep_metric_options(sub, options->metric_flags);
       return [options, &global] { return run_ensemble_command(*options, global); };
     }}};
 

@@ -155,6 +155,48 @@ void put_threads(nlohmann::ordered_json& summary, ThreadCount threads) {
   summary["threads_requested"] = threads.requested;
 }
 
+void add_sweep_metric_options(CLI::App* sub, SweepMetricFlags& flags) {
+  sub->add_option("--tail", flags.tail,
+                  "sweeps: the late-time window of tail_amplitude, as a fraction of the horizon "
+                  "(default 0.25)")
+      ->type_name("F");
+  sub->add_option("--near", flags.near,
+                  "sweeps: the equilibrium neighbourhood of t_reach, distance and share in "
+                  "transit (default 0.01,0.001, as tune-bench)")
+      ->type_name("D,T");
+}
+
+SweepMetricOptions sweep_metric_options(const SweepMetricFlags& flags, bool sweeping) {
+  const auto fail = [](const char* option, const std::string& what) {
+    throw InputError(InputLocation{"command line", 0, option}, what);
+  };
+  if (!sweeping && (flags.tail || flags.near))
+    fail(flags.tail ? "--tail" : "--near", "applies to sweeps only (give --sweep KEY=V1,V2,...)");
+  SweepMetricOptions options;
+  if (flags.tail) {
+    const std::optional<double> tail = parse_real_number(*flags.tail);
+    if (!tail || !(*tail > 0.0 && *tail <= 1.0))
+      fail("--tail", fmt::format("expected a number in (0, 1], the fraction of the horizon at its "
+                                 "end (written as in a scenario file: 0.25 or 2.5e-1), got '{}'",
+                                 *flags.tail));
+    options.tail = *tail;
+  }
+  if (flags.near) {
+    const std::size_t comma = flags.near->find(',');
+    const std::optional<double> distance =
+        comma == std::string::npos ? std::nullopt : parse_real_number(flags.near->substr(0, comma));
+    const std::optional<double> transit = comma == std::string::npos
+                                              ? std::nullopt
+                                              : parse_real_number(flags.near->substr(comma + 1));
+    if (!distance || !transit || !(*distance > 0.0 && *transit > 0.0))
+      fail("--near", fmt::format("expected D,T, two numbers > 0: the distance to the nearest "
+                                 "equilibrium and the share in transit (e.g. 0.01,0.001), got '{}'",
+                                 *flags.near));
+    options.near = {*distance, *transit};
+  }
+  return options;
+}
+
 CLI::Validator non_empty_folder() {
   return CLI::Validator(
       [](const std::string& folder) -> std::string {

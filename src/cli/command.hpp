@@ -16,6 +16,7 @@
 #include "popsim/scenario/check.hpp"
 #include "popsim/scenario/document.hpp"
 #include "popsim/scenario/scenario.hpp"
+#include "popsim/tuning/sweep_metrics.hpp"
 
 namespace popsim::cli {
 
@@ -111,6 +112,17 @@ void put_threads(nlohmann::ordered_json& summary, ThreadCount threads);
 // it, agents.method = "tau-leap" first for an exact run.
 void guard_memory(const std::string& command, const Scenario& scenario, double total,
                   double transit, const InputLocation& where, const GlobalOptions& global);
+
+// --tail F and --near D,T of the sweeps (ensemble, meanfield), as typed: the options of the
+// sweep metrics (tuning/sweep_metrics.hpp).
+struct SweepMetricFlags {
+  std::optional<std::string> tail;
+  std::optional<std::string> near;
+};
+void add_sweep_metric_options(CLI::App* sub, SweepMetricFlags& flags);
+// Read as a scenario file reads numbers and checked: tail in (0, 1], near two numbers > 0;
+// either without --sweep is a usage error.
+SweepMetricOptions sweep_metric_options(const SweepMetricFlags& flags, bool sweeping);
 
 // CLI11 validator for --out: an empty folder would write into the current one.
 CLI::Validator non_empty_folder();

@@ -19,7 +19,7 @@ while IFS= read -r line; do
   echo "+ $line"
   bash -c "$line --quiet" >/dev/null || { echo "FAILED: $line"; exit 1; }
 done <<< "$examples"
-for f in out/fig2-mf/trajectory.csv out/fig1/simulate/trajectory.csv out/fig1/ensemble/sweep.csv \
+for f in out/fig2-mf/trajectory.csv out/fig1/meanfield/sweep.csv out/fig1/simulate/trajectory.csv out/fig1/ensemble/sweep.csv \
          out/fig1/validate/validation.csv out/fig3/meanfield/trajectory.csv out/fig3/figures/trajectory.png; do
   [ -s "$f" ] || { echo "missing output: $f"; exit 1; }
 done

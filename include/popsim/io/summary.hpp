@@ -26,6 +26,9 @@ nlohmann::ordered_json rate_updates_json(const std::vector<RateUpdate>& updates)
 // quantities are null.
 nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityContext& context);
 
+// A number, or null when it is NaN or infinite (JSON has neither).
+nlohmann::ordered_json json_number(double value);
+
 // Pretty-printed JSON (2-space indent, trailing newline), written atomically
 // (core/atomic_file.hpp).
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::ordered_json& json);

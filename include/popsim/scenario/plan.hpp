@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "popsim/agents/simulate.hpp"
@@ -14,6 +15,24 @@
 #include "popsim/scenario/sweep.hpp"
 
 namespace popsim {
+
+// The document with a sweep point's overrides; the notes of their kind changes are added to
+// `notes` (each once). A bad swept key or value is reported against --sweep and the point.
+ScenarioDocument point_document(const ScenarioDocument& document, const SweepPoint& point,
+                                std::vector<std::string>& notes);
+// An error found at a sweep point, named as such (unchanged when nothing is swept).
+InputError sweep_point_error(const SweepPoint& point, const InputError& error);
+
+struct PlannedPoint {
+  SweepPoint point;  // no overrides and folder "" when nothing is swept
+  Scenario scenario;
+};
+
+// One scenario per point of the sweep over `axes` (none: one point), checked for `uses`.
+std::vector<PlannedPoint> plan_points(const ScenarioDocument& document,
+                                      const std::vector<SweepAxis>& axes, Uses uses,
+                                      const ScenarioLimits& limits,
+                                      std::vector<std::string>& notes);
 
 struct PlannedEnsemble {
   SweepPoint point;  // no overrides and folder "" when nothing is swept

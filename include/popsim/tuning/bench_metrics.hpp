@@ -3,7 +3,9 @@
 
 #include <vector>
 
+#include "popsim/core/trajectory.hpp"
 #include "popsim/core/types.hpp"
+#include "popsim/ensemble/replicate_store.hpp"
 #include "popsim/tuning/bench_spec.hpp"
 
 namespace popsim {
@@ -29,6 +31,13 @@ struct PathMetrics {
 };
 
 PathMetrics path_metrics(const BenchPath& path, const BenchThresholds& thresholds);
+
+// A mean-field path reduced for the metrics, its distance to the nearest of `equilibria`.
+BenchPath meanfield_bench_path(const Trajectory& path, const std::vector<Vector>& equilibria);
+// Replicate r's own path (rep >= 0), or the ensemble-mean path (rep < 0): x, the transit share
+// and lambda averaged over the replicates, the distance taken of the mean x.
+BenchPath store_bench_path(const ReplicateStore& store, int rep,
+                           const std::vector<Vector>& equilibria);
 
 // Trapezoidal integral of `values` over `t` from t[0] up to and including row `last`.
 double trapezoid(const std::vector<Time>& t, const std::vector<double>& values, std::size_t last);

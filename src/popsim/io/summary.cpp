@@ -24,6 +24,10 @@ nlohmann::ordered_json rate_updates_json(const std::vector<RateUpdate>& updates)
   return list;
 }
 
+nlohmann::ordered_json json_number(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityContext& context) {
   nlohmann::ordered_json row = nlohmann::ordered_json::object();
   if (path.rows() == 0) return row;
@@ -32,12 +36,7 @@ nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityCont
   std::vector<double> values(names.size());
   trajectory_quantities_row(path, last, context, values.data());
   row["t"] = path.time(last);
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (std::isnan(values[k]))
-      row[names[k]] = nullptr;
-    else
-      row[names[k]] = values[k];
-  }
+  for (std::size_t k = 0; k < names.size(); ++k) row[names[k]] = json_number(values[k]);
   return row;
 }
 

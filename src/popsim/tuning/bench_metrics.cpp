@@ -1,6 +1,42 @@
 #include "popsim/tuning/bench_metrics.hpp"
 
+#include "popsim/analysis/quantities.hpp"
+
 namespace popsim {
+
+BenchPath meanfield_bench_path(const Trajectory& path, const std::vector<Vector>& equilibria) {
+  BenchPath out;
+  for (Index r = 0; r < path.rows(); ++r) {
+    out.t.push_back(path.time(r));
+    out.distance.push_back(distance_to_nearest(path.x(r), equilibria));
+    out.transit.push_back(path.y(r).sum());
+    out.lambda.push_back(path.lambda(r));
+  }
+  return out;
+}
+
+BenchPath store_bench_path(const ReplicateStore& store, int rep,
+                           const std::vector<Vector>& equilibria) {
+  BenchPath out;
+  const Index n = store.strategies();
+  const int first = rep < 0 ? 0 : rep, last = rep < 0 ? store.replicates() : rep + 1;
+  const double count = last - first;
+  Vector x(n);
+  for (Index row = 0; row < store.rows(); ++row) {
+    x.setZero();
+    double transit = 0.0, lambda = 0.0;
+    for (int r = first; r < last; ++r) {
+      x += Eigen::Map<const Vector>(store.x(r, row), n);
+      transit += Eigen::Map<const Vector>(store.y(r, row), n).sum();
+      lambda += store.lambda(r, row);
+    }
+    out.t.push_back(store.time(row));
+    out.distance.push_back(distance_to_nearest(x / count, equilibria));
+    out.transit.push_back(transit / count);
+    out.lambda.push_back(lambda / count);
+  }
+  return out;
+}
 
 double trapezoid(const std::vector<Time>& t, const std::vector<double>& values, std::size_t last) {
   double sum = 0.0;

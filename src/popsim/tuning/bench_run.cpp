@@ -1,8 +1,3 @@
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
-#include <chrono>
 #include <map>
 
 #include "popsim/analysis/nash.hpp"
@@ -10,63 +5,26 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/tuning/bench_run.hpp"
+#include "popsim/tuning/meanfield_batch.hpp"
 
 namespace popsim {
 namespace {
 
 using Equilibria = std::map<std::string, std::vector<Vector>>;
 
-BenchPath meanfield_bench_path(const Trajectory& path, const std::vector<Vector>& equilibria) {
-  BenchPath out;
-  for (Index r = 0; r < path.rows(); ++r) {
-    out.t.push_back(path.time(r));
-    out.distance.push_back(distance_to_nearest(path.x(r), equilibria));
-    out.transit.push_back(path.y(r).sum());
-    out.lambda.push_back(path.lambda(r));
-  }
-  return out;
-}
-
-// Replicate r's own path (rep >= 0), or the ensemble-mean path (rep < 0): x, the transit share
-// and lambda averaged over the replicates, the distance taken of the mean x.
-BenchPath store_bench_path(const ReplicateStore& store, int rep,
-                           const std::vector<Vector>& equilibria) {
-  BenchPath out;
-  const Index n = store.strategies();
-  const int first = rep < 0 ? 0 : rep, last = rep < 0 ? store.replicates() : rep + 1;
-  const double count = last - first;
-  Vector x(n);
-  for (Index row = 0; row < store.rows(); ++row) {
-    x.setZero();
-    double transit = 0.0, lambda = 0.0;
-    for (int r = first; r < last; ++r) {
-      x += Eigen::Map<const Vector>(store.x(r, row), n);
-      transit += Eigen::Map<const Vector>(store.y(r, row), n).sum();
-      lambda += store.lambda(r, row);
-    }
-    out.t.push_back(store.time(row));
-    out.distance.push_back(distance_to_nearest(x / count, equilibria));
-    out.transit.push_back(transit / count);
-    out.lambda.push_back(lambda / count);
-  }
-  return out;
-}
-
 void run_meanfields(const BenchSpec& spec, const Equilibria& equilibria, int threads,
                     BenchResults& results) {
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, spec.cases.size(), [&](std::size_t k) {
-      const BenchCase& c = spec.cases[k];
-      const auto start = std::chrono::steady_clock::now();
-      const MeanfieldResult mf = solve_meanfield(c.problem, c.meanfield);
-      BenchOutcome& out = results.outcomes[k];
-      out.meanfield_path = meanfield_bench_path(mf.path, equilibria.at(c.game));
-      out.meanfield = path_metrics(out.meanfield_path, spec.thresholds);
-      out.mean_wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    });
-  });
+  std::vector<MeanfieldRun> runs;
+  for (const BenchCase& c : spec.cases) runs.push_back({&c.problem, c.meanfield});
+  std::vector<MeanfieldOutcome> solved = solve_meanfields(runs, threads);
+  for (std::size_t k = 0; k < spec.cases.size(); ++k) {
+    if (solved[k].failure) std::rethrow_exception(solved[k].failure);
+    BenchOutcome& out = results.outcomes[k];
+    out.meanfield_path =
+        meanfield_bench_path(solved[k].result.path, equilibria.at(spec.cases[k].game));
+    out.meanfield = path_metrics(out.meanfield_path, spec.thresholds);
+    out.mean_wall_s = solved[k].wall_s;
+  }
 }
 
 void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads,
