@@ -6,6 +6,7 @@
   style       sizes, colors and fonts; Style, the look of one figure
   cli         the command line of tools/plot.py (commands: what its commands do)
   tune_bench  the figure of a `popsim tune-bench` folder, and its command line
+  sweep       sweep.csv -> a Sweep; a metric against a swept parameter, and a heat map over two
 
 The names exported here load their module on first use, so that importing the package (as the
 command line does before reading its arguments) imports neither numpy nor matplotlib.
@@ -17,7 +18,9 @@ _HOMES = {"PlotError": "errors", "Style": "style",
           "load_trajectory": "readers", "load_ensemble": "readers", "load_validation": "readers",
           "trajectory_figure": "figures", "lambda_figure": "figures", "simplex_figure": "figures",
           "validation_figure": "figures", "save": "figures",
-          "read_curves": "tune_bench", "tune_bench_figure": "tune_bench"}
+          "read_curves": "tune_bench", "tune_bench_figure": "tune_bench",
+          "Sweep": "sweep", "load_sweep": "sweep", "sweep_lines_figure": "sweep",
+          "sweep_map_figure": "sweep"}
 __all__ = sorted(_HOMES)
 
 

@@ -10,6 +10,9 @@ figures:
   simplex      the path of the population state in the simplex (n = 3): mean field and one
                replicate
   validation   sup error against N on log-log axes, 95% confidence intervals, N^(-1/2) line
+  sweep        a sweep's metrics (sweep.csv of ensemble or meanfield --sweep) against a swept
+               parameter, one line per value of a second, with the ensemble's 95% intervals;
+               and a heat map over two swept parameters
 The time axis is logarithmic for a tuned run (lambda changes) whose output times span two
 decades or more, e.g. Algorithm 1 over a horizon of 10^4 (--time-axis overrides); lambda is
 on a log axis whenever it changes. Strategy i has the same color in every figure.
@@ -30,6 +33,8 @@ examples:
   tools/plot.py lambda out/fig3/meanfield --ensemble out/fig3/ensemble
   tools/plot.py simplex out/fig1/meanfield --replicate out/fig1/ensemble/replicate0
   tools/plot.py validation out/fig1/validate
+  tools/plot.py sweep out/fig1/ensemble               # after ensemble --sweep K1=.. --sweep K2=..
+  tools/plot.py sweep out/sweep --metric t_reach --x rate.lambda --where agents.N=10000
   tools/plot.py run --help                            # the options of one figure
 
 exit status: 0 figures written; 2 bad usage, or an input file missing or malformed.
@@ -128,7 +133,34 @@ def build_parser():
     for figure in (trajectory, rate, simplex, validation):
         figure.add_argument("--out", metavar="FILE", help="the figure file (default: "
                             "FIGURE.png in the folder of the first input)")
+    add_sweep(sub, common)
     return parser
+
+
+def add_sweep(sub, common):
+    sweep = add_figure(sub, "sweep", "a sweep's metrics against a swept parameter (a line per "
+                       "value of a second) and as a heat map over two", common)
+    sweep.add_argument("folder", metavar="DIR", help="the output folder of popsim ensemble or "
+                       "meanfield with --sweep (its sweep.csv), or that sweep.csv")
+    sweep.add_argument("--metric", action="append", metavar="M", help="what to draw "
+                       "(repeatable): transit_average, t_reach, tail_amplitude, final_lambda or "
+                       "a final quantity such as y_final; default: the first three, and "
+                       "final_lambda when the rate was tuned")
+    sweep.add_argument("--x", metavar="KEY", help="the swept key along the x axis (default: "
+                       "the first swept key that --where leaves free)")
+    sweep.add_argument("--lines", metavar="KEY", help="one line per value of this swept key "
+                       "(default: the other free key, if any)")
+    sweep.add_argument("--where", action="append", metavar="KEY=VALUE", help="fix a swept key "
+                       "at one of its values, as written in sweep.csv (repeatable); needed when "
+                       "more than two keys vary")
+    sweep.add_argument("--draw", choices=("lines", "map", "both"), default="both",
+                       help="lines (a metric against --x), map (a heat map over --x and "
+                       "--lines) or both (default; the map when two keys vary)")
+    sweep.add_argument("--x-axis", choices=("auto", "linear", "log"), default="auto",
+                       help="auto: logarithmic for positive numbers more evenly spaced in log "
+                       "than linearly; values that are not numbers are evenly spaced")
+    sweep.add_argument("--out", metavar="FIGDIR", help="where the figures go (default "
+                       "DIR/figures): sweep_METRIC.FORMAT and sweep_METRIC_map.FORMAT")
 
 
 def load_commands():

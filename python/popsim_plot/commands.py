@@ -1,7 +1,9 @@
 """What the commands of tools/plot.py do: read the inputs, draw, write the figure files."""
 import os
 
-from . import figures
+import numpy as np
+
+from . import figures, sweep
 from .errors import PlotError
 from .readers import (ENSEMBLE_FILE, SUMMARY_FILE, TRAJECTORY_FILE, VALIDATION_FILE, Ensemble,
                       Trajectory, Validation, input_file, load_ensemble, load_trajectory,
@@ -144,5 +146,59 @@ def find_replicate(found, trajectory):
     return None
 
 
+def default_metrics(data):
+    """transit_average, t_reach, tail_amplitude, and final_lambda when the rate was tuned: it
+    ends other than the swept rate.lambda, or (rate.lambda not swept) differs between points."""
+    metrics = [m for m in sweep.METRICS[:3] if m in data.metrics]
+    if "final_lambda" in data.metrics:
+        final = data.statistic("final_lambda")[0]
+        if "rate.lambda" in data.keys:
+            swept = sweep.as_numbers(data.values["rate.lambda"])
+            tuned = swept is None or bool(np.any(np.abs(final - np.array(swept)) > 0))
+        else:
+            finite = final[np.isfinite(final)]
+            tuned = finite.size > 0 and np.ptp(finite) > 0
+        if tuned:
+            metrics.append("final_lambda")
+    if not metrics:
+        raise PlotError(data.path, "no sweep metrics in this sweep.csv (written by an older "
+                        f"popsim?); give --metric, one of {', '.join(data.metrics)}")
+    return metrics
+
+
+def command_sweep(args):
+    """The figures of a sweep into FIGDIR (default DIR/figures): per metric, the lines figure and,
+    when two keys vary, the heat map."""
+    data = sweep.load_sweep(args.folder)
+    x_key, line_key, fixed = sweep.layout(data, args.x, args.lines, args.where)
+    if args.draw == "map" and line_key is None:
+        raise PlotError(data.path, "a heat map needs two swept keys that vary; only "
+                        f"{x_key} does")
+    metrics = args.metric or default_metrics(data)
+    for metric in metrics:
+        data.statistic(metric)  # every metric checked before any figure is drawn
+    home = args.folder if os.path.isdir(args.folder) else os.path.dirname(data.path)
+    folder = args.out or os.path.join(home, "figures")
+    if os.path.splitext(folder)[1].lower().lstrip(".") in FORMATS:
+        raise PlotError(folder, "--out of 'sweep' is a folder for all figures, not a file")
+    fmt = args.format or "png"
+    for metric in metrics:
+        if args.draw in ("lines", "both"):
+            style = Style.of("sweep", width=args.width, height=args.height, dpi=args.dpi,
+                             title=args.title)
+            figures.save(sweep.sweep_lines_figure(data, metric, x_key, line_key, fixed, style,
+                                                  args.x_axis),
+                         os.path.join(folder, f"sweep_{metric}.{fmt}"), fmt, args.dpi,
+                         args.quiet)
+        if args.draw in ("map", "both") and line_key is not None:
+            style = Style.of("sweep_map", width=args.width, height=args.height, dpi=args.dpi,
+                             title=args.title)
+            figures.save(sweep.sweep_map_figure(data, metric, x_key, line_key, fixed, style),
+                         os.path.join(folder, f"sweep_{metric}_map.{fmt}"), fmt, args.dpi,
+                         args.quiet)
+    if args.draw == "both" and line_key is None and not args.quiet:
+        print(f"skipped the heat maps: only {x_key} varies")
+
+
 COMMANDS = {"run": command_run, "trajectory": command_figure, "lambda": command_figure,
-            "simplex": command_figure, "validation": command_figure}
+            "simplex": command_figure, "validation": command_figure, "sweep": command_sweep}

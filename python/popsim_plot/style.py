@@ -12,7 +12,8 @@ BAND_ALPHA = 0.22
 DASHED = (0, (3, 2))  # the ensemble mean; three dashes fit a legend handle
 FIGURE_SIZES = {"trajectory": (COLUMN_WIDTH, 4.0), "trajectory-side": (7.0, 2.4),
                 "lambda": (COLUMN_WIDTH, 2.4), "simplex": (COLUMN_WIDTH, 3.1),
-                "validation": (COLUMN_WIDTH, 2.6)}
+                "validation": (COLUMN_WIDTH, 2.6), "sweep": (COLUMN_WIDTH, 2.6),
+                "sweep_map": (COLUMN_WIDTH, 2.8)}
 RC_PARAMS = {
     "font.size": FONT_PT, "axes.labelsize": FONT_PT, "axes.titlesize": FONT_PT,
     "xtick.labelsize": FONT_PT, "ytick.labelsize": FONT_PT, "legend.fontsize": FONT_PT,
@@ -37,8 +38,9 @@ class Style:
 
     @classmethod
     def of(cls, figure, layout="stacked", width=None, height=None, **choices):
-        """The style of `figure` (trajectory, lambda, simplex, validation) at its default size
-        for the layout, or `width` / `height` where given; `choices` are the other arguments."""
+        """The style of `figure` (trajectory, lambda, simplex, validation, sweep, sweep_map) at
+        its default size for the layout, or `width` / `height` where given; `choices` are the
+        other arguments."""
         side = figure == "trajectory" and layout == "side"
         default_width, default_height = FIGURE_SIZES["trajectory-side" if side else figure]
         return cls(width or default_width, height or default_height, **choices)

@@ -46,6 +46,7 @@ grep -q "^  game.b=0.5/protocol.rho=0.25: contractive no .* admissible, 1 equili
 status=0
 "$popsim" check "$scenario" --sweep delays.scale=1,-1 2>"$work/err" >/dev/null || status=$?
 [ "$status" -eq 2 ] || fail "a negative delay exited $status"
-grep -q "key '--sweep': sweep point delays.scale=-1: key 'delays.scale': must be >= 0" "$work/err" ||
+grep -q "key '--sweep': sweep point delays.scale=-1: key 'delays.scale': must be >= 0" \
+  "$work/err" ||
   fail "a negative delay: $(cat "$work/err")"
 echo "check sweep: ok"

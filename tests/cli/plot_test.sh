@@ -2,9 +2,11 @@
 # tools/plot.py on the synthetic popsim output folders in tests/data/plot/ (see make_fixtures.py
 # there): the figures each folder allows, the formats, --help, and clear errors without a
 # traceback for missing or malformed input; the scripts found through a link and in an installed
-# tree; tools/plot_tune_bench.py; the unit tests of python/popsim_plot.   Usage: bash plot_test.sh <popsim-binary> <repo-root>
-# (the binary is not used: plot.py reads files only).
+# tree; `plot.py sweep` on real sweeps that the binary writes (an ensemble over two keys, a mean
+# field over three); tools/plot_tune_bench.py; the unit tests of python/popsim_plot.
+# Usage: bash plot_test.sh <popsim-binary> <repo-root>
 set -uo pipefail
+popsim=${1:?usage: plot_test.sh <popsim-binary> <repo-root>}
 root=${2:?usage: plot_test.sh <popsim-binary> <repo-root>}
 plot=$root/tools/plot.py
 data=$root/tests/data/plot
@@ -60,7 +62,7 @@ check_png() {
 expect_ok --help
 grep -q "^usage: plot.py" "$work/out" || fail "--help: no usage line"
 cp "$work/out" "$work/help"
-for figure in run trajectory lambda simplex validation; do
+for figure in run trajectory lambda simplex validation sweep; do
   grep -q "^ *$figure " "$work/help" || fail "--help does not list '$figure'"
   expect_ok "$figure" --help
   grep -q "^usage: plot.py $figure" "$work/out" || fail "$figure --help: no usage line"
@@ -133,6 +135,46 @@ cp "$plot" "$root/tools/plot_tune_bench.py" "$work/prefix/share/popsim/tools/"
 cp -r "$root/python" "$work/prefix/share/popsim/python"
 plot=$work/prefix/share/popsim/tools/plot.py expect_ok run "$data/tuned" --out "$work/installed" -q
 for figure in trajectory lambda simplex; do check_png "$work/installed/$figure.png"; done
+
+# plot.py sweep on real sweeps: an ensemble over two keys (lines per value of the second, a
+# heat map, the 95% intervals) and a mean field over three (--where fixes the third).
+scenario=$root/tools/scenarios/paper/fig1.toml
+small=(--set agents.N=300 --set time.horizon=10 --set time.output_step=0.5 --quiet)
+"$popsim" ensemble "$scenario" "${small[@]}" --replicates 4 --threads 2 --out "$work/esweep" \
+  --sweep rate.lambda=0.1,0.3,1 --sweep protocol.rho=0.1,0.25 ||
+  fail "popsim ensemble --sweep failed"
+expect_ok sweep "$work/esweep"
+for metric in transit_average t_reach tail_amplitude; do
+  check_png "$work/esweep/figures/sweep_$metric.png"
+  check_png "$work/esweep/figures/sweep_${metric}_map.png"
+  grep -q "wrote $work/esweep/figures/sweep_${metric}_map.png" "$work/out" ||
+    fail "sweep: the map of $metric is not listed"
+done
+[ ! -e "$work/esweep/figures/sweep_final_lambda.png" ] ||
+  fail "sweep: final_lambda drawn although it is the swept rate.lambda"
+"$popsim" meanfield "$scenario" --set time.horizon=10 --quiet --out "$work/msweep" \
+  --sweep rate.lambda=0.1,1 --sweep protocol.rho=0.1,0.25 --sweep initial.x=[0.6,0.3,0.1],[0.2,0.3,0.5] ||
+  fail "popsim meanfield --sweep failed"
+expect_error "3 swept keys vary but a figure shows two: fix initial.x with --where" \
+  sweep "$work/msweep"
+expect_ok sweep "$work/msweep" --where initial.x=[0.2,0.3,0.5] --metric y_final --x protocol.rho \
+  --lines rate.lambda --draw lines --format svg --out "$work/mfig"
+grep -q "<svg" "$work/mfig/sweep_y_final.svg" || fail "sweep --format svg: no SVG"
+[ "$(ls "$work/mfig")" = sweep_y_final.svg ] || fail "sweep --draw lines: $(ls "$work/mfig")"
+expect_ok sweep "$work/msweep/sweep.csv" --where initial.x=[0.6,0.3,0.1] \
+  --where protocol.rho=0.25 --metric tail_amplitude --out "$work/mone"
+check_png "$work/mone/sweep_tail_amplitude.png"
+grep -q "skipped the heat maps: only rate.lambda varies" "$work/out" ||
+  fail "sweep over one free key: no note that the maps were skipped"
+expect_error "no metric 'speed' (allowed: transit_average, t_reach" sweep "$work/esweep" \
+  --metric speed
+expect_error "--where 'agents.N=5': expected KEY=VALUE with KEY one of the swept keys" \
+  sweep "$work/esweep" --where agents.N=5
+expect_error "--where 'rate.lambda=2': rate.lambda has the values 0.1, 0.3, 1" \
+  sweep "$work/esweep" --where rate.lambda=2
+expect_error "a heat map needs two swept keys" sweep "$work/esweep" --where protocol.rho=0.1 \
+  --draw map
+expect_error "sweep.csv: file not found" sweep "$data/fig1"
 
 # tools/plot_tune_bench.py: a figure from a small curves.csv; a clear error without one.
 mkdir -p "$work/bench"

@@ -19,7 +19,7 @@ sys.path.insert(0, PACKAGE_FOLDER)
 
 import numpy as np  # noqa: E402
 
-from popsim_plot import figures, readers  # noqa: E402
+from popsim_plot import figures, readers, sweep  # noqa: E402
 
 # The attributes that the module docstring of popsim_plot.figures documents.
 TRAJECTORY = ("n", "t", "x", "y_to", "lam", "lambda_updates", "label", "path")
@@ -92,6 +92,43 @@ def test_an_ensemble_of_one_replicate_gets_no_band():
     fig = figures.trajectory_figure(None, several)
     assert len([c for ax in fig.axes for c in ax.collections]) == 1, "x1's band is missing"
     figures.plt.close(fig)
+
+
+def test_sweep_figures_draw_an_object_with_the_documented_attributes():
+    """A sweep made in memory (path, keys, values, ensemble, statistic): the lines figure has a
+    line per value of the second key with error bars, lower bounds as open markers; the heat
+    map a cell per point with its interval."""
+    keys = ["rate.lambda", "protocol.kind"]
+    values = {"rate.lambda": ["0.01", "0.1", "1"] * 2,
+              "protocol.kind": ["smith"] * 3 + ["logit"] * 3}
+    mean = np.array([5.0, 3.0, 30.0, 6.0, 4.0, 30.0])
+    ci95 = np.array([0.5, 0.4, 0.0, 0.6, 0.5, 0.0])
+    lower = np.array([False, False, True, False, False, True])
+    data = SimpleNamespace(path="<sweep>", keys=keys, values=values, ensemble=True,
+                           statistic=lambda metric: (mean, ci95, "95% interval of the mean",
+                                                     lower))
+    fig = sweep.sweep_lines_figure(data, "t_reach", "rate.lambda", "protocol.kind")
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log", "0.01, 0.1, 1 are evenly spaced in log"
+    open_markers = [line for line in ax.get_lines() if line.get_markerfacecolor() == "white"
+                    and len(line.get_xdata()) > 0]
+    assert len(open_markers) == 2, "one lower bound per line"
+    bars = [c for c in ax.collections if len(c.get_segments()) == 3]
+    assert len(bars) == 2, "error bars for both lines"
+    figures.plt.close(fig)
+    fig = sweep.sweep_map_figure(data, "t_reach", "rate.lambda", "protocol.kind")
+    texts = sorted(text.get_text() for text in fig.axes[0].texts)
+    assert texts == sorted(["5\n\u00b10.5", "3\n\u00b10.4", "> 30\n\u00b10", "6\n\u00b10.6",
+                            "4\n\u00b10.5", "> 30\n\u00b10"]), texts
+    figures.plt.close(fig)
+
+
+def test_sweep_axes():
+    assert sweep.axis_positions(["1", "2", "3"], "auto")[1:] == (False, False)
+    assert sweep.axis_positions(["0.001", "0.01", "0.1", "1"], "auto")[1:] == (True, False)
+    assert sweep.axis_positions(["1", "100"], "auto")[1:] == (True, False)
+    where, log, categorical = sweep.axis_positions(["smith", "logit"], "auto")
+    assert where == {"smith": 0.0, "logit": 1.0} and not log and categorical
 
 
 def test_the_command_line_imports_neither_numpy_nor_matplotlib():
