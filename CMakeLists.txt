@@ -82,6 +82,11 @@ else()
   popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
                PRIVATE fmt::fmt EXCLUDE "/distributed_mpi\\.cpp$")
 endif()
+# TSan cannot see oneTBB's synchronization: its builds run the parallel loops on std::threads
+# (include/popsim/ensemble/thread_pool.hpp).
+if(POPSIM_SANITIZE MATCHES "thread")
+  target_compile_definitions(popsim_ensemble PRIVATE POPSIM_STD_THREADS)
+endif()
 popsim_layer(validate PUBLIC popsim::ensemble popsim::meanfield PRIVATE fmt::fmt)
 popsim_layer(tuning PUBLIC popsim::validate PRIVATE fmt::fmt)
 popsim_layer(scenario PUBLIC popsim::tuning PRIVATE fmt::fmt PkgConfig::TOMLPP)

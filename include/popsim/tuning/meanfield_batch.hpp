@@ -1,6 +1,6 @@
 // Several mean-field solves at once, in parallel over the problems on `threads` threads
-// (oneTBB): the points of `popsim meanfield --sweep` and the cases of tune-bench. Each solve is
-// the one solve_meanfield() gives alone, whatever the threads.
+// (ensemble/thread_pool.hpp): the points of `popsim meanfield --sweep` and the cases of tune-bench.
+// Each solve is the one solve_meanfield() gives alone, whatever the threads.
 #pragma once
 
 #include <exception>

@@ -1,30 +1,22 @@
-#include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_group.h>
-
 #include <atomic>
 #include <mutex>
 
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/ensemble/thread_pool.hpp"
 
 namespace popsim {
 
 void run_local_tasks(const TaskSource& next, int threads, const TaskRunner& run,
                      const RecordSink& sink) {
   std::atomic<bool> failed{false};  // once one task throws, the others stop taking more
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::task_group group;
-    for (int k = 0; k < threads; ++k)
-      group.run([&] {
-        ReplicateTask task;
-        try {
-          while (!failed.load(std::memory_order_relaxed) && next(task)) sink(run(task));
-        } catch (...) {
-          failed.store(true, std::memory_order_relaxed);
-          throw;
-        }
-      });
-    group.wait();  // rethrows the first exception
+  run_workers(threads, [&] {
+    ReplicateTask task;
+    try {
+      while (!failed.load(std::memory_order_relaxed) && next(task)) sink(run(task));
+    } catch (...) {
+      failed.store(true, std::memory_order_relaxed);
+      throw;
+    }
   });
 }
 

@@ -1,12 +1,10 @@
 #include "popsim/ensemble/statistics.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "popsim/ensemble/thread_pool.hpp"
 
 namespace popsim {
 namespace {
@@ -91,20 +89,17 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
   const std::size_t q = result.quantities.size();
   const auto replicates = static_cast<std::size_t>(store.replicates());
   result.cells.resize(static_cast<std::size_t>(store.rows()) * q);
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<Index>(0, store.rows()),
-                      [&](const tbb::blocked_range<Index>& rows) {
-                        std::vector<double> all, column(replicates);
-                        for (Index row = rows.begin(); row != rows.end(); ++row) {
-                          row_quantities(store, row, context, all);
-                          for (std::size_t k = 0; k < q; ++k) {
-                            for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
-                            result.cells[static_cast<std::size_t>(row) * q + k] = summarize(column);
-                          }
-                        }
-                      });
-  });
+  parallel_ranges(static_cast<std::size_t>(store.rows()), threads,
+                  [&](std::size_t begin, std::size_t end) {
+                    std::vector<double> all, column(replicates);
+                    for (std::size_t row = begin; row != end; ++row) {
+                      row_quantities(store, static_cast<Index>(row), context, all);
+                      for (std::size_t k = 0; k < q; ++k) {
+                        for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
+                        result.cells[row * q + k] = summarize(column);
+                      }
+                    }
+                  });
   return result;
 }
 
