@@ -36,11 +36,12 @@ Scenario cyclic(Index n, Count population) {
   }
   Scenario s = fig1(population, 1e9);
   s.game = Game::matrix(A, Vector::Zero(n));
-  s.protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
-  s.delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
-  s.x0.resize(n);
-  for (Index i = 0; i < n; ++i) s.x0[i] = 1.0 + 0.5 * std::sin(static_cast<double>(i));
-  s.x0 /= s.x0.sum();
+  s.populations[0].protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
+  s.populations[0].delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
+  s.populations[0].x0.resize(n);
+  for (Index i = 0; i < n; ++i)
+    s.populations[0].x0[i] = 1.0 + 0.5 * std::sin(static_cast<double>(i));
+  s.populations[0].x0 /= s.populations[0].x0.sum();
   return s;
 }
 
@@ -63,7 +64,7 @@ BENCHMARK(BM_RandomFloor);
 void BM_ExactEvent(benchmark::State& state) {
   const Scenario s = cyclic(state.range(0), 1000000);
   Engine rng = stream(1, 0);
-  with_exact_engine(s, initial_counts(s.x0, s.agents.N), 1.0, rng, [&](auto& sim) {
+  with_exact_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng, [&](auto& sim) {
     while (sim.advance(5.0) != AgentEvent::kNone) {
     }  // warm up: queues filled, rings grown
     const double forever = std::numeric_limits<double>::infinity();
@@ -111,7 +112,7 @@ void BM_ExactScale(benchmark::State& state) {
   double transit_bytes = 0.0;
   for (auto _ : state) {
     Engine rng = stream(1, 0);
-    with_exact_engine(s, initial_counts(s.x0, population), 1.0, rng, [&](auto& sim) {
+    with_exact_engine(s, initial_counts(s.populations[0].x0, population), 1.0, rng, [&](auto& sim) {
       for (int k = 1; k <= 1000; ++k) {  // 1000 checkpoints, as output_step = 0.01 would give
         while (sim.advance(0.01 * k) != AgentEvent::kNone) {
         }

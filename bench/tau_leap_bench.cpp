@@ -58,18 +58,18 @@ Scenario cyclic(Index n) {
   }
   Scenario s = tau_leap_fig1(1'000'000'000);
   s.game = Game::matrix(A, Vector::Zero(n));
-  s.protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
-  s.delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
-  s.x0 = Vector::Constant(n, 1.0 / static_cast<double>(n));
-  s.x0[0] += 0.5 / static_cast<double>(n);
-  s.x0 /= s.x0.sum();
+  s.populations[0].protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
+  s.populations[0].delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
+  s.populations[0].x0 = Vector::Constant(n, 1.0 / static_cast<double>(n));
+  s.populations[0].x0[0] += 0.5 / static_cast<double>(n);
+  s.populations[0].x0 /= s.populations[0].x0.sum();
   return s;
 }
 
 void BM_TauLeapLeap(benchmark::State& state) {
   const Scenario s = cyclic(state.range(0));
   Engine rng = stream(1, 0);
-  with_tau_leap_engine(s, initial_counts(s.x0, s.agents.N), 1.0, s.agents.tau,
+  with_tau_leap_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, s.agents.tau,
                        TauLeapScheme::kMidpoint, rng, [&](auto& sim) {
                          double limit = 0.0;
                          for (auto _ : state) {

@@ -14,9 +14,9 @@ inline Scenario paper_fig1(Count population, double horizon = 30.0) {
   s.name = "fig1";
   s.source = "test";
   s.game = Game::rps(1.0, 2.0);
-  s.protocol = Protocol{Smith{0.25}};
-  s.delays = Delays::abs_diff(3, 1.0);
-  s.x0 = (Vector(3) << 0.6, 0.3, 0.1).finished();
+  s.populations[0].protocol = Protocol{Smith{0.25}};
+  s.populations[0].delays = Delays::abs_diff(3, 1.0);
+  s.populations[0].x0 = (Vector(3) << 0.6, 0.3, 0.1).finished();
   s.time.horizon = horizon;
   s.time.output_step = 0.1;
   s.agents.N = population;
@@ -27,7 +27,7 @@ inline Scenario paper_fig1(Count population, double horizon = 30.0) {
 // Fig. 1 and 2: the same with a fixed rate lambda (the paper's fig. 2 has lambda = 1/2).
 inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
   Scenario s = paper_fig1(100000, horizon);
-  s.rate = FixedRateSpec{lambda};
+  s.populations[0].rate = FixedRateSpec{lambda};
   return s;
 }
 
@@ -35,7 +35,7 @@ inline Scenario paper_scenario(double lambda, double horizon = 30.0) {
 inline Scenario paper_fig3(Count population = 100000, double horizon = 30.0) {
   Scenario s = paper_fig1(population, horizon);
   s.name = "fig3";
-  s.rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
+  s.populations[0].rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
   return s;
 }
 

@@ -41,7 +41,7 @@ bool overrides_constants(const RateSpec& rate) {
 // Why a number is what it is, wherever it is not simply exact.
 std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& a) {
   std::vector<std::string> notes;
-  const Protocol& protocol = scenario.protocol;
+  const Protocol& protocol = scenario.populations.front().protocol;
   if (!a.contractivity.exact)
     notes.push_back(fmt::format(
         "contractivity_eigenvalue is the maximum over a deterministic sample of {} states of "
@@ -75,23 +75,43 @@ std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnal
         scale_name(protocol), format_number(protocol.scale()), format_number(a.rho_max)));
   if (!a.algorithm1_applies)
     notes.emplace_back("Algorithm 1 needs the smith protocol: algorithm1.M is null");
-  if (overrides_constants(scenario.rate))
+  if (overrides_constants(scenario.populations.front().rate))
     notes.emplace_back(
         "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
         "paper's formula");
   return notes;
 }
 
-Json check_json(const Scenario& scenario, const GameAnalysis& a) {
+// Each population's own bounds (a problem with several populations).
+Json populations_json(const ProblemAnalysis& analysis) {
+  Json list = Json::array();
+  for (const PopulationAnalysis& p : analysis.populations)
+    list.push_back({{"name", p.name},
+                    {"n", p.n},
+                    {"mass", p.mass},
+                    {"B", p.B},
+                    {"rho_max", finite_or_null(p.rho_max)},
+                    {"rho_max_exact", p.rho_max_exact},
+                    {"rho_admissible", p.rho_admissible},
+                    {"algorithm1",
+                     {{"M", p.algorithm1_applies ? Json(p.M) : Json(nullptr)},
+                      {"d_max", p.d_max},
+                      {"B", p.B}}}});
+  return list;
+}
+
+Json check_json(const Scenario& scenario, const ProblemAnalysis& analysis) {
+  const GameAnalysis& a = analysis.game;
+  const Protocol& protocol = scenario.populations.front().protocol;
   Json json;
   json["scenario"] = scenario.source;
   json["name"] = scenario.name;
   json["n"] = a.n;
   json["game"] = {{"kind", scenario.game.kind()}};
   // The scale under its scenario key (rho or eta) and under a generic name for scripts.
-  json["protocol"] = {{"kind", scenario.protocol.kind()},
-                      {scale_name(scenario.protocol), scenario.protocol.scale()},
-                      {"scale", scenario.protocol.scale()}};
+  json["protocol"] = {{"kind", protocol.kind()},
+                      {scale_name(protocol), protocol.scale()},
+                      {"scale", protocol.scale()}};
   json["contractive"] = a.contractivity.contractive;
   json["contractivity_eigenvalue"] = a.contractivity.eigenvalue;
   json["contractivity_exact"] = a.contractivity.exact;
@@ -107,6 +127,10 @@ Json check_json(const Scenario& scenario, const GameAnalysis& a) {
   json["rho_admissible"] = a.rho_admissible;
   json["algorithm1"] = {
       {"M", a.algorithm1_applies ? Json(a.M) : Json(nullptr)}, {"d_max", a.d_max}, {"B", a.B}};
+  if (scenario.population_count() > 1) {
+    json["coupling"] = scenario.coupling == Coupling::kShared ? "shared" : "blocks";
+    json["populations"] = populations_json(analysis);
+  }
   json["notes"] = analysis_notes(scenario, a);
   return json;
 }
@@ -121,8 +145,9 @@ std::string number_text(double value) {
   return std::isfinite(value) ? format_number(value) : "unbounded";
 }
 
-std::string check_report(const Scenario& scenario, const GameAnalysis& a) {
-  const Protocol& protocol = scenario.protocol;
+std::string check_report(const Scenario& scenario, const ProblemAnalysis& analysis) {
+  const GameAnalysis& a = analysis.game;
+  const Protocol& protocol = scenario.populations.front().protocol;
   std::string out = fmt::format("popsim check: {} ({})\n", scenario.name, scenario.source);
   out += fmt::format("  game         {}, n = {}\n", scenario.game.kind(), a.n);
   out += fmt::format("  protocol     {}, {} = {}\n", protocol.kind(), scale_name(protocol),
@@ -144,6 +169,14 @@ std::string check_report(const Scenario& scenario, const GameAnalysis& a) {
   out += fmt::format("  Algorithm 1  M = {}, d_max = {}\n",
                      a.algorithm1_applies ? format_number(a.M) : "n/a (needs smith)",
                      format_number(a.d_max));
+  if (scenario.population_count() > 1)
+    for (const PopulationAnalysis& p : analysis.populations)
+      out += fmt::format(
+          "  population   {}: n = {}, mass {}, B = {}, rho_max = {} ({}), "
+          "Algorithm 1 M = {}, d_max = {}\n",
+          p.name, p.n, format_number(p.mass), format_number(p.B), number_text(p.rho_max),
+          p.rho_admissible ? "admissible" : "NOT admissible",
+          p.algorithm1_applies ? format_number(p.M) : "n/a", format_number(p.d_max));
   for (const std::string& note : analysis_notes(scenario, a)) out += "  note: " + note + "\n";
   return out;
 }
@@ -159,7 +192,7 @@ CommandRunner install_check(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--json", *as_json, "print one JSON object (also with --quiet)");
   return [path, as_json, &global] {
     const Scenario scenario = load_for_command(*path, global, Uses::kEverything);
-    const GameAnalysis analysis = analyze(scenario.game, scenario.protocol, scenario.delays);
+    const ProblemAnalysis analysis = analyze(scenario);
     if (*as_json)
       fmt::print("{}\n", check_json(scenario, analysis).dump(2));
     else if (!global.quiet)

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
@@ -100,10 +100,8 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const Scenario& scenario = ensembles[k].scenario;
     points.push_back(ensembles[k].point);
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    statistics.push_back(ensemble_statistics(
-        run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
-        plan.threads));
+    const PathQuantities quantities(scenario);
+    statistics.push_back(ensemble_statistics(run.stores[k], quantities.context(), plan.threads));
   }
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const auto point_folder = folder / ensembles[k].point.folder;

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
@@ -46,8 +46,8 @@ CommandRunner install_meanfield(CLI::App& app, const GlobalOptions& global) {
     const auto start = std::chrono::steady_clock::now();
     const Scenario scenario = load_for_command(*path, global, Uses::kMeanfield);
     const MeanfieldResult result = solve_meanfield(scenario, scenario.meanfield);
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+    const PathQuantities quantities(scenario);
+    const QuantityContext context = quantities.context();
     const std::string csv = trajectory_csv(result.path, context);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

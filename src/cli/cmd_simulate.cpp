@@ -13,7 +13,7 @@
 
 #include "command.hpp"
 #include "popsim/agents/simulate.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
@@ -49,8 +49,8 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const SimulationResult result = simulate_agents(scenario, scenario.agents, engine);
   if (result.interrupted) throw Interrupted();
 
-  const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-  const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+  const PathQuantities quantities(scenario);
+  const QuantityContext context = quantities.context();
   const auto folder = output_folder(options.out, scenario, "simulate");
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -23,8 +23,8 @@ using testing::paper_fig3;
 // Delays with one zero off-diagonal pair (1 -> 2 joins at once) and different positive ones.
 Scenario mixed_delay_scenario(Count population) {
   Scenario s = paper_fig1(population, 6.0);
-  s.delays.d(0, 1) = 0.0;
-  s.delays.d(2, 1) = 0.3;
+  s.populations[0].delays.d(0, 1) = 0.0;
+  s.populations[0].delays.d(2, 1) = 0.3;
   return s;
 }
 
@@ -55,7 +55,7 @@ std::uint64_t step_and_check_conservation(Simulator& sim, Time until) {
 TEST(ExactEngine, ConservesAgentsAfterEveryEvent) {
   const Scenario s = mixed_delay_scenario(3000);
   Engine rng = stream(3, 0);
-  const CountVector initial = initial_counts(s.x0, s.agents.N);
+  const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
   with_exact_engine(s, initial, 1.0, rng, [&](auto& sim) {
     const std::uint64_t events = step_and_check_conservation(sim, 6.0);
     EXPECT_EQ(events, sim.switches() + sim.arrivals());
@@ -70,7 +70,7 @@ TEST(ExactEngine, ConservesAgentsAfterEveryEvent) {
 TEST(ReferenceEngine, ConservesAgentsAfterEveryEvent) {
   const Scenario s = mixed_delay_scenario(3000);
   Engine rng = stream(3, 0);
-  ReferenceEngine sim(s, initial_counts(s.x0, s.agents.N), 1.0, rng);
+  ReferenceEngine sim(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng);
   EXPECT_GT(step_and_check_conservation(sim, 6.0), 100u);
   CountVector to;
   sim.in_transit_to(to);
@@ -79,9 +79,9 @@ TEST(ReferenceEngine, ConservesAgentsAfterEveryEvent) {
 
 TEST(ExactEngine, ZeroDelaySwitchesNeverEnterTransit) {
   Scenario s = paper_fig1(500, 3.0);
-  s.delays = Delays::none(3);
+  s.populations[0].delays = Delays::none(3);
   Engine rng = stream(4, 0);
-  with_exact_engine(s, initial_counts(s.x0, 500), 1.0, rng, [&](auto& sim) {
+  with_exact_engine(s, initial_counts(s.populations[0].x0, 500), 1.0, rng, [&](auto& sim) {
     Count most_in_transit = 0;
     while (sim.advance(3.0) != AgentEvent::kNone)
       most_in_transit = std::max(most_in_transit, sim.in_transit());
@@ -97,7 +97,7 @@ TEST(ExactEngine, ZeroDelaySwitchesNeverEnterTransit) {
 TEST(ExactEngine, ZeroRateFreezesThePopulation) {
   const Scenario s = paper_fig1(1000, 2.0);
   Engine rng = stream(1, 0);
-  const CountVector initial = initial_counts(s.x0, s.agents.N);
+  const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
   with_exact_engine(s, initial, 0.0, rng, [&](auto& sim) {
     EXPECT_EQ(sim.advance(2.0), AgentEvent::kNone);
     EXPECT_EQ(sim.time(), 2.0);
@@ -114,7 +114,7 @@ TEST(SimulateExact, RowsAtExactGridTimesStartingFromX0) {
   ASSERT_EQ(result.path.rows(), 31);
   for (Index r = 0; r < result.path.rows(); ++r)
     EXPECT_EQ(result.path.time(r), static_cast<double>(r) / 10.0);
-  EXPECT_EQ(result.path.x(0), s.x0);
+  EXPECT_EQ(result.path.x(0), s.populations[0].x0);
   EXPECT_EQ(result.path.y(0).sum(), 0.0);
   for (Index r = 0; r < result.path.rows(); ++r) {
     EXPECT_NEAR(result.path.x(r).sum() + result.path.y(r).sum(), 1.0, 1e-12);
@@ -155,7 +155,7 @@ TEST(SimulateExact, EveryGameAndProtocolRunsAndConserves) {
   for (const Game& game : games) {
     for (const Protocol& protocol : protocols) {
       s.game = game;
-      s.protocol = protocol;
+      s.populations[0].protocol = protocol;
       Engine rng = stream(2, 0);
       const SimulationResult result = simulate_exact(s, s.agents, rng);
       EXPECT_GT(result.events, 100u) << game.kind() << " " << protocol.kind();
@@ -199,7 +199,7 @@ TEST(SimulateExact, NonFinitePayoffsFailLoudly) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "game.A");
   }
-  EXPECT_THROW(with_exact_engine(s, initial_counts(s.x0, s.agents.N), 1.0, rng,
+  EXPECT_THROW(with_exact_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng,
                                  [](auto& sim) { return sim.advance(2.0); }),
                RuntimeFailure);
 }
@@ -209,7 +209,7 @@ TEST(SimulateExact, RejectsWhatItCannotSimulate) {
   Scenario s = paper_fig1(0);
   EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
-  s.x0 = Vector::Constant(2, 0.5);
+  s.populations[0].x0 = Vector::Constant(2, 0.5);
   EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
   s.time.output_step = 0.0;
@@ -218,7 +218,7 @@ TEST(SimulateExact, RejectsWhatItCannotSimulate) {
   s.agents.control_step = -1.0;
   EXPECT_THROW(simulate_exact(s, s.agents, rng), InputError);
   s = paper_fig1(100);
-  s.x0 << 0.6, 0.6, 0.1;
+  s.populations[0].x0 << 0.6, 0.6, 0.1;
   try {
     simulate_exact(s, s.agents, rng);
     ADD_FAILURE() << "x0 off the simplex accepted";

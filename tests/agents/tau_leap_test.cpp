@@ -44,7 +44,7 @@ void leap_and_check(const Scenario& s, Time until, std::uint64_t seed) {
 
 void leap_and_check(const Scenario& s, Time until, std::uint64_t seed, TauLeapScheme scheme) {
   Engine rng = stream(seed, 0);
-  const CountVector initial = initial_counts(s.x0, s.agents.N);
+  const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
   const auto lowering_step = static_cast<std::uint64_t>(std::llround(2.0 / s.agents.tau));
   with_tau_leap_engine(s, initial, 1.0, s.agents.tau, scheme, rng, [&](auto& sim) {
     std::uint64_t leaps = 0;
@@ -67,12 +67,12 @@ TEST(TauLeap, ConservesAgentsExactlyOnGridDelays) {
 TEST(TauLeap, ConservesAgentsExactlyOnNonGridAndZeroDelays) {
   leap_and_check(tau_leap(load_scenario(kNongrid), 0.01), 20.0, 3);
   Scenario zero = tau_leap(paper_fig1(1'000'000), 0.01);
-  zero.delays = Delays::none(3);
+  zero.populations[0].delays = Delays::none(3);
   leap_and_check(zero, 10.0, 4);
   Scenario mixed = tau_leap(paper_fig1(1'000'000), 0.1);
-  mixed.delays.d(0, 1) = 0.0;   // joins at once
-  mixed.delays.d(2, 1) = 0.03;  // shorter than a leap: m = 0, f = 0.3
-  mixed.delays.d(1, 0) = 0.25;  // m = 2, f = 0.5
+  mixed.populations[0].delays.d(0, 1) = 0.0;   // joins at once
+  mixed.populations[0].delays.d(2, 1) = 0.03;  // shorter than a leap: m = 0, f = 0.3
+  mixed.populations[0].delays.d(1, 0) = 0.25;  // m = 2, f = 0.5
   leap_and_check(mixed, 10.0, 5);
 }
 
@@ -183,7 +183,7 @@ TEST(TauLeap, SameSeedSamePathAndEventsCountAgents) {
   // About a tenth of 10^6 agents in transit, each departing and arriving: far more events than
   // the 1000 leaps the driver saw.
   EXPECT_GT(first.events, 100'000u);
-  EXPECT_EQ(first.path.x(0), s.x0);
+  EXPECT_EQ(first.path.x(0), s.populations[0].x0);
 }
 
 TEST(TauLeap, RatePolicyChangesLambdaAsInTheExactMethod) {
@@ -211,7 +211,7 @@ TEST(TauLeap, RejectsStepsThatAreNotWholeLeaps) {
   EXPECT_THROW(check_agent_inputs(s, s.agents), InputError);
   s.agents.tau = 0.01;
   EXPECT_NO_THROW(check_agent_inputs(s, s.agents));
-  s.delays = Delays::uniform(3, 1e7);  // 6 pairs of 10^9 slots
+  s.populations[0].delays = Delays::uniform(3, 1e7);  // 6 pairs of 10^9 slots
   EXPECT_THROW(check_agent_inputs(s, s.agents), InputError);
 }
 
@@ -222,8 +222,8 @@ TEST(TauLeap, NonFiniteRatesAreARuntimeFailure) {
   Engine rng = stream(1, 0);
   EXPECT_THROW(simulate_tau_leap(s, s.agents, rng), InputError);  // refused up front (game.A)
   EXPECT_THROW(
-      with_tau_leap_engine(s, initial_counts(s.x0, s.agents.N), 1.0, s.agents.tau, s.agents.scheme,
-                           rng, [](auto& sim) { return sim.advance(1.0); }),
+      with_tau_leap_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, s.agents.tau,
+                           s.agents.scheme, rng, [](auto& sim) { return sim.advance(1.0); }),
       RuntimeFailure);
 }
 

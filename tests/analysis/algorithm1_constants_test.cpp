@@ -43,9 +43,9 @@ TEST(Algorithm1M, NoDelaysNoConstant) {
 Problem paper_problem() {
   Problem problem;
   problem.game = Game::rps(1.0, 2.0);
-  problem.protocol = Protocol(Smith{0.25});
-  problem.delays = Delays::abs_diff(3, 1.0);
-  problem.rate = Algorithm1Spec{.lambda = 1.0};
+  problem.populations[0].protocol = Protocol(Smith{0.25});
+  problem.populations[0].delays = Delays::abs_diff(3, 1.0);
+  problem.populations[0].rate = Algorithm1Spec{.lambda = 1.0};
   return problem;
 }
 
@@ -62,7 +62,7 @@ TEST(MakeRatePolicy, Algorithm1TakesThePapersConstants) {
 
 TEST(MakeRatePolicy, OverridesWin) {
   Problem problem = paper_problem();
-  problem.rate = Algorithm1Spec{.lambda = 1.0, .M = 10.0, .B = 3.0};
+  problem.populations[0].rate = Algorithm1Spec{.lambda = 1.0, .M = 10.0, .B = 3.0};
   const RatePolicy policy = make_rate_policy(problem);  // a named policy: `a` refers into it
   const auto& a = std::get<Algorithm1>(policy.model());
   EXPECT_EQ(a.M, 10.0);
@@ -71,10 +71,10 @@ TEST(MakeRatePolicy, OverridesWin) {
 
 TEST(MakeRatePolicy, FixedAndErrors) {
   Problem problem = paper_problem();
-  problem.rate = FixedRateSpec{0.5};
+  problem.populations[0].rate = FixedRateSpec{0.5};
   EXPECT_EQ(make_rate_policy(problem).lambda(), 0.5);
-  problem.rate = Algorithm1Spec{};
-  problem.protocol = Protocol(Bnn{0.25});
+  problem.populations[0].rate = Algorithm1Spec{};
+  problem.populations[0].protocol = Protocol(Bnn{0.25});
   EXPECT_THROW(make_rate_policy(problem), InputError);
 }
 

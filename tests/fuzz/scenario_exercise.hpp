@@ -68,16 +68,22 @@ inline bool finite_nonnegative(const Matrix& m) {
 inline void check_loader_promises(const Scenario& s) {
   const Index n = s.strategies();
   expect(n >= 2, "accepted a game with fewer than 2 strategies");
-  expect(s.x0.size() == n && finite_nonnegative(s.x0), "x0 is not a finite state of the game");
-  expect(std::abs(s.x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
-  expect(s.delays.d.rows() == n && s.delays.d.cols() == n, "delays do not match the game");
-  expect(finite_nonnegative(s.delays.d), "delays are not finite and >= 0");
-  expect(s.delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
-  expect(std::isfinite(s.protocol.scale()) && s.protocol.scale() > 0.0, "bad protocol scale");
+  expect(s.populations[0].x0.size() == n && finite_nonnegative(s.populations[0].x0),
+         "x0 is not a finite state of the game");
+  expect(std::abs(s.populations[0].x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
+  expect(s.populations[0].delays.d.rows() == n && s.populations[0].delays.d.cols() == n,
+         "delays do not match the game");
+  expect(finite_nonnegative(s.populations[0].delays.d), "delays are not finite and >= 0");
+  expect(s.populations[0].delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
+  expect(
+      std::isfinite(s.populations[0].protocol.scale()) && s.populations[0].protocol.scale() > 0.0,
+      "bad protocol scale");
   expect(std::isfinite(s.time.horizon) && s.time.horizon > 0.0, "bad horizon");
   expect(s.time.output_step > 0.0 && s.time.horizon / s.time.output_step <= 1e6, "bad rows");
   expect(s.meanfield.step > 0.0 && s.meanfield.step <= s.time.output_step, "bad meanfield.step");
-  expect(std::isfinite(initial_lambda(s.rate)) && initial_lambda(s.rate) > 0.0, "bad lambda");
+  expect(std::isfinite(initial_lambda(s.populations[0].rate)) &&
+             initial_lambda(s.populations[0].rate) > 0.0,
+         "bad lambda");
   expect(s.agents.N >= 1 && s.agents.control_step > 0.0, "bad agents");
   expect(s.agents.method != AgentMethod::kTauLeap || s.agents.tau > 0.0, "bad tau");
   expect(s.ensemble.replicates >= 1 && s.validate.replicates >= 2, "bad replicates");
@@ -93,7 +99,7 @@ inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
   // M may overflow for a huge rho on a game whose payoffs never differ, unless Algorithm 1 is
   // to use it (the loader checks that case).
   expect(a.M >= 0.0 && std::isfinite(a.d_max), "M is NaN or negative, or d_max is not finite");
-  const auto* paper = std::get_if<Algorithm1Spec>(&s.rate);
+  const auto* paper = std::get_if<Algorithm1Spec>(&s.populations[0].rate);
   expect(std::isfinite(a.M) || paper == nullptr || paper->M.has_value(),
          "Algorithm 1's M overflows");
   for (const Vector& x : a.nash_equilibria)
@@ -106,10 +112,11 @@ inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
 inline void check_switch_probabilities(const Scenario& s) {
   const Index n = s.strategies();
   const Vector barycenter = Vector::Constant(n, 1.0 / static_cast<double>(n));
-  for (const Vector& x : {Vector(s.x0), Vector(0.5 * s.x0), barycenter}) {
+  for (const Vector& x :
+       {Vector(s.populations[0].x0), Vector(0.5 * s.populations[0].x0), barycenter}) {
     const Vector p = s.game.payoff(x);
     expect(p.allFinite(), "the payoffs are not finite on X_ext");
-    const Matrix P = s.protocol.switch_probabilities(x, p);
+    const Matrix P = s.populations[0].protocol.switch_probabilities(x, p);
     expect(P.allFinite() && (P.array() >= 0.0).all(), "switch probabilities not finite or < 0");
     expect(P.rowwise().sum().maxCoeff() <= 1.0 + 1e-9, "switch probabilities sum to more than 1");
   }
@@ -124,7 +131,7 @@ inline Scenario tiny(Scenario s) {
   s.time.output_step = std::clamp(s.time.output_step, horizon / 100.0, horizon);
   s.meanfield.step = std::clamp(s.meanfield.step, horizon / 1000.0, s.time.output_step);
   const double step = s.meanfield.step;
-  s.delays.d = s.delays.d.unaryExpr(
+  s.populations[0].delays.d = s.populations[0].delays.d.unaryExpr(
       [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
   s.agents.N = std::min<Count>(s.agents.N, 50);
   s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
@@ -134,7 +141,7 @@ inline Scenario tiny(Scenario s) {
         if constexpr (requires { spec.lambda_min; })
           spec.lambda_min = std::min(spec.lambda_min, spec.lambda / 2.0);
       },
-      s.rate);
+      s.populations[0].rate);
   if (s.agents.method == AgentMethod::kTauLeap) {  // leaps must divide the output and control steps
     s.agents.control_step = s.time.output_step;
     s.agents.tau = s.time.output_step / 10.0;
@@ -191,7 +198,9 @@ inline bool exercise(std::string_view input) {
   check_loader_promises(scenario);
   check_switch_probabilities(scenario);
   if (scenario.strategies() > kMaxExercisedStrategies) return true;
-  check_analysis(analyze(scenario.game, scenario.protocol, scenario.delays), scenario);
+  check_analysis(
+      analyze(scenario.game, scenario.populations[0].protocol, scenario.populations[0].delays),
+      scenario);
   check_runs(scenario);
   return true;
 }

@@ -7,7 +7,7 @@
 
 int main() {
   popsim::Problem problem;  // the paper's game, Smith rho = 1/4, d_ji = |i - j|
-  problem.x0 = popsim::Vector{{0.6, 0.3, 0.1}};
+  problem.populations[0].x0 = popsim::Vector{{0.6, 0.3, 0.1}};
   popsim::Violations problems;
   popsim::check_problem(problem, problems);
   if (!problems.empty()) return 1;

@@ -31,7 +31,7 @@ TEST(FluxField, SmithFluxesMatchTheProtocolsProbabilities) {
     expected_dx[pair.to] += k < pairs.delayed() ? 0.01 : 2.0 * e.q[k];
   }
   Vector dx(3);
-  field.derivative(e, 2.0, arrivals.data(), dx);
+  field.derivative(e, Vector::Constant(pairs.size(), 2.0), arrivals.data(), dx);
   EXPECT_LT((dx - expected_dx).cwiseAbs().maxCoeff(), 1e-16);
 }
 

@@ -18,8 +18,8 @@ void append_flux(FluxHistory& history, Time t0, Time t1, double (*f)(double), do
   const double h = t1 - t0;
   const double start[2] = {f(t0), f(t0)}, third[2] = {f(t0 + h / 3), f(t0 + h / 3)},
                two_thirds[2] = {f(t0 + 2 * h / 3), f(t0 + 2 * h / 3)}, end[2] = {f(t1), f(t1)},
-               masses[2] = {mass, mass};
-  history.append(t0, t1, StepFluxes{start, third, two_thirds, end, masses});
+               masses[2] = {mass, mass}, rate[2] = {1.0, 1.0};
+  history.append(t0, t1, StepFluxes{start, third, two_thirds, end, masses, rate});
 }
 
 double cubic(double s) {
@@ -97,8 +97,8 @@ TEST(FluxHistory, RingBufferKeepsTheStepsStillRead) {
   for (Index q = 0; q < 300; ++q) {
     if (q % 50 == 0) history.forget_before(q - 20);
     const double f = flux_of_step(q);
-    const double v[2] = {f, f};
-    history.append(static_cast<double>(q), static_cast<double>(q + 1), {v, v, v, v, v});
+    const double v[2] = {f, f}, one[2] = {1.0, 1.0};
+    history.append(static_cast<double>(q), static_cast<double>(q + 1), {v, v, v, v, v, one});
   }
   for (Index q = 250; q < 300; ++q) {
     double rate[2];

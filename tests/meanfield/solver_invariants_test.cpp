@@ -19,7 +19,7 @@ using testing::four_strategy_nongrid;
 using testing::paper_scenario;
 
 void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
-  const double total = s.x0.sum();
+  const double total = s.populations[0].x0.sum();
   ASSERT_GT(r.path.rows(), 1);
   double worst = 0.0, lowest = std::numeric_limits<double>::infinity();
   for (Index row = 0; row < r.path.rows(); ++row) {
@@ -33,13 +33,15 @@ void expect_conserved(const MeanfieldResult& r, const Scenario& s) {
 // Also across rate changes, with delays on the step grid and off it.
 TEST(MeanfieldInvariants, MassIsConservedAndTransitNonNegative) {
   Scenario tuned_nongrid = four_strategy_nongrid(100.0);
-  tuned_nongrid.rate = Algorithm1Spec{.M = 0.02};  // small enough for 5 updates in the horizon
+  tuned_nongrid.populations[0].rate =
+      Algorithm1Spec{.M = 0.02};  // small enough for 5 updates in the horizon
   for (Scenario s :
        {paper_scenario(1.0, 100.0), paper_scenario(0.5, 100.0), testing::paper_fig3(100000, 100.0),
         four_strategy_nongrid(100.0), tuned_nongrid}) {
     const MeanfieldResult r = solve_meanfield(s);
     expect_conserved(r, s);
-    if (const auto* paper = std::get_if<Algorithm1Spec>(&s.rate); paper && paper->M) {
+    if (const auto* paper = std::get_if<Algorithm1Spec>(&s.populations[0].rate);
+        paper && paper->M) {
       EXPECT_GE(r.lambda_updates.size(), 5u);
     }
   }
@@ -51,9 +53,9 @@ TEST(MeanfieldInvariants, AnyProtocolConservesMassAndConverges) {
   for (const Protocol& protocol :
        {Protocol{Bnn{0.1}}, Protocol{Pairwise{0.4}}, Protocol{Logit{0.3}}}) {
     Scenario s = four_strategy_nongrid(20.0);
-    s.protocol = protocol;
-    s.delays.d(1, 3) = 0.0037;  // shorter than the step 0.01
-    s.delays.d(2, 0) = 0.0;     // an instant switch
+    s.populations[0].protocol = protocol;
+    s.populations[0].delays.d(1, 3) = 0.0037;  // shorter than the step 0.01
+    s.populations[0].delays.d(2, 0) = 0.0;     // an instant switch
     const MeanfieldResult coarse = testing::solve_with_step(s, 0.01);
     const MeanfieldResult fine = testing::solve_with_step(s, 0.005);
     expect_conserved(coarse, s);
@@ -113,10 +115,10 @@ class DormandPrince {
 
 TEST(MeanfieldInvariants, WithoutDelaysItIsTheSmithOde) {
   Scenario s = paper_scenario(1.0, 30.0);
-  s.delays = Delays::none(3);
+  s.populations[0].delays = Delays::none(3);
   const MeanfieldResult r = testing::solve_with_step(s, 0.01);
   const DormandPrince reference(s.game, 0.25, 1.0);
-  Vector x = s.x0;
+  Vector x = s.populations[0].x0;
   double worst = 0.0;
   for (Index row = 1; row < r.path.rows(); ++row) {
     reference.advance(x, r.path.time(row - 1), r.path.time(row), 1e-14);
@@ -169,7 +171,7 @@ TEST(MeanfieldInvariants, NonFinitePayoffFailsWithTimeAndState) {
 // steps stay on the grid (a regression: they used to shrink to the kink tolerance).
 TEST(MeanfieldInvariants, AtAnEquilibriumRoundingIsNoKink) {
   Scenario s = paper_scenario(1.0, 1000.0);
-  s.delays = Delays::none(3);
+  s.populations[0].delays = Delays::none(3);
   const MeanfieldResult r = solve_meanfield(s);
   EXPECT_LT(r.stats.steps, 101000);  // 100000 grid steps plus one per kink
   EXPECT_LT(r.stats.rejected, 1000);
@@ -178,16 +180,16 @@ TEST(MeanfieldInvariants, AtAnEquilibriumRoundingIsNoKink) {
 
 TEST(MeanfieldInvariants, InconsistentInputIsAnInputError) {
   Scenario s = paper_scenario(1.0);
-  s.x0 = Vector::Constant(2, 0.5);
+  s.populations[0].x0 = Vector::Constant(2, 0.5);
   EXPECT_THROW(solve_meanfield(s), InputError);
   s = paper_scenario(1.0);
-  s.delays.d(0, 1) = -1.0;
+  s.populations[0].delays.d(0, 1) = -1.0;
   EXPECT_THROW(solve_meanfield(s), InputError);
   s = paper_scenario(1.0);
   s.meanfield.step = 0.0;
   EXPECT_THROW(solve_meanfield(s), InputError);
   s = paper_scenario(1.0);
-  s.delays.d(0, 1) = 1e-9;  // steps of 1e-9 over t <= 30: refused, not run for hours
+  s.populations[0].delays.d(0, 1) = 1e-9;  // steps of 1e-9 over t <= 30: refused, not run for hours
   try {
     solve_meanfield(s);
     FAIL() << "expected an InputError";

@@ -21,11 +21,11 @@ Scenario constant_payoff_scenario() {
   Vector c(2);
   c << 0.0, 1.0;
   s.game = Game::matrix(Matrix::Zero(2, 2), c);
-  s.protocol = Protocol{Smith{0.5}};
-  s.delays = Delays::uniform(2, 1.0);
-  s.x0 = Vector(2);
-  s.x0 << 0.8, 0.2;
-  s.rate = Algorithm1Spec{.lambda = 1.0, .M = 1.0, .B = 0.0};
+  s.populations[0].protocol = Protocol{Smith{0.5}};
+  s.populations[0].delays = Delays::uniform(2, 1.0);
+  s.populations[0].x0 = Vector(2);
+  s.populations[0].x0 << 0.8, 0.2;
+  s.populations[0].rate = Algorithm1Spec{.lambda = 1.0, .M = 1.0, .B = 0.0};
   s.time.horizon = 30.0;
   return s;
 }

@@ -25,15 +25,15 @@ inline Scenario four_strategy_nongrid(double horizon = 100.0) {
       0.2, 2.0, 0.0, -1.0,   //
       -1.0, 0.4, 2.0, 0.0;
   s.game = Game::matrix(A, Vector::Zero(4));
-  s.protocol = Protocol{Smith{0.15}};
+  s.populations[0].protocol = Protocol{Smith{0.15}};
   Matrix d(4, 4);
   d << 0.0, 0.737, 1.291, 0.4531,   //
       0.8123, 0.0, 0.6667, 1.05,    //
       1.3333, 0.5257, 0.0, 0.9091,  //
       0.3819, 1.1414, 0.7071, 0.0;
-  s.delays = Delays{d};
-  s.x0 = Vector(4);
-  s.x0 << 0.4, 0.3, 0.2, 0.1;
+  s.populations[0].delays = Delays{d};
+  s.populations[0].x0 = Vector(4);
+  s.populations[0].x0 << 0.4, 0.3, 0.2, 0.1;
   s.time.horizon = horizon;
   s.time.output_step = 0.1;
   return s;

@@ -56,10 +56,10 @@ TEST(SmithPower, ReadFromAScenarioAndChecked) {
   const std::string game = "[game]\nkind = \"rps\"\n[protocol]\nkind = \"smith-power\"\n";
   // k = 3: the vertex row sum is 1^3 + 3^3 = 28, so rho up to 1/28 is admissible.
   const Scenario s = parse_scenario(game + "rho = 0.03\nk = 3\n", "power.toml");
-  const auto& protocol = std::get<SmithPower>(s.protocol.model());
+  const auto& protocol = std::get<SmithPower>(s.populations[0].protocol.model());
   EXPECT_EQ(protocol.rho, 0.03);
   EXPECT_EQ(protocol.k, 3.0);
-  EXPECT_EQ(s.protocol.kind(), "smith-power");
+  EXPECT_EQ(s.populations[0].protocol.kind(), "smith-power");
   try {
     parse_scenario(game + "k = 0.5\n", "power.toml");
     FAIL() << "k = 0.5 accepted";
@@ -100,13 +100,13 @@ Vector reference_solution(const Matrix& A, double rho, double k, Vector x, doubl
 TEST(SmithPower, MeanFieldMatchesAHandWrittenSolver) {
   Problem problem;
   problem.game = Game::rps(1.0, 2.0);
-  problem.protocol = Protocol(SmithPower{0.08, 2.0});
-  problem.delays = Delays::none(3);
-  problem.x0 = Vector{{0.6, 0.3, 0.1}};
+  problem.populations[0].protocol = Protocol(SmithPower{0.08, 2.0});
+  problem.populations[0].delays = Delays::none(3);
+  problem.populations[0].x0 = Vector{{0.6, 0.3, 0.1}};
   problem.time = {.horizon = 10.0, .output_step = 1.0};
   const MeanfieldResult solved = solve_meanfield(problem, MeanfieldSpec{0.01});
   const Vector reference = reference_solution(std::get<LinearGame>(problem.game.model()).A, 0.08,
-                                              2.0, problem.x0, 10.0, 200000);
+                                              2.0, problem.populations[0].x0, 10.0, 200000);
   // The reference's fixed steps cross the kinks (where [gap]_+^2 loses its second derivative)
   // with a local error of order h^3 = 1.25e-16, far below this tolerance.
   EXPECT_LT((solved.path.x(solved.path.rows() - 1) - reference).cwiseAbs().maxCoeff(), 1e-9);

@@ -20,8 +20,8 @@ TEST(BenchFile, TinyBenchCasesAreGameMajorWithTheBenchSettings) {
   ASSERT_EQ(spec.cases.size(), 4u);
   EXPECT_EQ(spec.cases[1].game, "rps");
   EXPECT_EQ(spec.cases[1].policy, "fixed-0.2");
-  ASSERT_TRUE(std::holds_alternative<FixedRateSpec>(spec.cases[1].problem.rate));
-  EXPECT_DOUBLE_EQ(std::get<FixedRateSpec>(spec.cases[1].problem.rate).lambda, 0.2);
+  ASSERT_TRUE(std::holds_alternative<FixedRateSpec>(spec.cases[1].problem.populations[0].rate));
+  EXPECT_DOUBLE_EQ(std::get<FixedRateSpec>(spec.cases[1].problem.populations[0].rate).lambda, 0.2);
   EXPECT_DOUBLE_EQ(spec.cases[0].problem.time.horizon, 300.0);  // the bench's horizon
   EXPECT_DOUBLE_EQ(spec.cases[2].problem.time.horizon, 200.0);  // the game's own override
   EXPECT_DOUBLE_EQ(spec.cases[2].meanfield.step, 0.1);

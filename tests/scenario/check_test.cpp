@@ -20,10 +20,10 @@ Scenario coordination() {
   Scenario s;
   s.name = "coordination";
   s.game = Game::matrix((Matrix(2, 2) << 1.0, 0.0, 0.0, 2.0).finished(), Vector::Zero(2));
-  s.protocol = Protocol(Smith{0.2});
-  s.delays = Delays::uniform(2, 0.5);
-  s.x0 = (Vector(2) << 0.7, 0.3).finished();
-  s.rate = StepDownSpec{.lambda = 1.0, .period = 2.0};
+  s.populations[0].protocol = Protocol(Smith{0.2});
+  s.populations[0].delays = Delays::uniform(2, 0.5);
+  s.populations[0].x0 = (Vector(2) << 0.7, 0.3).finished();
+  s.populations[0].rate = StepDownSpec{.lambda = 1.0, .period = 2.0};
   s.time = {.horizon = 5.0, .output_step = 0.5};
   s.agents.N = 2000;
   s.agents.seed = 3;
@@ -54,7 +54,7 @@ TEST(ScenarioInCode, ChecksAndRunsOnEveryEngine) {
 
 TEST(ScenarioInCode, OneBadValueGivesItsKeyPath) {
   Scenario s = coordination();
-  s.protocol = Protocol(Smith{-0.1});
+  s.populations[0].protocol = Protocol(Smith{-0.1});
   Violations violations = check_scenario(s);
   ASSERT_EQ(violations.size(), 1u);
   EXPECT_EQ(violations.front().key, "protocol.rho");
@@ -68,13 +68,14 @@ TEST(ScenarioInCode, OneBadValueGivesItsKeyPath) {
   }
 
   s = coordination();
-  s.delays.d(1, 0) = -2.0;
+  s.populations[0].delays.d(1, 0) = -2.0;
   violations = check_scenario(s);
   ASSERT_EQ(violations.size(), 1u);
   EXPECT_EQ(violations.front().key, "delays.d[1][0]");
 
   s = coordination();
-  s.protocol = Protocol(Smith{0.8});  // the largest admissible rho is 1/2 for this game
+  s.populations[0].protocol =
+      Protocol(Smith{0.8});  // the largest admissible rho is 1/2 for this game
   violations = check_scenario(s);
   ASSERT_EQ(violations.size(), 1u);
   EXPECT_EQ(violations.front().key, "protocol.rho");
@@ -82,7 +83,7 @@ TEST(ScenarioInCode, OneBadValueGivesItsKeyPath) {
       << violations.front().message;
 
   s = coordination();
-  s.rate = StepDownSpec{.gamma = 1.5};
+  s.populations[0].rate = StepDownSpec{.gamma = 1.5};
   EXPECT_EQ(check_scenario(s).front().key, "rate.gamma");
 }
 
@@ -95,7 +96,7 @@ TEST(CheckScenario, ACommandChecksOnlyWhatItUses) {
   EXPECT_NO_THROW(solve_meanfield(s));
 
   s = coordination();
-  s.delays = Delays::uniform(2, 1e6);  // 10^8 mean-field steps of history
+  s.populations[0].delays = Delays::uniform(2, 1e6);  // 10^8 mean-field steps of history
   EXPECT_TRUE(has_key(check_scenario(s, Uses::kMeanfield), "delays.d"));
   EXPECT_TRUE(check_scenario(s, Uses::kAgents).empty());
   Engine engine = stream(1, 0);

@@ -27,11 +27,11 @@ TEST(Scenario, DefaultsOfTheContract) {
   const Scenario s = parse_scenario(kMinimal, "dir/paper-x.toml");
   EXPECT_EQ(s.name, "paper-x");
   EXPECT_EQ(s.strategies(), 3);
-  EXPECT_EQ(s.protocol.kind(), "smith");
-  EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.25);
-  EXPECT_DOUBLE_EQ(s.delays.d(0, 2), 2.0);
-  EXPECT_DOUBLE_EQ(s.x0[1], 1.0 / 3.0);
-  EXPECT_TRUE(std::holds_alternative<FixedRateSpec>(s.rate));
+  EXPECT_EQ(s.populations[0].protocol.kind(), "smith");
+  EXPECT_DOUBLE_EQ(s.populations[0].protocol.scale(), 0.25);
+  EXPECT_DOUBLE_EQ(s.populations[0].delays.d(0, 2), 2.0);
+  EXPECT_DOUBLE_EQ(s.populations[0].x0[1], 1.0 / 3.0);
+  EXPECT_TRUE(std::holds_alternative<FixedRateSpec>(s.populations[0].rate));
   EXPECT_DOUBLE_EQ(s.time.horizon, 30.0);
   EXPECT_DOUBLE_EQ(s.time.output_step, 0.1);
   EXPECT_DOUBLE_EQ(s.meanfield.step, 0.01);
@@ -72,11 +72,11 @@ N = [100, 1000]
 )",
                                     "m.toml");
   EXPECT_EQ(s.game.kind(), "matrix");
-  EXPECT_EQ(s.protocol.kind(), "smith");
-  EXPECT_DOUBLE_EQ(s.delays.d(1, 0), 2.0);
-  ASSERT_TRUE(std::holds_alternative<Algorithm1Spec>(s.rate));
-  EXPECT_DOUBLE_EQ(*std::get<Algorithm1Spec>(s.rate).M, 3.0);
-  EXPECT_FALSE(std::get<Algorithm1Spec>(s.rate).B.has_value());
+  EXPECT_EQ(s.populations[0].protocol.kind(), "smith");
+  EXPECT_DOUBLE_EQ(s.populations[0].delays.d(1, 0), 2.0);
+  ASSERT_TRUE(std::holds_alternative<Algorithm1Spec>(s.populations[0].rate));
+  EXPECT_DOUBLE_EQ(*std::get<Algorithm1Spec>(s.populations[0].rate).M, 3.0);
+  EXPECT_FALSE(std::get<Algorithm1Spec>(s.populations[0].rate).B.has_value());
   EXPECT_EQ(s.agents.N, 1000000);
   EXPECT_TRUE(s.ensemble.present);
   EXPECT_EQ(s.validate.N.size(), 2u);
@@ -85,8 +85,8 @@ N = [100, 1000]
 TEST(Scenario, LogitTakesEtaNotRho) {
   const Scenario s =
       parse_scenario(kMinimal + "[protocol]\nkind = \"logit\"\neta = 0.2\n", "s.toml");
-  EXPECT_EQ(s.protocol.kind(), "logit");
-  EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.2);
+  EXPECT_EQ(s.populations[0].protocol.kind(), "logit");
+  EXPECT_DOUBLE_EQ(s.populations[0].protocol.scale(), 0.2);
   const InputError e = parse_error(kMinimal + "[protocol]\nkind = \"logit\"\nrho = 0.2\n");
   EXPECT_EQ(e.where().key, "protocol.rho");
 }
@@ -98,9 +98,9 @@ TEST(Scenario, OverridesWinAndAreTyped) {
                                      {"initial.x", "[0.5, 0.25, 0.25]"},
                                      {"rate.lambda", "0.5"}});
   EXPECT_EQ(s.agents.N, 1000000);
-  EXPECT_EQ(s.protocol.kind(), "bnn");
-  EXPECT_DOUBLE_EQ(s.x0[0], 0.5);
-  EXPECT_DOUBLE_EQ(initial_lambda(s.rate), 0.5);
+  EXPECT_EQ(s.populations[0].protocol.kind(), "bnn");
+  EXPECT_DOUBLE_EQ(s.populations[0].x0[0], 0.5);
+  EXPECT_DOUBLE_EQ(initial_lambda(s.populations[0].rate), 0.5);
 }
 
 // 2 * 10^6 output rows: refused by default (the message names --force), accepted with the

@@ -17,12 +17,12 @@ namespace {
 
 TEST(AgentsCtmcRate, SwitchesInAShortWindowMatchTheExactRate) {
   Scenario s = testing::paper_fig1(100000);
-  s.delays = Delays::none(3);
+  s.populations[0].delays = Delays::none(3);
   const double lambda = 1.0, window = 1e-3;
   const int replicates = 1000;
-  const CountVector initial = initial_counts(s.x0, s.agents.N);
-  const Vector p0 = s.game.payoff(s.x0);
-  const Matrix rho = s.protocol.switch_probabilities(s.x0, p0);
+  const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
+  const Vector p0 = s.game.payoff(s.populations[0].x0);
+  const Matrix rho = s.populations[0].protocol.switch_probabilities(s.populations[0].x0, p0);
 
   Matrix counted = Matrix::Zero(3, 3);
   std::vector<double> per_replicate;

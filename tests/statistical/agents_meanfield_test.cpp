@@ -47,7 +47,7 @@ TEST(AgentsMeanField, Fig1WithTenToTheFiveAgentsFollowsTheMeanField) {
 TEST(AgentsMeanField, AWrongRevisionScaleIsFarOff) {
   Scenario s = testing::paper_fig1(100000, 30.0);
   const MeanfieldResult meanfield = solve_meanfield(s);
-  s.protocol = Protocol{Smith{0.3}};
+  s.populations[0].protocol = Protocol{Smith{0.3}};
   Engine rng = stream(1, 0);
   EXPECT_GT(sup_distance(simulate_exact(s, s.agents, rng).path, meanfield.path), 0.05);
 }

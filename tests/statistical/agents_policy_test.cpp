@@ -25,7 +25,7 @@ TEST(AgentsPolicy, Fig3LowersLambdaAndEmptiesTheTransit) {
   EXPECT_LT(result.path.lambda(last), 1.0);
   // Agents that left before the first cut still arrive up to d_max later; from then on the
   // transit share stays below 1e-3 (at t = 0 it is 0 trivially, so that row does not count).
-  const Time settled = result.lambda_updates[1].t + s.delays.max();
+  const Time settled = result.lambda_updates[1].t + s.populations[0].delays.max();
   int rows_checked = 0;
   for (Index r = 0; r < result.path.rows(); ++r) {
     if (result.path.time(r) < settled) continue;

@@ -113,16 +113,16 @@ TEST(AgentsSameLaw, Fig3WithAlgorithm1ChangingLambda) {
 TEST(AgentsSameLaw, BnnWithAZeroDelayPair) {
   Scenario s = testing::paper_fig1(40, 5.0);
   s.name = "bnn-mixed";
-  s.protocol = Protocol{Bnn{0.2}};
-  s.delays.d(0, 1) = 0.0;  // 1 -> 2 joins at once
-  s.delays.d(2, 0) = 0.35;
+  s.populations[0].protocol = Protocol{Bnn{0.2}};
+  s.populations[0].delays.d(0, 1) = 0.0;  // 1 -> 2 joins at once
+  s.populations[0].delays.d(2, 0) = 0.35;
   expect_same_law(s, {5, 20, 50}, 3000);
 }
 
 TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
   Scenario s = testing::paper_fig1(60, 6.0);
   s.name = "smith-power";
-  s.protocol = Protocol{SmithPower{0.08, 2.0}};  // rho_max = 0.1 on the paper's game
+  s.populations[0].protocol = Protocol{SmithPower{0.08, 2.0}};  // rho_max = 0.1 on the paper's game
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 

@@ -55,10 +55,11 @@ struct AgentRun {
 
 struct SimulationResult {
   Trajectory path;                         // shares of N: x (in game), y_to (in transit to i)
-  std::vector<RateUpdate> lambda_updates;  // starting with [0, lambda_0]
-  std::uint64_t events = 0;                // switches + arrivals (tau-leap: agents moved)
-  double wall_s = 0.0;                     // of the simulation loop alone
-  bool interrupted = false;                // stopped by SimulationOptions::stop; path is partial
+  std::vector<RateUpdate> lambda_updates;  // of the first population, from [0, lambda_0]
+  std::vector<std::vector<RateUpdate>> rate_updates;  // of every population
+  std::uint64_t events = 0;  // switches + arrivals (tau-leap: agents moved)
+  double wall_s = 0.0;       // of the simulation loop alone
+  bool interrupted = false;  // stopped by SimulationOptions::stop; path is partial
 };
 
 struct SimulationOptions {
@@ -99,5 +100,13 @@ void check_agent_inputs(const Problem& problem, const AgentSpec& agents);
 // X_i = x0_1 + ... + x0_i (X_n taken as 1), so that they sum to N exactly and
 // |c_i - N x0_i| < 1.
 CountVector initial_counts(const Vector& x0, Count population);
+
+// The agents of each population, N_p = m_p N rounded so that they sum to N (largest remainder,
+// ties to the lower index); with one population, N.
+std::vector<Count> population_sizes(const Problem& problem, Count population);
+
+// The flat initial counts of all agents: population p's N_p agents by initial_counts of its
+// initial shares, block after block.
+CountVector initial_population_counts(const Problem& problem, Count population);
 
 }  // namespace popsim

@@ -4,12 +4,16 @@
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
 #include "popsim/model/game.hpp"
+#include "popsim/model/population.hpp"
 
 namespace popsim {
 
 // B = max over X_ext of ||DF(x)||_2: the spectral norm of A for linear games; for congestion
 // games (exponent >= 1) max_i beta_i * exponent, reached at x_i = 1.
 double jacobian_bound(const Game& game);
+// The same for the rows of one population's block (its payoffs' dependence on every
+// population's state).
+double jacobian_bound(const Game& game, const Block& rows);
 
 // M = (1 + 2 rho B sqrt(n)) n sqrt(sum_i d_i^2), d_i = sum_j d_ji (paper, proof of Lemma 1).
 double algorithm1_M(Index n, double rho, double B, const Delays& delays);

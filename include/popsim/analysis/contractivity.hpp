@@ -2,8 +2,11 @@
 // <= 0 for every x in X_ext and every tangent direction z (sum z = 0).
 #pragma once
 
+#include <vector>
 #include "popsim/core/types.hpp"
+
 #include "popsim/model/game.hpp"
+#include "popsim/model/population.hpp"
 
 namespace popsim {
 
@@ -17,5 +20,10 @@ struct Contractivity {
   Index sample_size = 0;  // states of X_ext at which DF was evaluated
 };
 Contractivity contractivity(const Game& game);
+// Of a multi-population game on its flat state: the symmetric part of DF on the product of the
+// populations' tangent spaces (each population's z^q summing to 0); nonlinear maps sampled over
+// the product of the populations' X_ext (each scaled by its mass).
+Contractivity contractivity(const Game& game, const Layout& layout,
+                            const std::vector<double>& masses);
 
 }  // namespace popsim

@@ -6,6 +6,7 @@
 
 #include "popsim/core/types.hpp"
 #include "popsim/model/game.hpp"
+#include "popsim/model/population.hpp"
 
 namespace popsim {
 
@@ -19,6 +20,14 @@ struct NashResult {
   std::string method;  // "support enumeration" or "extragradient"
 };
 NashResult find_nash_equilibria(const Game& game);
+
+// The equilibria of a multi-population game on the flat state (population q on its simplex
+// scaled by masses[q], each on its own best responses): support enumeration over the products
+// of the populations' supports for linear games with at most 10^5 of them (a support whose
+// system is singular, a continuum of equilibria, is skipped: not exhaustive), extragradient
+// with the projection population by population otherwise.
+NashResult multi_population_equilibria(const Game& game, const Layout& layout,
+                                       const std::vector<double>& masses);
 
 // ---- What the functions above are built from ----
 

@@ -44,7 +44,8 @@ class ReplicateStore {
   // x(r, row)[i] = x_{i+1}, y(r, row)[i] = y_{i+1} (share in transit to i+1).
   const double* x(int replicate, Index row) const { return slot(replicate, row); }
   const double* y(int replicate, Index row) const { return slot(replicate, row) + n_; }
-  double lambda(int replicate, Index row) const;
+  double lambda(int replicate, Index row, int population = 0) const;
+  int populations() const { return populations_; }
 
   // Replicate r's row as a one-row-at-a-time view for trajectory_quantities_row().
   void append_row_to(int replicate, Index row, Trajectory& out, Vector& x_buf, Vector& y_buf) const;
@@ -53,6 +54,11 @@ class ReplicateStore {
 
  private:
   void allocate_for(const Trajectory& path);
+  std::vector<std::pair<Index, double>>& changes_of(int replicate, int population) {
+    return lambda_changes_[static_cast<std::size_t>(replicate) * populations_ +
+                           static_cast<std::size_t>(population)];
+  }
+  static constexpr int kMaxLambdaColumns = 16;  // on the stack in append_row_to
   void check_grid(const Trajectory& path) const;
   const double* slot(int replicate, Index row) const {
     return values_.data() + (static_cast<std::size_t>(row) * replicates_ + replicate) * 2 * n_;
@@ -61,11 +67,13 @@ class ReplicateStore {
   int replicates_;
   Index rows_ = 0;
   Index n_ = 0;
+  int populations_ = 1;
   std::unique_ptr<std::once_flag> allocated_;  // behind a pointer: the store stays movable
   std::vector<Time> times_;
   // Layout [row][replicate][x_1..x_n, y_1..y_n]: the statistics walk one row at a time.
   std::vector<double> values_;
-  // Per replicate: (first row, lambda) for every change of lambda along the output grid.
+  // Per replicate and population: (first row, lambda) for every change of lambda along the
+  // output grid.
   std::vector<std::vector<std::pair<Index, double>>> lambda_changes_;
   std::vector<char> stored_;
 };

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/trajectory.hpp"
 #include "popsim/core/types.hpp"
@@ -44,7 +45,7 @@ struct MeanfieldSample {
   Time t;
   const Vector& x;
   const Vector& y_to;
-  double lambda;
+  const std::vector<double>& lambda;  // per population
 };
 
 struct MeanfieldStats {
@@ -66,23 +67,23 @@ class SampleSink {
   void (*call_)(void*, const MeanfieldSample&);
 };
 
-// The solver proper: problem (game, protocol, delays, x0), algorithm (options), policy, and an
-// observer. Throws InputError for inconsistent input and RuntimeFailure when the payoff map
-// produces a non-finite value (naming time and state).
-MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, const Delays& delays,
-                                   const Vector& x0, RatePolicy& policy,
+// The solver proper: problem (its game, every population's protocol, delays and initial state on
+// the flat state of all populations), rates (the policies in the loop), algorithm (options),
+// and an observer. Throws InputError for inconsistent input and RuntimeFailure when the payoff
+// map produces a non-finite value (naming time and state).
+MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
                                    const MeanfieldOptions& options, SampleSink observer);
 
 template <class Observer>
-MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, const Delays& delays,
-                                   const Vector& x0, RatePolicy& policy,
+MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
                                    const MeanfieldOptions& options, Observer&& observer) {
-  return integrate_meanfield(game, protocol, delays, x0, policy, options, SampleSink(observer));
+  return integrate_meanfield(problem, rates, options, SampleSink(observer));
 }
 
 struct MeanfieldResult {
   Trajectory path;
-  std::vector<RateUpdate> lambda_updates;  // starts with [0, lambda_0]
+  std::vector<RateUpdate> lambda_updates;  // of the first population; starts with [0, lambda_0]
+  std::vector<std::vector<RateUpdate>> rate_updates;  // of every population
   long steps = 0;
   MeanfieldStats stats;
 };

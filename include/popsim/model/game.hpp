@@ -5,6 +5,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "popsim/core/types.hpp"
 
@@ -21,12 +22,21 @@ struct LinearGame {
   Matrix jacobian(const Vector& /*x*/) const { return A; }
 };
 
-// Task allocation / routing: F_i(x) = -(alpha_i + beta_i x_i^exponent), exponent >= 1 so that
-// DF stays bounded on X_ext (the paper's Assumption 1).
+// Task allocation / routing: F_i(x) = -(alpha_i + beta_i load_i^exponent), exponent >= 1 so
+// that DF stays bounded on X_ext (the paper's Assumption 1). Strategy i uses resource r_i
+// (a task, a road) and load_i = sum of x_k over the strategies k on the same resource: with one
+// population r_i = i and load_i = x_i; several populations share tasks through r.
 struct CongestionGame {
   Vector alpha;
   Vector beta;
   double exponent = 1.0;
+  std::vector<Index> resource;  // r_i; empty: strategy i is resource i
+
+  Index resource_of(Index i) const {
+    return resource.empty() ? i : resource[static_cast<std::size_t>(i)];
+  }
+  // load_i for every strategy.
+  void loads(const Vector& x, Vector& load) const;
 
   Index size() const { return alpha.size(); }
   void payoff(const Vector& x, Vector& p) const;
@@ -39,13 +49,21 @@ class Game {
 
   static Game rps(double a, double b);
   static Game matrix(Matrix A, Vector c);
-  static Game congestion(Vector alpha, Vector beta, double exponent);
+  static Game congestion(Vector alpha, Vector beta, double exponent,
+                         std::vector<Index> resource = {});
 
   Index size() const;
   void payoff(const Vector& x, Vector& p) const;
   Vector payoff(const Vector& x) const;
   Matrix jacobian(const Vector& x) const;
   bool is_linear() const { return std::holds_alternative<LinearGame>(model_); }
+  // A congestion game whose strategies share resources (several populations' tasks).
+  bool shares_resources() const {
+    const auto* g = std::get_if<CongestionGame>(&model_);
+    return g != nullptr && !g->resource.empty();
+  }
+  // The number of distinct resources of a congestion game (its size otherwise).
+  Index resources() const;
 
   const Model& model() const { return model_; }
   const std::string& kind() const { return kind_; }  // "rps", "matrix" or "congestion"

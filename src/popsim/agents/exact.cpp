@@ -8,9 +8,9 @@ namespace popsim {
 SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                 const SimulationOptions& options) {
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
-  return with_exact_engine(problem, run.initial, run.policy.lambda(), engine, [&](auto& simulator) {
-    return run_on_grid(simulator, problem, agents, run.policy, options);
-  });
+  return with_exact_engine(
+      problem, run.initial, agents_detail::initial_lambdas(run.rates), engine,
+      [&](auto& simulator) { return run_on_grid(simulator, problem, agents, run.rates, options); });
 }
 
 }  // namespace popsim

@@ -76,4 +76,34 @@ CountVector initial_counts(const Vector& x0, Count population) {
   return counts;
 }
 
+std::vector<Count> population_sizes(const Problem& problem, Count population) {
+  const std::size_t P = problem.populations.size();
+  std::vector<Count> sizes(P);
+  std::vector<std::pair<double, std::size_t>> remainders;
+  Count assigned = 0;
+  for (std::size_t q = 0; q < P; ++q) {
+    const double exact = problem.populations[q].mass * static_cast<double>(population);
+    sizes[q] = static_cast<Count>(std::floor(exact));
+    assigned += sizes[q];
+    remainders.emplace_back(exact - std::floor(exact), q);
+  }
+  std::stable_sort(remainders.begin(), remainders.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t k = 0; assigned < population && k < P; ++k, ++assigned)
+    ++sizes[remainders[k].second];
+  return sizes;
+}
+
+CountVector initial_population_counts(const Problem& problem, Count population) {
+  if (problem.populations.size() == 1)
+    return initial_counts(problem.populations.front().x0, population);
+  const std::vector<Count> sizes = population_sizes(problem, population);
+  const Layout layout = problem.layout();
+  CountVector counts(layout.strategies());
+  for (int q = 0; q < layout.populations(); ++q)
+    counts.segment(layout.block(q).offset, layout.block(q).size) = initial_counts(
+        problem.populations[static_cast<std::size_t>(q)].x0, sizes[static_cast<std::size_t>(q)]);
+  return counts;
+}
+
 }  // namespace popsim

@@ -9,14 +9,28 @@
 
 namespace popsim {
 
-ReferenceEngine::ReferenceEngine(const Problem& problem, const CountVector& initial, double lambda,
-                                 Engine& rng)
-    : problem_(problem),
+namespace {
+
+BlockProtocols protocols_of(const Problem& problem) {
+  std::vector<Protocol> protocols;
+  for (const Population& population : problem.populations) protocols.push_back(population.protocol);
+  return BlockProtocols(problem.layout(), std::move(protocols));
+}
+
+}  // namespace
+
+ReferenceEngine::ReferenceEngine(const Problem& problem, const CountVector& initial,
+                                 const std::vector<double>& lambda, Engine& rng)
+    : game_(flat_game(problem)),
+      delays_(flat_delays(problem)),
+      layout_(problem.layout()),
+      protocols_(protocols_of(problem)),
       rng_(&rng),
       counts_(initial),
       x_(initial.size()),
       p_(initial.size()),
-      lambda_(lambda) {
+      lambda_(lambda),
+      epoch_(lambda.size(), 0) {
   const Count population = initial.sum();
   if (population >= static_cast<Count>(std::numeric_limits<std::uint32_t>::max()))
     throw InputError(InputLocation{"", 0, "agents.N"},
@@ -24,13 +38,14 @@ ReferenceEngine::ReferenceEngine(const Problem& problem, const CountVector& init
   agents_.reserve(static_cast<std::size_t>(population));
   for (Index i = 0; i < initial.size(); ++i)
     for (Count k = 0; k < initial[i]; ++k)
-      agents_.push_back({static_cast<std::int32_t>(i), epoch_, false});
+      agents_.push_back({static_cast<std::int32_t>(i), 0, false});
   for (std::uint32_t a = 0; a < agents_.size(); ++a) schedule_revision(a);
 }
 
 void ReferenceEngine::schedule_revision(std::uint32_t agent) {
-  agents_[agent].epoch = epoch_;
-  if (lambda_ > 0.0) heap_.push({t_ + exponential1(*rng_) / lambda_, agent, epoch_});
+  const auto q = static_cast<std::size_t>(population_of(agent));
+  agents_[agent].epoch = epoch_[q];
+  if (lambda_[q] > 0.0) heap_.push({t_ + exponential1(*rng_) / lambda_[q], agent, epoch_[q]});
 }
 
 AgentEvent ReferenceEngine::advance(Time limit) {
@@ -56,8 +71,11 @@ AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
   const Index from = a.strategy;
   const double population = static_cast<double>(agents_.size());
   for (Index k = 0; k < x_.size(); ++k) x_[k] = static_cast<double>(counts_[k]) / population;
-  problem_.game.payoff(x_, p_);
-  problem_.protocol.switch_probabilities(x_, p_, switch_probabilities_);
+  game_.payoff(x_, p_);
+  if (layout_.populations() == 1)
+    protocols_.protocol(0).switch_probabilities(x_, p_, switch_probabilities_);
+  else
+    protocols_.switch_probabilities(x_, p_, switch_probabilities_);
   double u = uniform01(*rng_);
   Index to = -1;
   for (Index j = 0; j < x_.size() && to < 0; ++j) {
@@ -70,7 +88,7 @@ AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
   }
   --counts_[from];
   a.strategy = static_cast<std::int32_t>(to);
-  const double delay = problem_.delays.d(from, to);
+  const double delay = delays_.d(from, to);
   if (delay > 0.0) {
     a.in_transit = true;
     ++in_transit_;
@@ -91,10 +109,25 @@ void ReferenceEngine::arrive(std::uint32_t agent) {
 }
 
 void ReferenceEngine::set_lambda(double lambda) {
-  lambda_ = lambda;
-  ++epoch_;
+  for (std::size_t q = 0; q < lambda_.size(); ++q) {
+    lambda_[q] = lambda;
+    ++epoch_[q];
+  }
   for (std::uint32_t a = 0; a < agents_.size(); ++a)
     if (!agents_[a].in_transit) schedule_revision(a);
+}
+
+void ReferenceEngine::set_rates(const RateControl& rates) {
+  std::vector<char> changed(lambda_.size(), 0);
+  for (std::size_t q = 0; q < lambda_.size(); ++q) {
+    const double lambda = rates.lambda(static_cast<int>(q));
+    changed[q] = lambda != lambda_[q] || lambda_.size() == 1;
+    lambda_[q] = lambda;
+    epoch_[q] += changed[q] ? 1 : 0;
+  }
+  for (std::uint32_t a = 0; a < agents_.size(); ++a)
+    if (!agents_[a].in_transit && changed[static_cast<std::size_t>(population_of(a))])
+      schedule_revision(a);
 }
 
 void ReferenceEngine::in_transit_to(CountVector& out) const {
@@ -106,8 +139,9 @@ void ReferenceEngine::in_transit_to(CountVector& out) const {
 SimulationResult simulate_reference(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                     const SimulationOptions& options) {
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
-  ReferenceEngine simulator(problem, run.initial, run.policy.lambda(), engine);
-  return run_on_grid(simulator, problem, agents, run.policy, options);
+  ReferenceEngine simulator(problem, run.initial, agents_detail::initial_lambdas(run.rates),
+                            engine);
+  return run_on_grid(simulator, problem, agents, run.rates, options);
 }
 
 }  // namespace popsim

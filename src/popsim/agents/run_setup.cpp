@@ -1,14 +1,18 @@
 #include "popsim/agents/detail/run_setup.hpp"
 
-#include "popsim/analysis/rate_policy.hpp"
-
 namespace popsim::agents_detail {
 
 RunSetup set_up_run(const Problem& problem, const AgentSpec& agents, AgentMethod method) {
   AgentSpec checked = agents;
   checked.method = method;
   check_agent_inputs(problem, checked);
-  return {make_rate_policy(problem), initial_counts(problem.x0, agents.N)};
+  return {RateControl(problem), initial_population_counts(problem, agents.N)};
+}
+
+std::vector<double> initial_lambdas(const RateControl& rates) {
+  std::vector<double> lambda;
+  for (int q = 0; q < rates.populations(); ++q) lambda.push_back(rates.lambda(q));
+  return lambda;
 }
 
 }  // namespace popsim::agents_detail

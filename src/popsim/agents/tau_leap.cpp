@@ -51,7 +51,7 @@ void check_tau_leap(const Problem& problem, const AgentSpec& agents, Violations&
     return fail(not_a_multiple("time.output_step", problem.time.output_step, tau));
   if (!is_multiple(problem, tau, agents.control_step))
     return fail(not_a_multiple("agents.control_step", agents.control_step, tau));
-  const double slots = TransitBuckets::slots_needed(problem.delays, tau);
+  const double slots = TransitBuckets::slots_needed(flat_delays(problem), tau);
   if (!(slots <= kMaxBucketSlots))
     fail(
         fmt::format("the transit buckets would need {:.3g} slots (one per pair and leap of "
@@ -63,9 +63,9 @@ SimulationResult simulate_tau_leap(const Problem& problem, const AgentSpec& agen
                                    const SimulationOptions& options) {
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kTauLeap);
   return with_tau_leap_engine(
-      problem, run.initial, run.policy.lambda(), agents.tau, agents.scheme, engine,
-      [&](auto& simulator) {
-        SimulationResult result = run_on_grid(simulator, problem, agents, run.policy, options);
+      problem, run.initial, agents_detail::initial_lambdas(run.rates), agents.tau, agents.scheme,
+      engine, [&](auto& simulator) {
+        SimulationResult result = run_on_grid(simulator, problem, agents, run.rates, options);
         result.events = simulator.agent_events();  // the driver counted leaps
         return result;
       });

@@ -154,4 +154,62 @@ double largest_admissible_scale(const Game& game, const Protocol& protocol) {
   return admissible_scale(game, protocol).value;
 }
 
+namespace {
+
+// Population q's largest row sum at the flat state x: at x itself and, for its shares, in the
+// limit where its own agents leave the game (its payoffs then tend to F with its block at 0).
+double worst_of_population(const Game& game, const Protocol& protocol, const Block& b,
+                           const Vector& x) {
+  const Vector shares = x.segment(b.offset, b.size);
+  if (shares.sum() <= 0.0) return 0.0;
+  Vector without = x;
+  without.segment(b.offset, b.size).setZero();
+  return std::max(max_row_sum(protocol, shares, game.payoff(x).segment(b.offset, b.size)),
+                  max_row_sum(protocol, shares, game.payoff(without).segment(b.offset, b.size)));
+}
+
+// Each population's vertices 0, m_q e_i (or its lattice sample), combined.
+std::vector<Vector> population_states(const Layout& layout, const std::vector<double>& masses,
+                                      bool vertices_only, std::size_t budget) {
+  std::vector<std::vector<Vector>> factors;
+  const auto per_population = static_cast<std::size_t>(
+      std::max(3.0, std::pow(static_cast<double>(budget), 1.0 / layout.populations())));
+  for (int q = 0; q < layout.populations(); ++q) {
+    const Index n = layout.block(q).size;
+    factors.push_back(vertices_only ? detail::extended_vertices(n)
+                                    : detail::extended_state_sample(n, per_population));
+  }
+  return detail::product_states(factors, masses, budget);
+}
+
+}  // namespace
+
+AdmissibleScale admissible_scale(const Game& game, const Protocol& protocol, const Layout& layout,
+                                 const std::vector<double>& masses, int population) {
+  if (layout.populations() == 1) return admissible_scale(game, protocol);
+  if (protocol.always_admissible()) return {kInfinity, true};
+  // The product of the populations' vertices holds the maximum where it does for one
+  // population; enumerated up to this many states, sampled beyond.
+  constexpr std::size_t kVertexBudget = 200000;
+  constexpr std::size_t kSampleBudget = 20000;
+  double vertices = 1.0;
+  for (int q = 0; q < layout.populations(); ++q)
+    vertices *= static_cast<double>(layout.block(q).size + 1);
+  AdmissibleScale result;
+  result.exact = vertices_are_exact(game, protocol) && vertices <= kVertexBudget;
+  std::vector<Vector> states = population_states(layout, masses, true, kVertexBudget);
+  if (!result.exact) {
+    std::vector<Vector> sample = population_states(layout, masses, false, kSampleBudget);
+    states.insert(states.end(), sample.begin(), sample.end());
+  }
+  const Block& b = layout.block(population);
+  double worst = 0.0, size = 0.0;
+  for (const Vector& x : states) {
+    worst = std::max(worst, worst_of_population(game, protocol, b, x));
+    size = std::max(size, game.payoff(x).cwiseAbs().maxCoeff());
+  }
+  result.value = worst > 1e-12 * size ? 1.0 / worst : kInfinity;
+  return result;
+}
+
 }  // namespace popsim

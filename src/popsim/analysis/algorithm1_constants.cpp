@@ -1,5 +1,6 @@
 #include "popsim/analysis/algorithm1_constants.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "popsim/core/error.hpp"
@@ -8,16 +9,46 @@ namespace popsim {
 
 double jacobian_bound(const Game& game) {
   struct Bound {
+    const Game& game;
     double operator()(const LinearGame& g) const {
       // Largest singular value: ||A||_2 (DF = A everywhere).
       return Eigen::JacobiSVD<Matrix>(g.A).singularValues()(0);
     }
     double operator()(const CongestionGame& g) const {
+      // Tasks shared between strategies: the general bound below.
+      if (!g.resource.empty()) return jacobian_bound(game, Block{0, g.size()});
       // DF is diagonal with |entries| beta_i e x_i^(e-1), largest at x_i = 1 when e >= 1.
       return (g.beta.cwiseAbs() * g.exponent).maxCoeff();
     }
   };
-  return std::visit(Bound{}, game.model());
+  return std::visit(Bound{game}, game.model());
+}
+
+double jacobian_bound(const Game& game, const Block& rows) {
+  struct Bound {
+    const Block& rows;
+    double operator()(const LinearGame& g) const {
+      return Eigen::JacobiSVD<Matrix>(g.A.middleRows(rows.offset, rows.size)).singularValues()(0);
+    }
+    // DF's rows are -beta_i e load^(e - 1) on the columns of the same resource: block diagonal
+    // over resources, each block of rank one with norm e load^(e - 1) |beta_r| sqrt(columns),
+    // largest at load 1 (e >= 1).
+    double operator()(const CongestionGame& g) const {
+      double bound = 0.0;
+      for (Index r = 0; r < g.size(); ++r) {
+        double beta_squares = 0.0, columns = 0.0;
+        for (Index k = 0; k < g.size(); ++k) {
+          if (g.resource_of(k) != r) continue;
+          columns += 1.0;
+          if (k >= rows.offset && k < rows.offset + rows.size)
+            beta_squares += g.beta[k] * g.beta[k];
+        }
+        bound = std::max(bound, g.exponent * std::sqrt(beta_squares * columns));
+      }
+      return bound;
+    }
+  };
+  return std::visit(Bound{rows}, game.model());
 }
 
 double algorithm1_M(Index n, double rho, double B, const Delays& delays) {

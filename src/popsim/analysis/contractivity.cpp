@@ -53,6 +53,45 @@ std::size_t sample_budget(Index n) {
 
 }  // namespace
 
+Contractivity contractivity(const Game& game, const Layout& layout,
+                            const std::vector<double>& masses) {
+  if (layout.populations() == 1) return contractivity(game);
+  // The product of the populations' tangent spaces: one Helmert block per population.
+  const Index n = game.size();
+  Index columns = 0;
+  for (int q = 0; q < layout.populations(); ++q) columns += layout.block(q).size - 1;
+  Matrix Q = Matrix::Zero(n, columns);
+  for (int q = 0, column = 0; q < layout.populations(); ++q) {
+    const Block& b = layout.block(q);
+    Q.block(b.offset, column, b.size, b.size - 1) = tangent_basis(b.size);
+    column += static_cast<int>(b.size - 1);
+  }
+  Contractivity result;
+  if (columns == 0) {
+    result.contractive = result.exact = true;
+    result.sample_size = 1;
+    return result;
+  }
+  if (jacobian_is_constant(game)) {
+    result.eigenvalue = largest_tangent_eigenvalue(game.jacobian(Vector::Zero(n)), Q);
+    result.exact = true;
+    result.sample_size = 1;
+  } else {
+    std::vector<std::vector<Vector>> factors;
+    for (int q = 0; q < layout.populations(); ++q)
+      factors.push_back(detail::extended_state_sample(layout.block(q).size, 16));
+    const auto sample = detail::product_states(factors, masses, sample_budget(n));
+    result.eigenvalue = -std::numeric_limits<double>::infinity();
+    for (const Vector& x : sample)
+      result.eigenvalue =
+          std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
+    result.sample_size = static_cast<Index>(sample.size());
+  }
+  result.contractive =
+      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
+  return result;
+}
+
 Contractivity contractivity(const Game& game) {
   const Index n = game.size();
   Contractivity result;

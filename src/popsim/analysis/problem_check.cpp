@@ -11,46 +11,53 @@
 namespace popsim {
 namespace {
 
-void check_admissible(const Problem& problem, Violations& out) {
-  const Protocol& protocol = problem.protocol;
+void check_admissible(const Problem& problem, const Game& game, int q, Violations& out) {
+  const Population& population = problem.populations[static_cast<std::size_t>(q)];
+  const Protocol& protocol = population.protocol;
   if (protocol.always_admissible()) return;
+  std::vector<double> masses;
+  for (const Population& p : problem.populations) masses.push_back(p.mass);
   const double scale = protocol.scale();
-  const double scale_max = largest_admissible_scale(problem.game, protocol);
+  const double scale_max =
+      admissible_scale(game, protocol, problem.layout(), masses, q).value;  // inf for logit
   if (!scale_is_admissible(scale, scale_max))
-    out.push_back({std::string("protocol.") + protocol.scale_key(),
+    out.push_back({population_prefix(problem, q) + "protocol." + protocol.scale_key(),
                    fmt::format("{} is not admissible: some switch probabilities would sum to more "
                                "than 1 somewhere on the extended state space; the largest "
                                "admissible value is {}",
                                scale, scale_max)});
 }
 
-void check_rate_against_game(const Problem& problem, Violations& out) {
-  const RateSpec& rate = problem.rate;
+// Algorithm 1 and the policies whose defaults are multiples of d_max, against the population
+// (or populations) they govern: `prefix` names the rate spec's keys.
+void check_rate_against_game(const RateSpec& rate, const std::string& prefix, Index strategies,
+                             const Protocol& protocol, bool all_smith, const Delays& delays,
+                             double B, Violations& out) {
   const std::string_view policy =
       std::visit([](const auto& s) -> std::string_view { return s.kName; }, rate);
   const bool paper = std::holds_alternative<Algorithm1Spec>(rate);
   const bool measured = std::holds_alternative<MeasuredAlgorithm1Spec>(rate);
-  if ((paper || measured) && !problem.protocol.is_smith()) {
-    out.push_back({"rate.policy", fmt::format("{} needs protocol.kind = \"smith\" (its storage "
-                                              "function is Smith's)",
-                                              policy)});
+  if ((paper || measured) && !all_smith) {
+    out.push_back({prefix + ".policy", fmt::format("{} needs protocol.kind = \"smith\" (its "
+                                                   "storage function is Smith's)",
+                                                   policy)});
     return;
   }
   if (paper && !std::get<Algorithm1Spec>(rate).M) {
-    const double M = algorithm1_M(problem.strategies(), problem.protocol.scale(),
-                                  jacobian_bound(problem.game), problem.delays);
+    const double M = algorithm1_M(strategies, protocol.scale(), B, delays);
     if (!std::isfinite(M))
-      out.push_back(
-          {"rate.M",
-           "the paper's constant M overflows for this game, rho and delays; give rate.M"});
+      out.push_back({prefix + ".M", fmt::format("the paper's constant M overflows for this game, "
+                                                "rho and delays; give {}.M",
+                                                prefix)});
   }
-  if (problem.delays.max() > 0.0) return;
+  if (delays.max() > 0.0) return;
   if (measured && !std::get<MeasuredAlgorithm1Spec>(rate).window)
-    out.push_back({"rate.window", "is required when no delay is positive (its default is d_max)"});
+    out.push_back(
+        {prefix + ".window", "is required when no delay is positive (its default is d_max)"});
   const auto* step_down = std::get_if<StepDownSpec>(&rate);
   const auto* transit = std::get_if<TransitTargetSpec>(&rate);
   if ((step_down && !step_down->period) || (transit && !transit->period))
-    out.push_back({"rate.period",
+    out.push_back({prefix + ".period",
                    "is required when no delay is positive (its default is a multiple of d_max)"});
 }
 
@@ -60,8 +67,24 @@ void check_problem(const Problem& problem, Violations& out) {
   const std::size_t before = out.size();
   check_problem_structure(problem, out);
   if (out.size() != before) return;  // the analysis needs a well-formed problem
-  check_admissible(problem, out);
-  check_rate_against_game(problem, out);
+  const Game game = flat_game(problem);
+  const Layout layout = problem.layout();
+  bool all_smith = true;
+  for (const Population& p : problem.populations) all_smith = all_smith && p.protocol.is_smith();
+  for (int q = 0; q < problem.population_count(); ++q) check_admissible(problem, game, q, out);
+  if (problem.shared_rate) {
+    check_rate_against_game(*problem.shared_rate, "rate", problem.strategies(),
+                            problem.populations.front().protocol, all_smith, flat_delays(problem),
+                            jacobian_bound(game), out);
+    return;
+  }
+  for (int q = 0; q < problem.population_count(); ++q) {
+    const Population& p = problem.populations[static_cast<std::size_t>(q)];
+    const double B = problem.population_count() == 1 ? jacobian_bound(game)
+                                                     : jacobian_bound(game, layout.block(q));
+    check_rate_against_game(p.rate, population_prefix(problem, q) + "rate", problem.size_of(q),
+                            p.protocol, p.protocol.is_smith(), p.delays, B, out);
+  }
 }
 
 }  // namespace popsim

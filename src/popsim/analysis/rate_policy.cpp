@@ -12,8 +12,17 @@ namespace {
   throw InputError(InputLocation{"", 0, "rate." + key}, what);
 }
 
-double smith_rho(const Problem& problem, std::string_view policy) {
-  const auto* smith = std::get_if<Smith>(&problem.protocol.model());
+// What a policy takes from the problem: the strategies, protocol, delays and Jacobian bound of
+// the population it governs (or of all of them, for a shared rate).
+struct Governed {
+  Index strategies;
+  const Protocol& protocol;
+  const Delays& delays;
+  double B;
+};
+
+double smith_rho(const Governed& governed, std::string_view policy) {
+  const auto* smith = std::get_if<Smith>(&governed.protocol.model());
   if (smith == nullptr)
     fail("policy",
          std::string(policy) + " needs the smith protocol (its storage function is Smith's)");
@@ -23,31 +32,30 @@ double smith_rho(const Problem& problem, std::string_view policy) {
 // What both forms of Algorithm 1 take from the problem: lambda_0, delta, Smith's rho, B and
 // d_max (M is the paper's bound in one and measured in the other).
 template <class Policy, class Spec>
-Policy algorithm1_basics(const Problem& problem, const Spec& spec) {
+Policy algorithm1_basics(const Governed& governed, const Spec& spec) {
   Policy policy;
   policy.lambda0 = spec.lambda;
   policy.delta = spec.delta;
-  policy.rho = smith_rho(problem, Spec::kName);
-  policy.B = spec.B ? *spec.B : jacobian_bound(problem.game);
-  policy.d_max = problem.delays.max();
+  policy.rho = smith_rho(governed, Spec::kName);
+  policy.B = spec.B ? *spec.B : governed.B;
+  policy.d_max = governed.delays.max();
   return policy;
 }
 
-double period_or(const std::optional<double>& period, const Problem& problem,
+double period_or(const std::optional<double>& period, const Governed& governed,
                  double delays_multiple) {
-  const double value = period ? *period : delays_multiple * problem.delays.max();
+  const double value = period ? *period : delays_multiple * governed.delays.max();
   if (!(value > 0.0)) fail("period", "is required when no delay is positive");
   return value;
 }
 
 struct Build {
-  const Problem& problem;
+  const Governed& problem;
 
   RatePolicy operator()(const FixedRateSpec& s) const { return RatePolicy(FixedRate{s.lambda}); }
   RatePolicy operator()(const Algorithm1Spec& s) const {
     auto policy = algorithm1_basics<Algorithm1>(problem, s);
-    policy.M =
-        s.M ? *s.M : algorithm1_M(problem.strategies(), policy.rho, policy.B, problem.delays);
+    policy.M = s.M ? *s.M : algorithm1_M(problem.strategies, policy.rho, policy.B, problem.delays);
     return RatePolicy(policy);
   }
   RatePolicy operator()(const MeasuredAlgorithm1Spec& s) const {
@@ -88,8 +96,23 @@ struct Build {
 
 }  // namespace
 
-RatePolicy make_rate_policy(const Problem& problem) {
-  return std::visit(Build{problem}, problem.rate);
+RatePolicy make_rate_policy(const Problem& problem, int population) {
+  const Population& governed = problem.populations[static_cast<std::size_t>(population)];
+  const Game game = flat_game(problem);
+  const double B = problem.population_count() == 1
+                       ? jacobian_bound(game)
+                       : jacobian_bound(game, problem.layout().block(population));
+  return std::visit(
+      Build{Governed{problem.size_of(population), governed.protocol, governed.delays, B}},
+      governed.rate);
+}
+
+RatePolicy make_shared_rate_policy(const Problem& problem) {
+  const Game game = flat_game(problem);
+  const Delays delays = flat_delays(problem);
+  return std::visit(Build{Governed{problem.strategies(), problem.populations.front().protocol,
+                                   delays, jacobian_bound(game)}},
+                    *problem.shared_rate);
 }
 
 }  // namespace popsim

@@ -66,4 +66,33 @@ std::vector<Vector> extended_state_sample(Index n, std::size_t max_points) {
   return sample;
 }
 
+std::vector<Vector> product_states(const std::vector<std::vector<Vector>>& factors,
+                                   const std::vector<double>& masses, std::size_t max_points) {
+  double combinations = 1.0;
+  Index n = 0;
+  for (const auto& factor : factors) {
+    combinations *= static_cast<double>(factor.size());
+    n += factor.front().size();
+  }
+  const double count = std::min(combinations, static_cast<double>(max_points));
+  const double stride = combinations / count;
+  std::vector<Vector> states;
+  for (double k = 0; k < count; k += 1.0) {
+    // The combination at position floor(k * stride), decoded digit by digit.
+    double position = std::floor(k * stride);
+    Vector x(n);
+    Index offset = 0;
+    for (std::size_t q = 0; q < factors.size(); ++q) {
+      const double radix = static_cast<double>(factors[q].size());
+      const auto digit = static_cast<std::size_t>(std::fmod(position, radix));
+      position = std::floor(position / radix);
+      const Vector& part = factors[q][digit];
+      x.segment(offset, part.size()) = masses[q] * part;
+      offset += part.size();
+    }
+    states.push_back(std::move(x));
+  }
+  return states;
+}
+
 }  // namespace popsim::detail

@@ -18,4 +18,10 @@ std::vector<Vector> extended_state_sample(Index n, std::size_t max_points);
 // The vertices 0, e_1, ..., e_n of X_ext.
 std::vector<Vector> extended_vertices(Index n);
 
+// States of several populations at once: one state of each population's list (factors[q],
+// scaled by its mass) side by side in the flat state. All combinations when there are at most
+// max_points of them, else max_points of them evenly spread over the mixed-radix order.
+std::vector<Vector> product_states(const std::vector<std::vector<Vector>>& factors,
+                                   const std::vector<double>& masses, std::size_t max_points);
+
 }  // namespace popsim::detail

@@ -37,12 +37,14 @@ std::string encode_payload(const ReplicateRecord& record) {
   put<std::int32_t>(payload, record.replicate);
   put<std::uint64_t>(payload, record.events);
   put<std::int64_t>(payload, path.rows());
+  // Several populations: their count, negated, before n (one population: n alone, as before).
+  if (path.populations() > 1) put<std::int64_t>(payload, -path.populations());
   put<std::int64_t>(payload, n);
   for (Index row = 0; row < path.rows(); ++row) {
     put<double>(payload, path.time(row));
     for (Index i = 0; i < n; ++i) put<double>(payload, path.x(row)[i]);
     for (Index i = 0; i < n; ++i) put<double>(payload, path.y(row)[i]);
-    put<double>(payload, path.lambda(row));
+    for (int q = 0; q < path.populations(); ++q) put<double>(payload, path.lambda(row, q));
   }
   return payload;
 }
@@ -55,18 +57,26 @@ bool decode_payload(std::string_view payload, ReplicateRecord& record) {
   record.replicate = take<std::int32_t>(payload, at);
   record.events = take<std::uint64_t>(payload, at);
   const auto rows = take<std::int64_t>(payload, at);
-  const auto n = take<std::int64_t>(payload, at);
+  auto n = take<std::int64_t>(payload, at);
+  std::int64_t populations = 1;
+  if (n < 0) {
+    populations = -n;
+    if (payload.size() - at < sizeof(std::int64_t) || populations > (1 << 20)) return false;
+    n = take<std::int64_t>(payload, at);
+  }
   if (rows < 0 || n < 1 || n > (1 << 20)) return false;
-  const auto row_bytes = static_cast<std::size_t>(2 * n + 2) * sizeof(double);
+  const auto row_bytes = static_cast<std::size_t>(2 * n + 1 + populations) * sizeof(double);
   if ((payload.size() - at) != static_cast<std::size_t>(rows) * row_bytes) return false;
-  record.path = Trajectory(n);
+  record.path = Trajectory(n, static_cast<int>(populations));
   record.path.reserve(rows);
   Vector x(n), y(n);
+  std::vector<double> lambda(static_cast<std::size_t>(populations));
   for (std::int64_t row = 0; row < rows; ++row) {
     const double t = take<double>(payload, at);
     for (Index i = 0; i < n; ++i) x[i] = take<double>(payload, at);
     for (Index i = 0; i < n; ++i) y[i] = take<double>(payload, at);
-    record.path.append(t, x, y, take<double>(payload, at));
+    for (double& l : lambda) l = take<double>(payload, at);
+    record.path.append(t, x, y, lambda.data());
   }
   return true;
 }

@@ -16,7 +16,6 @@ bool same_value(double a, double b) {
 ReplicateStore::ReplicateStore(int replicates)
     : replicates_(replicates),
       allocated_(std::make_unique<std::once_flag>()),
-      lambda_changes_(static_cast<std::size_t>(replicates)),
       stored_(static_cast<std::size_t>(replicates), 0) {}
 
 std::size_t ReplicateStore::bytes_needed(int replicates, Index rows, Index strategies) {
@@ -27,13 +26,15 @@ std::size_t ReplicateStore::bytes_needed(int replicates, Index rows, Index strat
 void ReplicateStore::allocate_for(const Trajectory& path) {
   rows_ = path.rows();
   n_ = path.strategies();
+  populations_ = path.populations();
+  lambda_changes_.assign(static_cast<std::size_t>(replicates_) * populations_, {});
   times_.resize(static_cast<std::size_t>(rows_));
   for (Index r = 0; r < rows_; ++r) times_[static_cast<std::size_t>(r)] = path.time(r);
   values_.assign(static_cast<std::size_t>(rows_) * replicates_ * 2 * n_, 0.0);
 }
 
 void ReplicateStore::check_grid(const Trajectory& path) const {
-  if (path.rows() != rows_ || path.strategies() != n_)
+  if (path.rows() != rows_ || path.strategies() != n_ || path.populations() != populations_)
     throw RuntimeFailure("ensemble: replicates disagree on the output grid (" +
                          std::to_string(path.rows()) + " rows of " +
                          std::to_string(path.strategies()) + " strategies, expected " +
@@ -56,7 +57,6 @@ void ReplicateStore::put(int replicate, const Trajectory& path) {
   check_grid(path);
   auto& seen = stored_[static_cast<std::size_t>(replicate)];
   if (seen) throw RuntimeFailure("ensemble: replicate " + std::to_string(replicate) + " twice");
-  auto& changes = lambda_changes_[static_cast<std::size_t>(replicate)];
   for (Index row = 0; row < rows_; ++row) {
     double* out =
         values_.data() + (static_cast<std::size_t>(row) * replicates_ + replicate) * 2 * n_;
@@ -64,9 +64,12 @@ void ReplicateStore::put(int replicate, const Trajectory& path) {
     const auto y = path.y(row);
     std::copy(x.data(), x.data() + n_, out);
     std::copy(y.data(), y.data() + n_, out + n_);
-    const double lambda = path.lambda(row);
-    if (changes.empty() || !same_value(changes.back().second, lambda))
-      changes.emplace_back(row, lambda);
+    for (int q = 0; q < populations_; ++q) {
+      auto& changes = changes_of(replicate, q);
+      const double lambda = path.lambda(row, q);
+      if (changes.empty() || !same_value(changes.back().second, lambda))
+        changes.emplace_back(row, lambda);
+    }
   }
   seen = 1;
 }
@@ -75,8 +78,9 @@ bool ReplicateStore::complete() const {
   return std::all_of(stored_.begin(), stored_.end(), [](char s) { return s != 0; });
 }
 
-double ReplicateStore::lambda(int replicate, Index row) const {
-  const auto& changes = lambda_changes_[static_cast<std::size_t>(replicate)];
+double ReplicateStore::lambda(int replicate, Index row, int population) const {
+  const auto& changes = lambda_changes_[static_cast<std::size_t>(replicate) * populations_ +
+                                        static_cast<std::size_t>(population)];
   const auto after = std::upper_bound(changes.begin(), changes.end(), row,
                                       [](Index r, const auto& change) { return r < change.first; });
   return std::prev(after)->second;
@@ -86,7 +90,15 @@ void ReplicateStore::append_row_to(int replicate, Index row, Trajectory& out, Ve
                                    Vector& y_buf) const {
   x_buf = Eigen::Map<const Vector>(x(replicate, row), n_);
   y_buf = Eigen::Map<const Vector>(y(replicate, row), n_);
-  out.append(time(row), x_buf, y_buf, lambda(replicate, row));
+  double lambdas[kMaxLambdaColumns];
+  std::vector<double> many;
+  double* rates = lambdas;
+  if (populations_ > kMaxLambdaColumns) {
+    many.resize(static_cast<std::size_t>(populations_));
+    rates = many.data();
+  }
+  for (int q = 0; q < populations_; ++q) rates[q] = lambda(replicate, row, q);
+  out.append(time(row), x_buf, y_buf, rates);
 }
 
 std::size_t ReplicateStore::bytes() const {

@@ -27,10 +27,9 @@ double compensated_sum(const std::vector<double>& values) {
 
 // Quantities of one row for every replicate: out[r * Q + q].
 void row_quantities(const ReplicateStore& store, Index row, const QuantityContext& context,
-                    std::vector<double>& out) {
+                    std::size_t q, std::vector<double>& out) {
   const Index n = store.strategies();
-  const auto q = static_cast<std::size_t>(2 * n + 4);
-  Trajectory slice(n);
+  Trajectory slice(n, store.populations());
   slice.reserve(store.replicates());
   Vector x(n), y(n);
   for (int r = 0; r < store.replicates(); ++r) store.append_row_to(r, row, slice, x, y);
@@ -86,7 +85,7 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
                                        int threads) {
   EnsembleStatistics result;
   result.times = store.times();
-  result.quantities = trajectory_quantities(store.strategies());
+  result.quantities = trajectory_quantities(context, store.strategies());
   result.replicates = store.replicates();
   const std::size_t q = result.quantities.size();
   const auto replicates = static_cast<std::size_t>(store.replicates());
@@ -97,7 +96,7 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
                       [&](const tbb::blocked_range<Index>& rows) {
                         std::vector<double> all, column(replicates);
                         for (Index row = rows.begin(); row != rows.end(); ++row) {
-                          row_quantities(store, row, context, all);
+                          row_quantities(store, row, context, q, all);
                           for (std::size_t k = 0; k < q; ++k) {
                             for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
                             result.cells[static_cast<std::size_t>(row) * q + k] = summarize(column);

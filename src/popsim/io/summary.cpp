@@ -28,7 +28,7 @@ nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityCont
   nlohmann::ordered_json row = nlohmann::ordered_json::object();
   if (path.rows() == 0) return row;
   const Index last = path.rows() - 1;
-  const auto names = trajectory_quantities(path.strategies());
+  const auto names = trajectory_quantities(context, path.strategies());
   std::vector<double> values(names.size());
   trajectory_quantities_row(path, last, context, values.data());
   row["t"] = path.time(last);

@@ -12,7 +12,7 @@ std::string format_number(double value) {
 }
 
 std::string trajectory_csv(const Trajectory& path, const QuantityContext& context) {
-  const auto names = trajectory_quantities(path.strategies());
+  const auto names = trajectory_quantities(context, path.strategies());
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out), "t,{}\n", fmt::join(names, ","));
   std::vector<double> row(names.size());

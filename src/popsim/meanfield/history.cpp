@@ -60,8 +60,8 @@ void FluxHistory::append(Time t0, Time t1, const StepFluxes& f) {
   const double h = t1 - t0;
   double* out = profiles_.data() + at * stride_;
   for (Index k = 0; k < pairs_.delayed(); ++k, out += kStride) {
-    fit_profile(f.rate * f.start[k], f.rate * f.third[k], f.rate * f.two_thirds[k],
-                f.rate * f.end[k], f.mass[k] / h, out);
+    fit_profile(f.rate[k] * f.start[k], f.rate[k] * f.third[k], f.rate[k] * f.two_thirds[k],
+                f.rate[k] * f.end[k], f.mass[k] / h, out);
     out[5] = f.mass[k];
   }
 }

@@ -50,11 +50,14 @@ std::vector<double> delay_sums(const std::vector<double>& delays, int min_terms,
   return out;
 }
 
-KernelSetup::KernelSetup(const Protocol& protocol, const Delays& delays,
-                         const MeanfieldOptions& options)
+KernelSetup::KernelSetup(std::vector<SwitchingFunction> switches_, const Delays& delays,
+                         Layout layout_, const MeanfieldOptions& options)
     : pairs(delays),
+      layout(std::move(layout_)),
       tol(tolerances(options, delays.max())),
-      switches(switching_functions(protocol, delays.size())) {
+      switches(std::move(switches_)) {
+  for (Index k = 0; k < pairs.size(); ++k)
+    pair_population.push_back(layout.population_of(pairs[k].from));
   const int order = options.breakpoint_order;
   const std::vector<double>& all = pairs.distinct_delays();
   // A jump of the flux (t = 0, a rate change) makes x' jump one delay later, x'' two, ...

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "popsim/analysis/rate_policy.hpp"
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/parameters.hpp"
 #include "popsim/meanfield/detail/kernel.hpp"
+#include "popsim/meanfield/detail/switching.hpp"
 #include "popsim/meanfield/solver.hpp"
+#include "popsim/model/block_protocols.hpp"
 
 namespace popsim {
 namespace {
@@ -82,21 +84,40 @@ void check_input(const Game& game, const Delays& delays, const Vector& x0,
 
 }  // namespace
 
-MeanfieldStats integrate_meanfield(const Game& game, const Protocol& protocol, const Delays& delays,
-                                   const Vector& x0, RatePolicy& policy,
+MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
                                    const MeanfieldOptions& options, SampleSink observer) {
+  const Game game = flat_game(problem);
+  const Delays delays = flat_delays(problem);
+  const Vector x0 = flat_initial_state(problem);
   check_input(game, delays, x0, options);
-  const meanfield_detail::KernelSetup setup(protocol, delays, options);
-  // The one runtime dispatch: from here on the game and protocol types are static.
+  // The one runtime dispatch: from here on the game and protocol types are static. Several
+  // populations run their protocols block by block (BlockProtocols).
+  if (problem.population_count() == 1) {
+    const Protocol& protocol = problem.populations.front().protocol;
+    const meanfield_detail::KernelSetup setup(switching_functions(protocol, game.size()), delays,
+                                              problem.layout(), options);
+    return std::visit(
+        [&](const auto& g, const auto& p) {
+          using GameT = std::decay_t<decltype(g)>;
+          using ProtocolT = std::decay_t<decltype(p)>;
+          meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, rates, options,
+                                                            observer);
+          return kernel.run();
+        },
+        game.model(), protocol.model());
+  }
+  std::vector<Protocol> protocols;
+  for (const Population& population : problem.populations) protocols.push_back(population.protocol);
+  const BlockProtocols blocks(problem.layout(), std::move(protocols));
+  const meanfield_detail::KernelSetup setup(blocks.switching_functions(), delays, problem.layout(),
+                                            options);
   return std::visit(
-      [&](const auto& g, const auto& p) {
-        using GameT = std::decay_t<decltype(g)>;
-        using ProtocolT = std::decay_t<decltype(p)>;
-        meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, policy, options,
-                                                          observer);
+      [&](const auto& g) {
+        meanfield_detail::Kernel<std::decay_t<decltype(g)>, BlockProtocols> kernel(
+            g, blocks, setup, x0, rates, options, observer);
         return kernel.run();
       },
-      game.model(), protocol.model());
+      game.model());
 }
 
 MeanfieldOptions meanfield_options(const Problem& problem, const MeanfieldSpec& spec) {
@@ -113,7 +134,7 @@ void check_meanfield(const Problem& problem, const MeanfieldSpec& spec, Violatio
   if (out.size() > before) return;
   if (spec.step > problem.time.output_step)
     out.push_back({"meanfield.step", "must not exceed time.output_step"});
-  check_steps(spec.step, problem.delays, problem.time.horizon, out);
+  check_steps(spec.step, flat_delays(problem), problem.time.horizon, out);
 }
 
 MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldSpec& spec) {
@@ -125,15 +146,18 @@ MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldSpec& spe
 }
 
 MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& options) {
-  RatePolicy policy = make_rate_policy(problem);
+  RateControl rates(problem);
   MeanfieldResult result;
-  result.path = Trajectory(problem.strategies());
+  result.path = Trajectory(problem.strategies(), problem.population_count());
   result.path.reserve(static_cast<Index>(options.horizon / options.output_step) + 2);
-  auto record = [&](const MeanfieldSample& s) { result.path.append(s.t, s.x, s.y_to, s.lambda); };
-  result.stats = integrate_meanfield(problem.game, problem.protocol, problem.delays, problem.x0,
-                                     policy, options, record);
+  auto record = [&](const MeanfieldSample& s) {
+    result.path.append(s.t, s.x, s.y_to, s.lambda.data());
+  };
+  result.stats = integrate_meanfield(problem, rates, options, record);
   result.steps = result.stats.steps;
-  result.lambda_updates = policy.updates();
+  for (int q = 0; q < problem.population_count(); ++q)
+    result.rate_updates.push_back(rates.updates(q));
+  result.lambda_updates = result.rate_updates.front();
   return result;
 }
 

@@ -5,19 +5,40 @@
 
 namespace popsim {
 
+void CongestionGame::loads(const Vector& x, Vector& load) const {
+  if (resource.empty()) {
+    load = x;
+    return;
+  }
+  Vector per_resource = Vector::Zero(size());
+  for (Index i = 0; i < size(); ++i) per_resource[resource_of(i)] += x[i];
+  load.resize(size());
+  for (Index i = 0; i < size(); ++i) load[i] = per_resource[resource_of(i)];
+}
+
 void CongestionGame::payoff(const Vector& x, Vector& p) const {
   p.resize(size());
+  if (resource.empty()) {
+    for (Index i = 0; i < size(); ++i)
+      p[i] = -(alpha[i] + beta[i] * std::pow(std::max(x[i], 0.0), exponent));
+    return;
+  }
+  Vector load;
+  loads(x, load);
   for (Index i = 0; i < size(); ++i)
-    p[i] = -(alpha[i] + beta[i] * std::pow(std::max(x[i], 0.0), exponent));
+    p[i] = -(alpha[i] + beta[i] * std::pow(std::max(load[i], 0.0), exponent));
 }
 
 Matrix CongestionGame::jacobian(const Vector& x) const {
   Matrix J = Matrix::Zero(size(), size());
+  Vector load;
+  loads(x, load);
   for (Index i = 0; i < size(); ++i) {
     // d/dx x^e = e x^(e-1); written so that exponent == 1 gives beta exactly, also at x = 0.
     const double slope =
-        exponent == 1.0 ? 1.0 : exponent * std::pow(std::max(x[i], 0.0), exponent - 1.0);
-    J(i, i) = -beta[i] * slope;
+        exponent == 1.0 ? 1.0 : exponent * std::pow(std::max(load[i], 0.0), exponent - 1.0);
+    for (Index k = 0; k < size(); ++k)
+      if (resource_of(k) == resource_of(i)) J(i, k) = -beta[i] * slope;
   }
   return J;
 }
@@ -35,8 +56,15 @@ Game Game::matrix(Matrix A, Vector c) {
   return Game("matrix", LinearGame{std::move(A), std::move(c)});
 }
 
-Game Game::congestion(Vector alpha, Vector beta, double exponent) {
-  return Game("congestion", CongestionGame{std::move(alpha), std::move(beta), exponent});
+Game Game::congestion(Vector alpha, Vector beta, double exponent, std::vector<Index> resource) {
+  return Game("congestion",
+              CongestionGame{std::move(alpha), std::move(beta), exponent, std::move(resource)});
+}
+
+Index Game::resources() const {
+  const auto* g = std::get_if<CongestionGame>(&model_);
+  if (g == nullptr || g->resource.empty()) return size();
+  return *std::max_element(g->resource.begin(), g->resource.end()) + 1;
 }
 
 Index Game::size() const {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string>
 
 #include "popsim/core/parameters.hpp"
 
@@ -58,17 +59,18 @@ bool check_game(const Game& game, Violations& out) {
   return out.size() == before;
 }
 
-void check_delays(const Delays& delays, Index n, Violations& out) {
+void check_delays(const Delays& delays, Index n, const std::string& prefix, Violations& out) {
   const Matrix& d = delays.d;
   if (d.rows() != n || d.cols() != n) {
-    out.push_back({"delays.d", fmt::format("must be {} x {} (one row and column per strategy), "
-                                           "got {} x {}",
-                                           n, n, d.rows(), d.cols())});
+    out.push_back(
+        {prefix + "delays.d", fmt::format("must be {} x {} (one row and column per strategy), "
+                                          "got {} x {}",
+                                          n, n, d.rows(), d.cols())});
     return;
   }
   for (Index j = 0; j < n; ++j)
     for (Index i = 0; i < n; ++i) {
-      const std::string key = fmt::format("delays.d[{}][{}]", j, i);
+      const std::string key = fmt::format("{}delays.d[{}][{}]", prefix, j, i);
       if (!std::isfinite(d(j, i)) || d(j, i) > kMaxMagnitude)
         out.push_back({key, fmt::format("must be a finite number, got {}", d(j, i))});
       else if (d(j, i) < 0.0)
@@ -78,18 +80,18 @@ void check_delays(const Delays& delays, Index n, Violations& out) {
     }
 }
 
-void check_initial(const Vector& x, Index n, Violations& out) {
+void check_initial(const Vector& x, Index n, const std::string& prefix, Violations& out) {
+  const std::string key = prefix + "initial.x";
   if (x.size() != n)
-    out.push_back(
-        {"initial.x", fmt::format("needs {} entries (one per strategy), got {}", n, x.size())});
+    out.push_back({key, fmt::format("needs {} entries (one per strategy), got {}", n, x.size())});
   else if (!x.allFinite())
-    out.push_back({"initial.x", "entries must be finite"});
+    out.push_back({key, "entries must be finite"});
   else if (!(x.array() >= 0.0).all())
-    out.push_back({"initial.x", "entries must be >= 0"});
+    out.push_back({key, "entries must be >= 0"});
   else if (!(std::abs(x.sum() - 1.0) <= 1e-9))
-    out.push_back({"initial.x", fmt::format("must lie on the simplex (sum to 1 within 1e-9), "
-                                            "sums to {}",
-                                            x.sum())});
+    out.push_back({key, fmt::format("must lie on the simplex (sum to 1 within 1e-9), "
+                                    "sums to {}",
+                                    x.sum())});
 }
 
 void check_time(const TimeSpec& time, Violations& out) {
@@ -101,15 +103,141 @@ void check_time(const TimeSpec& time, Violations& out) {
     out.push_back({"time.output_step", "must not exceed time.horizon"});
 }
 
+// The populations' sizes against the game (the blocks must cover its strategies, or each
+// population must have all of them when they share it) and their masses.
+bool check_populations(const Problem& problem, Violations& out) {
+  const std::size_t before = out.size();
+  if (problem.populations.empty()) {
+    out.push_back({"population", "a problem needs at least one population"});
+    return false;
+  }
+  double masses = 0.0;
+  Index strategies = 0;
+  for (int p = 0; p < problem.population_count(); ++p) {
+    const Population& population = problem.populations[static_cast<std::size_t>(p)];
+    const std::string prefix = population_prefix(problem, p);
+    if (problem.size_of(p) < 1)
+      out.push_back(
+          {prefix + "strategies",
+           fmt::format("a population needs at least one strategy, got {}", problem.size_of(p))});
+    if (!(population.mass > 0.0 && population.mass <= 1.0))
+      out.push_back(
+          {prefix + "mass", fmt::format("must satisfy 0 < mass <= 1, got {}", population.mass)});
+    if (!(population.kappa > 0.0 && std::isfinite(population.kappa)))
+      out.push_back({prefix + "kappa", fmt::format("must be > 0, got {}", population.kappa)});
+    masses += population.mass;
+    strategies += problem.size_of(p);
+  }
+  if (out.size() == before && !(std::abs(masses - 1.0) <= 1e-9))
+    out.push_back({population_prefix(problem, 0) + "mass",
+                   fmt::format("the populations' masses must sum to 1, they sum to {}", masses)});
+  const Index n = problem.game.size();
+  if (problem.coupling == Coupling::kBlocks && out.size() == before && strategies != n)
+    out.push_back({population_prefix(problem, 0) + "strategies",
+                   fmt::format("the populations have {} strategies in all; the game has {} (one "
+                               "block of strategies per population)",
+                               strategies, n)});
+  if (problem.coupling == Coupling::kShared)
+    for (int p = 0; p < problem.population_count(); ++p)
+      if (problem.size_of(p) != n)
+        out.push_back({population_prefix(problem, p) + "strategies",
+                       fmt::format("populations sharing the game need its {} strategies, got {}", n,
+                                   problem.size_of(p))});
+  return out.size() == before;
+}
+
+void check_population(const Problem& problem, int p, Violations& out) {
+  const Population& population = problem.populations[static_cast<std::size_t>(p)];
+  const std::string prefix = population_prefix(problem, p);
+  std::visit([&](const auto& m) { check_ranges(m, prefix + "protocol", out); },
+             population.protocol.model());
+  check_delays(population.delays, problem.size_of(p), prefix, out);
+  check_initial(population.x0, problem.size_of(p), prefix, out);
+  check_rate_spec(population.rate, prefix + "rate", out);
+}
+
 }  // namespace
+
+Index Problem::size_of(int population) const {
+  const Index given = populations[static_cast<std::size_t>(population)].strategies;
+  return given != 0 ? given : game.size();
+}
+
+Layout Problem::layout() const {
+  std::vector<Index> sizes;
+  for (int q = 0; q < population_count(); ++q) sizes.push_back(size_of(q));
+  return Layout(sizes);
+}
+
+Index Problem::strategies() const {
+  if (coupling == Coupling::kBlocks) return game.size();
+  return game.size() * static_cast<Index>(populations.size());
+}
+
+std::string population_prefix(const Problem& problem, int population) {
+  if (problem.populations.size() == 1 && problem.populations.front().name.empty()) return "";
+  return fmt::format("population[{}].", population + 1);
+}
+
+Game flat_game(const Problem& problem) {
+  if (problem.coupling == Coupling::kBlocks || problem.populations.size() == 1) return problem.game;
+  const Index n = problem.game.size();
+  const Index P = static_cast<Index>(problem.populations.size());
+  if (const auto* linear = std::get_if<LinearGame>(&problem.game.model())) {
+    Matrix A(n * P, n * P);
+    Vector c(n * P);
+    for (Index p = 0; p < P; ++p) {
+      c.segment(p * n, n) = linear->c;
+      for (Index q = 0; q < P; ++q) A.block(p * n, q * n, n, n) = linear->A;
+    }
+    return Game::matrix(std::move(A), std::move(c));
+  }
+  const auto& congestion = std::get<CongestionGame>(problem.game.model());
+  Vector alpha(n * P), beta(n * P);
+  std::vector<Index> resource(static_cast<std::size_t>(n * P));
+  for (Index p = 0; p < P; ++p)
+    for (Index i = 0; i < n; ++i) {
+      alpha[p * n + i] = congestion.alpha[i];
+      beta[p * n + i] = congestion.beta[i];
+      resource[static_cast<std::size_t>(p * n + i)] = congestion.resource_of(i);
+    }
+  return Game::congestion(std::move(alpha), std::move(beta), congestion.exponent,
+                          std::move(resource));
+}
+
+Delays flat_delays(const Problem& problem) {
+  if (problem.populations.size() == 1) return problem.populations.front().delays;
+  const Layout layout = problem.layout();
+  const Index n = layout.strategies();
+  Delays flat{Matrix::Zero(n, n), std::vector<char>(static_cast<std::size_t>(n * n), 1)};
+  for (int p = 0; p < layout.populations(); ++p) {
+    const Block& b = layout.block(p);
+    const Delays& own = problem.populations[static_cast<std::size_t>(p)].delays;
+    flat.d.block(b.offset, b.offset, b.size, b.size) = own.d;
+    for (Index j = 0; j < b.size; ++j)
+      for (Index i = 0; i < b.size; ++i)
+        flat.forbidden[static_cast<std::size_t>((b.offset + j) * n + b.offset + i)] =
+            own.allowed(j, i) ? 0 : 1;
+  }
+  return flat;
+}
+
+Vector flat_initial_state(const Problem& problem) {
+  if (problem.populations.size() == 1) return problem.populations.front().x0;
+  const Layout layout = problem.layout();
+  Vector x(layout.strategies());
+  for (int p = 0; p < layout.populations(); ++p) {
+    const Population& population = problem.populations[static_cast<std::size_t>(p)];
+    x.segment(layout.block(p).offset, layout.block(p).size) = population.mass * population.x0;
+  }
+  return x;
+}
 
 void check_problem_structure(const Problem& problem, Violations& out) {
   if (!check_game(problem.game, out)) return;
-  const Index n = problem.strategies();
-  std::visit([&](const auto& m) { check_ranges(m, "protocol", out); }, problem.protocol.model());
-  check_delays(problem.delays, n, out);
-  check_initial(problem.x0, n, out);
-  check_rate_spec(problem.rate, out);
+  if (!check_populations(problem, out)) return;
+  for (int p = 0; p < problem.population_count(); ++p) check_population(problem, p, out);
+  if (problem.shared_rate) check_rate_spec(*problem.shared_rate, "rate", out);
   check_time(problem.time, out);
 }
 

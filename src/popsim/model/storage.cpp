@@ -44,4 +44,35 @@ Vector smith_vector_field(const Vector& x, const Vector& p, double rho) {
   return v;
 }
 
+double observed_storage(const Observation& obs, double rho) {
+  if (obs.layout == nullptr) return smith_storage(obs.x, obs.p, rho);
+  double total = 0.0;
+  for (int q = 0; q < obs.layout->populations(); ++q) {
+    const Block& b = obs.layout->block(q);
+    total += smith_storage(obs.x.segment(b.offset, b.size), obs.p.segment(b.offset, b.size), rho);
+  }
+  return total;
+}
+
+Vector observed_storage_gradient(const Observation& obs, double rho) {
+  if (obs.layout == nullptr) return smith_storage_gradient(obs.p, rho);
+  Vector g(obs.p.size());
+  for (int q = 0; q < obs.layout->populations(); ++q) {
+    const Block& b = obs.layout->block(q);
+    g.segment(b.offset, b.size) = smith_storage_gradient(obs.p.segment(b.offset, b.size), rho);
+  }
+  return g;
+}
+
+Vector observed_vector_field(const Observation& obs, double rho) {
+  if (obs.layout == nullptr) return smith_vector_field(obs.x, obs.p, rho);
+  Vector v(obs.p.size());
+  for (int q = 0; q < obs.layout->populations(); ++q) {
+    const Block& b = obs.layout->block(q);
+    v.segment(b.offset, b.size) =
+        smith_vector_field(obs.x.segment(b.offset, b.size), obs.p.segment(b.offset, b.size), rho);
+  }
+  return v;
+}
+
 }  // namespace popsim

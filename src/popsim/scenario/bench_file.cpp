@@ -182,7 +182,9 @@ BenchSpec load_bench(const std::string& path) {
     for (auto& [name, section] : policies) {
       BenchCase c{game.scenario.name, name, game.scenario, game.scenario.meanfield,
                   game.scenario.agents};
-      c.problem.rate = detail::read_rate_section(section);
+      // The policy governs every population of the game (each its own instance).
+      const RateSpec rate = detail::read_rate_section(section);
+      for (Population& population : c.problem.populations) population.rate = rate;
       check_policy(c.problem, section);
       spec.cases.push_back(std::move(c));
     }

@@ -29,32 +29,62 @@ namespace {
 
 using detail::TomlSection;
 
-Game read_game(TomlSection s) {
+// Congestion with one row of alpha and beta per population: the flat game of every
+// population's strategies, strategy i of each on task i.
+Game read_shared_tasks(TomlSection& s) {
+  const auto alpha = s.matrix("alpha");
+  const auto beta = s.matrix("beta");
+  if (!alpha) s.fail("alpha", "is required for kind = \"congestion\": one row per population");
+  if (!beta) s.fail("beta", "is required for kind = \"congestion\": one row per population");
+  s.require(alpha->rows() == beta->rows() && alpha->cols() == beta->cols(), "beta",
+            fmt::format("must have the shape of alpha ({} x {}), got {} x {}", alpha->rows(),
+                        alpha->cols(), beta->rows(), beta->cols()));
+  const double exponent = s.number("exponent", 1.0);
+  s.reject_unread("kind, alpha, beta, exponent, coupling");
+  const Index tasks = alpha->cols(), P = alpha->rows();
+  Vector a(P * tasks), b(P * tasks);
+  std::vector<Index> resource;
+  for (Index p = 0; p < P; ++p)
+    for (Index i = 0; i < tasks; ++i) {
+      a[p * tasks + i] = (*alpha)(p, i);
+      b[p * tasks + i] = (*beta)(p, i);
+      resource.push_back(i);
+    }
+  return Game::congestion(std::move(a), std::move(b), exponent, std::move(resource));
+}
+
+Game read_game(TomlSection s, std::optional<std::string>& coupling) {
   if (!s.present())
     throw InputError(
         s.where(), "the [game] section is required (kind = \"rps\" | \"matrix\" | \"congestion\")");
   const auto kind = s.optional_string("kind");
   if (!kind) s.fail("kind", "is required: \"rps\", \"matrix\" or \"congestion\"");
+  coupling = s.optional_string("coupling");
+  if (coupling && *coupling != "shared" && *coupling != "blocks")
+    s.fail("coupling", fmt::format("unknown coupling '{}' (allowed: shared, blocks)", *coupling));
   if (*kind == "rps") {
     const double a = s.positive("a", 1.0);
     const double b = s.positive("b", 2.0);
-    s.reject_unread("kind, a, b");
+    s.reject_unread("kind, a, b, coupling");
     return Game::rps(a, b);
   }
   if (*kind == "matrix") {
     const auto A = s.matrix("A");
     if (!A) s.fail("A", "is required for kind = \"matrix\": an n x n array of rows");
     const Vector c = s.vector("c").value_or(Vector::Zero(A->rows()));
-    s.reject_unread("kind, A, c");
+    s.reject_unread("kind, A, c, coupling");
     return Game::matrix(*A, c);
   }
   if (*kind == "congestion") {
+    // One row of alpha and beta per population: the populations share the tasks, each at its
+    // own costs (strategy i of every population is task i).
+    if (s.holds_rows("alpha") || s.holds_rows("beta")) return read_shared_tasks(s);
     const auto alpha = s.vector("alpha");
     const auto beta = s.vector("beta");
     if (!alpha) s.fail("alpha", "is required for kind = \"congestion\": one number per strategy");
     if (!beta) s.fail("beta", "is required for kind = \"congestion\": one number per strategy");
     const double exponent = s.number("exponent", 1.0);
-    s.reject_unread("kind, alpha, beta, exponent");
+    s.reject_unread("kind, alpha, beta, exponent, coupling");
     return Game::congestion(*alpha, *beta, exponent);
   }
   s.fail("kind", fmt::format("unknown game '{}' (allowed: rps, matrix, congestion)", *kind));
@@ -70,11 +100,11 @@ Protocol read_protocol(TomlSection s) {
 }
 
 // The kinds other than "matrix" give the delay matrix through one key; check_scenario's key
-// path delays.d is reported against that key (an alias).
-Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin) {
+// path <prefix>delays.d is reported against that key (an alias).
+Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin, const std::string& prefix) {
   const std::string kind = s.string("kind", "abs_diff");
   const auto alias = [&](const char* key) {
-    origin.aliases["delays.d"] = "delays." + std::string(key);
+    origin.aliases[prefix + "delays.d"] = s.prefix() + "." + std::string(key);
   };
   if (kind == "abs_diff") {
     const double scale = s.non_negative("scale", 1.0);
@@ -160,6 +190,85 @@ ValidateSpec read_validate(TomlSection s) {
   return v;
 }
 
+// A population's section: its own table (population.<key>) when it has one, else the file's.
+TomlSection own_or_file(TomlSection& population, TomlSection& root, const std::string& key,
+                        ScenarioOrigin& origin) {
+  if (population.has(key)) return population.section(key);
+  origin.aliases[population.prefix() + "." + key] = key;
+  return root.section(key);
+}
+
+// The populations of the file's [[population]] tables (none: one population of the file's
+// sections); sets the coupling, and agents.N when the populations are given as agent counts.
+void read_populations(TomlSection& root, const toml::table& table, const detail::TomlSource& source,
+                      const std::optional<std::string>& coupling, Scenario& sc) {
+  const toml::node* node = table.get("population");
+  root.claim("population");
+  const toml::array* array = node != nullptr ? node->as_array() : nullptr;
+  if (node != nullptr && (array == nullptr || array->empty() || !array->is_array_of_tables()))
+    root.fail("population", "expected one or more [[population]] tables");
+  const Index n = sc.game.size();
+  if (array == nullptr) {
+    Population& p = sc.populations.front();
+    p.protocol = read_protocol(root.section("protocol"));
+    p.delays = read_delays(root.section("delays"), n, sc.origin, "");
+    p.x0 = read_initial(root.section("initial"), n);
+    p.rate = detail::read_rate_section(root.section("rate"));
+    return;
+  }
+  const bool shared_tasks = sc.game.shares_resources();
+  if (shared_tasks) {
+    const Index rows = n / std::max<Index>(1, sc.game.resources());
+    root.section("game").require(
+        rows == static_cast<Index>(array->size()), "alpha",
+        fmt::format("has {} rows; give one per population ({})", rows, array->size()));
+  }
+  // Each population's strategies: the game's (shared), or a row's tasks (shared tasks).
+  const Index default_size = shared_tasks ? sc.game.resources() : n;
+  sc.populations.clear();
+  bool any_size = false, any_count = false, all_counts = true;
+  Count total = 0;
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    TomlSection s((*array)[k].as_table(), fmt::format("population[{}]", k + 1), source);
+    Population p;
+    p.name = s.string("name", std::to_string(k + 1));
+    any_size = any_size || s.has("strategies");
+    p.strategies = s.integer("strategies", default_size);
+    p.mass = s.number("mass", 1.0 / static_cast<double>(array->size()));
+    p.kappa = s.number("kappa", 1.0);
+    if (s.has("N")) {
+      s.require(!s.has("mass"), "N", "give mass or N, not both");
+      const long long count = s.integer("N", 0);
+      s.require(count >= 1 && count <= 1'000'000'000'000, "N",
+                fmt::format("must be a whole number in 1..10^12, got {}", count));
+      p.mass = static_cast<double>(count);  // normalised below
+      total += count;
+      any_count = true;
+    } else {
+      all_counts = false;
+    }
+    const Index size = p.strategies;
+    p.protocol = read_protocol(own_or_file(s, root, "protocol", sc.origin));
+    p.delays =
+        read_delays(own_or_file(s, root, "delays", sc.origin), size, sc.origin, s.prefix() + ".");
+    p.x0 = read_initial(own_or_file(s, root, "initial", sc.origin), size);
+    p.rate = detail::read_rate_section(own_or_file(s, root, "rate", sc.origin));
+    s.reject_unread("name, strategies, mass, N, kappa, protocol, delays, initial, rate");
+    sc.populations.push_back(std::move(p));
+  }
+  if (any_count) {
+    if (!all_counts) root.fail("population", "give N for every population or for none (then mass)");
+    for (Population& p : sc.populations) p.mass /= static_cast<double>(total);
+    TomlSection agents = root.section("agents");
+    agents.require(
+        !agents.has("N") || agents.integer("N", total) == total, "N",
+        fmt::format("the populations' N sum to {}; leave agents.N out or give that", total));
+    sc.agents.N = total;
+  }
+  const bool shared = coupling ? *coupling == "shared" : !any_size && !shared_tasks;
+  sc.coupling = shared ? Coupling::kShared : Coupling::kBlocks;
+}
+
 Scenario read_scenario(const toml::table& table, const std::string& path,
                        const std::set<std::string>& overridden) {
   Scenario sc;
@@ -169,22 +278,21 @@ Scenario read_scenario(const toml::table& table, const std::string& path,
   const detail::TomlSource source{path, overridden, &sc.origin};
   TomlSection root(&table, "", source);
   sc.name = root.string("name", std::filesystem::path(path).stem().string());
-  sc.game = read_game(root.section("game"));
-  const Index n = sc.game.size();
-  sc.protocol = read_protocol(root.section("protocol"));
-  sc.delays = read_delays(root.section("delays"), n, sc.origin);
-  sc.x0 = read_initial(root.section("initial"), n);
-  sc.rate = detail::read_rate_section(root.section("rate"));
+  std::optional<std::string> coupling;
+  sc.game = read_game(root.section("game"), coupling);
   sc.time = read_time(root.section("time"));
   TomlSection meanfield = root.section("meanfield");
   sc.meanfield.step = meanfield.number("step", sc.meanfield.step);
   meanfield.reject_unread("step");
   sc.agents = read_agents(root.section("agents"));
+  read_populations(root, table, source, coupling, sc);
+  if (const toml::node* shared = table.get("shared_rate"); shared != nullptr)
+    sc.shared_rate = detail::read_rate_section(root.section("shared_rate"));
   sc.ensemble = read_ensemble(root.section("ensemble"));
   sc.validate = read_validate(root.section("validate"));
   root.reject_unread(
       "name, [game], [protocol], [delays], [initial], [rate], [time], [meanfield], [agents], "
-      "[ensemble], [validate]");
+      "[ensemble], [validate], [[population]], [shared_rate]");
   return sc;
 }
 
@@ -234,7 +342,7 @@ Scenario ScenarioDocument::read() const {
 Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) const {
   Scenario sc = read();
   require_valid(sc, uses, limits);
-  sc.x0 /= sc.x0.sum();
+  for (Population& p : sc.populations) p.x0 /= p.x0.sum();
   return sc;
 }
 

@@ -42,6 +42,12 @@ std::string TomlSection::dotted(const std::string& key) const {
   return prefix_.empty() ? key : prefix_ + "." + key;
 }
 
+bool TomlSection::holds_rows(const std::string& key) const {
+  const toml::node* node = table_ != nullptr ? table_->get(key) : nullptr;
+  const toml::array* array = node != nullptr ? node->as_array() : nullptr;
+  return array != nullptr && !array->empty() && (*array)[0].is_array();
+}
+
 bool TomlSection::has(const std::string& key) const {
   return table_ != nullptr && table_->contains(key);
 }

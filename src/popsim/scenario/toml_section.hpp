@@ -30,6 +30,12 @@ class TomlSection {
   TomlSection(const toml::table* table, std::string prefix, const TomlSource& source);
 
   bool present() const { return table_ != nullptr; }
+  const std::string& prefix() const { return prefix_; }
+  const toml::table* table() const { return table_; }
+  // The value at `key` is an array whose first element is an array (a matrix, not a vector).
+  bool holds_rows(const std::string& key) const;
+  // Marks `key` as read without reading it (a key another reader handles).
+  void claim(const std::string& key) { read_.insert(key); }
   bool has(const std::string& key) const;
 
   double number(const std::string& key, double fallback);

@@ -4,7 +4,7 @@
 // it, so a row is the state in force at its time; a control tick at the same time as an
 // output is applied first, so the row shows the rate in force from that time on.
 //
-// A simulator provides advance(limit) -> AgentEvent, resync(), set_lambda(l), lambda(),
+// A simulator provides advance(limit) -> AgentEvent, resync(), set_rates(RateControl),
 // counts(), in_transit(), in_transit_to(CountVector&) and population().
 #pragma once
 
@@ -16,6 +16,7 @@
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/model/problem.hpp"
 #include "popsim/model/rate/policy.hpp"
@@ -55,19 +56,38 @@ void shares_of(const Simulator& sim, Vector& x) {
 
 }  // namespace driver_detail
 
+namespace driver_detail {
+
+// Each population's share of all agents in transit: its strategies' counts in transit over N.
+inline void transit_by_population(const Layout& layout, const CountVector& transit_to,
+                                  double population, std::vector<double>& out) {
+  for (int q = 0; q < layout.populations(); ++q) {
+    const Block& b = layout.block(q);
+    Count sum = 0;
+    for (Index i = b.offset; i < b.offset + b.size; ++i) sum += transit_to[i];
+    out[static_cast<std::size_t>(q)] = static_cast<double>(sum) / population;
+  }
+}
+
+}  // namespace driver_detail
+
 template <class Simulator>
 SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const AgentSpec& agents,
-                             RatePolicy& policy, const SimulationOptions& options) {
+                             RateControl& rates, const SimulationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const Index n = problem.strategies();
+  const Game game = flat_game(problem);
+  const Layout layout = problem.layout();
+  const int populations = layout.populations();
   const TimeGrid outputs(problem.time.output_step, problem.time.horizon);
   const TimeGrid controls(agents.control_step, problem.time.horizon);
   const double population = static_cast<double>(sim.population());
   SimulationResult result;
-  result.path = Trajectory(n);
+  result.path = Trajectory(n, populations);
   result.path.reserve(outputs.points());
   Vector x(n), p(n), y(n);
   CountVector transit_to(n);
+  std::vector<double> transit(static_cast<std::size_t>(populations)), lambda(transit.size());
   std::int64_t next_output = 0, next_control = 0;
   while (next_output < outputs.points()) {
     const Time t_output = outputs.time(next_output);
@@ -80,19 +100,26 @@ SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const Agent
     sim.resync();
     driver_detail::shares_of(sim, x);
     if (t_control == t) {
-      problem.game.payoff(x, p);
-      const double in_transit = static_cast<double>(sim.in_transit()) / population;
-      if (policy.observe(Observation{t, x, p, in_transit})) sim.set_lambda(policy.lambda());
+      game.payoff(x, p);
+      if (populations == 1) {
+        transit[0] = static_cast<double>(sim.in_transit()) / population;
+      } else {
+        sim.in_transit_to(transit_to);
+        driver_detail::transit_by_population(layout, transit_to, population, transit);
+      }
+      if (rates.observe(t, x, p, transit.data())) sim.set_rates(rates);
       ++next_control;
     }
     if (t_output == t) {
       sim.in_transit_to(transit_to);
       for (Index i = 0; i < n; ++i) y[i] = static_cast<double>(transit_to[i]) / population;
-      result.path.append(t, x, y, sim.lambda());
+      for (int q = 0; q < populations; ++q) lambda[static_cast<std::size_t>(q)] = rates.lambda(q);
+      result.path.append(t, x, y, lambda.data());
       ++next_output;
     }
   }
-  result.lambda_updates = policy.updates();
+  for (int q = 0; q < populations; ++q) result.rate_updates.push_back(rates.updates(q));
+  result.lambda_updates = result.rate_updates.front();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

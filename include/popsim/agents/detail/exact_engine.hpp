@@ -23,13 +23,16 @@
 #include <variant>
 #include <vector>
 
+#include "popsim/agents/detail/block_rates.hpp"
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
+#include "popsim/model/block_protocols.hpp"
 #include "popsim/model/delays.hpp"
 #include "popsim/model/problem.hpp"
 
@@ -84,6 +87,16 @@ class ExactEngine {
 
   // The policy's new rate, in force from now on (the residual E carries over: exact).
   void set_lambda(double lambda) { lambda_ = lambda; }
+  // Every population's rate after the rate control changed one (several populations fold their
+  // rates into the kernel's weights: BlockRates).
+  void set_rates(const RateControl& rates) {
+    if constexpr (requires(Rates & r) { r.set_lambda(0, 0.0); }) {
+      for (int q = 0; q < rates.populations(); ++q) rates_.set_lambda(q, rates.lambda(q));
+      refresh_rates();
+    } else {
+      set_lambda(rates.lambda(0));
+    }
+  }
   // Recomputes payoffs and rates from the counts, discarding incremental rounding. Throws
   // RuntimeFailure when they are not finite (a NaN rate would silently stop all switching).
   void resync() {
@@ -215,25 +228,50 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
-// Builds the engine for the problem's game and protocol (the one std::visit; three strategies,
-// the paper's case, get a fixed-size engine) and calls f(engine); returns what f returns.
+// Builds the engine for the problem's game and protocols (the one std::visit; three strategies
+// of one population, the paper's case, get a fixed-size engine; several populations run their
+// kernels block by block: BlockRates) with the populations' rates `lambda`, and calls
+// f(engine); returns what f returns.
+template <class F>
+decltype(auto) with_exact_engine(const Problem& problem, const CountVector& initial,
+                                 const std::vector<double>& lambda, Engine& rng, F&& f) {
+  const Game game = flat_game(problem);
+  const Delays delays = flat_delays(problem);
+  if (problem.population_count() > 1) {
+    std::vector<Protocol> protocols;
+    for (const Population& population : problem.populations)
+      protocols.push_back(population.protocol);
+    const BlockProtocols blocks(problem.layout(), std::move(protocols));
+    return std::visit(
+        [&](const auto& g) -> decltype(auto) {
+          auto payoffs = make_payoff_kernel(g, initial.sum());
+          ExactEngine<decltype(payoffs), BlockRates> engine(payoffs, BlockRates(blocks, lambda),
+                                                            delays, initial, 1.0, rng);
+          return f(engine);
+        },
+        game.model());
+  }
+  return std::visit(
+      [&](const auto& g, const auto& protocol) -> decltype(auto) {
+        auto payoffs = make_payoff_kernel(g, initial.sum());
+        auto rates = make_rate_kernel(protocol, game.size());
+        using P = decltype(payoffs);
+        using R = decltype(rates);
+        if (game.size() == 3) {
+          ExactEngine<P, R, 3> engine(payoffs, rates, delays, initial, lambda.front(), rng);
+          return f(engine);
+        }
+        ExactEngine<P, R> engine(payoffs, rates, delays, initial, lambda.front(), rng);
+        return f(engine);
+      },
+      game.model(), problem.populations.front().protocol.model());
+}
+
+// One population at rate `lambda`.
 template <class F>
 decltype(auto) with_exact_engine(const Problem& problem, const CountVector& initial, double lambda,
                                  Engine& rng, F&& f) {
-  return std::visit(
-      [&](const auto& game, const auto& protocol) -> decltype(auto) {
-        auto payoffs = make_payoff_kernel(game, initial.sum());
-        auto rates = make_rate_kernel(protocol, problem.strategies());
-        using P = decltype(payoffs);
-        using R = decltype(rates);
-        if (problem.strategies() == 3) {
-          ExactEngine<P, R, 3> engine(payoffs, rates, problem.delays, initial, lambda, rng);
-          return f(engine);
-        }
-        ExactEngine<P, R> engine(payoffs, rates, problem.delays, initial, lambda, rng);
-        return f(engine);
-      },
-      problem.game.model(), problem.protocol.model());
+  return with_exact_engine(problem, initial, std::vector<double>{lambda}, rng, std::forward<F>(f));
 }
 
 }  // namespace popsim

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "popsim/core/types.hpp"
 #include "popsim/model/game.hpp"
@@ -55,15 +56,43 @@ class LinearPayoffs : public PayoffsFromCounts<LinearGame> {
   Matrix column_step_;  // A / N: the payoff change when one agent joins strategy k
 };
 
+// p_i depends on the load of its resource only: O(1) per event with one population (resource
+// i is strategy i), O(strategies sharing the resource) when populations share tasks.
 class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
  public:
-  using PayoffsFromCounts::PayoffsFromCounts;
-
-  void change(Index /*n*/, Index k, Count count, int /*delta*/) {
-    const double share = static_cast<double>(count) / population_;
-    const double load = game_.exponent == 1.0 ? share : std::pow(share, game_.exponent);
-    p_[k] = -(game_.alpha[k] + game_.beta[k] * load);
+  CongestionPayoffs(const CongestionGame& game, Count population)
+      : PayoffsFromCounts(game, population),
+        on_resource_(static_cast<std::size_t>(game.size())),
+        resource_count_(game.size()) {
+    for (Index i = 0; i < game.size(); ++i)
+      on_resource_[static_cast<std::size_t>(game.resource_of(i))].push_back(i);
   }
+
+  void reset(Index n, const Count* counts) {
+    PayoffsFromCounts::reset(n, counts);
+    resource_count_.setZero();
+    for (Index i = 0; i < n; ++i) resource_count_[game_.resource_of(i)] += counts[i];
+  }
+
+  void change(Index /*n*/, Index k, Count count, int delta) {
+    if (game_.resource.empty()) {
+      p_[k] = payoff(k, count);
+      return;
+    }
+    const Index r = game_.resource_of(k);
+    resource_count_[r] += delta;
+    for (Index i : on_resource_[static_cast<std::size_t>(r)]) p_[i] = payoff(i, resource_count_[r]);
+  }
+
+ private:
+  double payoff(Index i, Count load_count) const {
+    const double share = static_cast<double>(load_count) / population_;
+    const double load = game_.exponent == 1.0 ? share : std::pow(share, game_.exponent);
+    return -(game_.alpha[i] + game_.beta[i] * load);
+  }
+
+  std::vector<std::vector<Index>> on_resource_;  // the strategies of each resource
+  CountVector resource_count_;                   // agents in the game on each resource
 };
 
 inline LinearPayoffs make_payoff_kernel(const LinearGame& game, Count population) {

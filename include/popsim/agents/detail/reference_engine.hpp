@@ -12,24 +12,34 @@
 #include <vector>
 
 #include "popsim/agents/detail/event.hpp"
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
+#include "popsim/model/block_protocols.hpp"
 #include "popsim/model/problem.hpp"
 
 namespace popsim {
 
 class ReferenceEngine {
  public:
-  ReferenceEngine(const Problem& problem, const CountVector& initial, double lambda, Engine& rng);
+  // `lambda`: each population's rate.
+  ReferenceEngine(const Problem& problem, const CountVector& initial,
+                  const std::vector<double>& lambda, Engine& rng);
 
   // Processes the next pending entry (a revision or an arrival) if it is due at or before
   // `limit`; otherwise moves the clock to `limit` and returns kNone.
   AgentEvent advance(Time limit);
+  ReferenceEngine(const Problem& problem, const CountVector& initial, double lambda, Engine& rng)
+      : ReferenceEngine(problem, initial, std::vector<double>(problem.populations.size(), lambda),
+                        rng) {}
+  // The populations whose rate changed redraw their clocks (exact by memorylessness).
+  void set_rates(const RateControl& rates);
+  // Every population at rate `lambda`; every agent in the game redraws its clock.
   void set_lambda(double lambda);
   void resync() {}  // nothing is kept incrementally
 
   Time time() const { return t_; }
-  double lambda() const { return lambda_; }
+  double lambda(int population = 0) const { return lambda_[static_cast<std::size_t>(population)]; }
   Count population() const { return static_cast<Count>(agents_.size()); }
   const CountVector& counts() const { return counts_; }
   Count in_transit() const { return in_transit_; }
@@ -53,10 +63,16 @@ class ReferenceEngine {
   static constexpr std::uint32_t kArrival = 0xffffffffu;
 
   void schedule_revision(std::uint32_t agent);
+  int population_of(std::uint32_t agent) const {
+    return layout_.population_of(agents_[agent].strategy);
+  }
   AgentEvent revise(std::uint32_t agent);
   void arrive(std::uint32_t agent);
 
-  const Problem& problem_;
+  Game game_;      // on the flat state of all populations
+  Delays delays_;  // likewise
+  Layout layout_;
+  BlockProtocols protocols_;
   Engine* rng_;
   std::vector<Agent> agents_;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> heap_;
@@ -64,8 +80,8 @@ class ReferenceEngine {
   Count in_transit_ = 0;
   Vector x_, p_;
   Matrix switch_probabilities_;
-  double lambda_;
-  std::uint32_t epoch_ = 0;
+  std::vector<double> lambda_;
+  std::vector<std::uint32_t> epoch_;  // per population
   Time t_ = 0.0;
 };
 

@@ -32,6 +32,7 @@
 // agents that departed and arrived is agent_events().
 #pragma once
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -43,9 +44,11 @@
 #include "popsim/agents/detail/tau_leap_binomial.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
+#include "popsim/model/block_protocols.hpp"
 #include "popsim/model/delays.hpp"
 #include "popsim/model/problem.hpp"
 
@@ -54,9 +57,10 @@ namespace popsim {
 template <class GameModel, class ProtocolModel>
 class TauLeapEngine {
  public:
-  TauLeapEngine(GameModel game, ProtocolModel protocol, const Delays& delays,
-                const CountVector& initial, double lambda, double tau, TauLeapScheme scheme,
-                Engine& rng)
+  // `lambda`: each population's rate; `layout`: where each population's strategies are.
+  TauLeapEngine(GameModel game, ProtocolModel protocol, const Delays& delays, Layout layout,
+                const CountVector& initial, const std::vector<double>& lambda, double tau,
+                TauLeapScheme scheme, Engine& rng)
       : game_(std::move(game)),
         protocol_(std::move(protocol)),
         buckets_(delays, tau),
@@ -71,6 +75,7 @@ class TauLeapEngine {
         x_(initial.size()),
         p_(initial.size()),
         rho_(initial.size(), initial.size()),
+        layout_(std::move(layout)),
         lambda_(lambda),
         tau_(tau),
         scheme_(scheme) {}
@@ -82,11 +87,16 @@ class TauLeapEngine {
     leap();
     return AgentEvent::kSwitch;
   }
-  void set_lambda(double lambda) { lambda_ = lambda; }
+  // Every population at rate `lambda` (one population: its rate).
+  void set_lambda(double lambda) { std::fill(lambda_.begin(), lambda_.end(), lambda); }
+  void set_rates(const RateControl& rates) {
+    for (int q = 0; q < rates.populations(); ++q)
+      lambda_[static_cast<std::size_t>(q)] = rates.lambda(q);
+  }
   void resync() {}  // nothing is kept incrementally: every leap starts from the counts
 
   Time time() const { return static_cast<double>(steps_) * tau_; }
-  double lambda() const { return lambda_; }
+  double lambda(int population = 0) const { return lambda_[static_cast<std::size_t>(population)]; }
   Count population() const { return population_; }
   const CountVector& counts() const { return counts_; }
   Count in_transit() const { return buckets_.total(); }
@@ -152,7 +162,8 @@ class TauLeapEngine {
   // x at t + tau / 2 by an Euler half step from the rates at t, with half of this step's
   // arrivals from transit (they are spread over the step).
   void predict_midpoint() {
-    const double half = 0.5 * tau_ * lambda_ / static_cast<double>(population_);
+    for (std::size_t q = 0; q < lambda_.size(); ++q)
+      half_[q] = 0.5 * tau_ * lambda_[q] / static_cast<double>(population_);
     Vector& mid = x_;
     for (Index k = 0; k < n_; ++k)
       mid[k] = (static_cast<double>(counts_[k]) + 0.5 * static_cast<double>(arriving_[k])) /
@@ -160,6 +171,7 @@ class TauLeapEngine {
     for (Index j = 0; j < n_; ++j)
       for (Index i = 0; i < n_; ++i) {
         if (i == j) continue;
+        const double half = half_[static_cast<std::size_t>(layout_.population_of(j))];
         const double flow = half * static_cast<double>(counts_[j]) * rho_(j, i);
         mid[j] -= flow;
         if (buckets_.pair_of(j, i) == TransitBuckets::kNoPair) mid[i] += flow;
@@ -172,7 +184,8 @@ class TauLeapEngine {
   void evaluate_rates() {
     game_.payoff(x_, p_);
     protocol_.switch_probabilities(x_, p_, rho_);
-    if (!p_.allFinite() || !rho_.allFinite() || !std::isfinite(lambda_))
+    if (!p_.allFinite() || !rho_.allFinite() ||
+        !std::all_of(lambda_.begin(), lambda_.end(), [](double l) { return std::isfinite(l); }))
       throw RuntimeFailure("agent simulation (tau-leap): the switch rates are not finite at t = " +
                            std::to_string(time()) + " (check the payoff map)");
   }
@@ -185,7 +198,8 @@ class TauLeapEngine {
     double r = 0.0;
     for (Index i = 0; i < n_; ++i) r += rho_(j, i);  // the diagonal is 0
     if (!(r > 0.0)) return 0;
-    const double leave = -std::expm1(-lambda_ * r * exposure) / r;
+    const double lambda = lambda_[static_cast<std::size_t>(layout_.population_of(j))];
+    const double leave = -std::expm1(-lambda * r * exposure) / r;
     const Count left = draw_multinomial(
         *rng_, present, n_, [&](Index i) { return leave * rho_(j, i); }, moved_.data());
     departures_ += static_cast<std::uint64_t>(left);
@@ -213,7 +227,10 @@ class TauLeapEngine {
   Count population_;
   Vector x_, p_;  // the state the rates are evaluated at, and its payoffs
   Matrix rho_;    // rho_(j, i): switch probability j -> i at p_
-  double lambda_;
+  Layout layout_;
+  std::vector<double> lambda_;  // per population
+  std::vector<double> half_ =
+      std::vector<double>(lambda_.size());  // tau lambda / 2N, per population
   double tau_;
   TauLeapScheme scheme_;
   std::uint64_t steps_ = 0;
@@ -221,19 +238,44 @@ class TauLeapEngine {
   std::uint64_t arrivals_ = 0;
 };
 
-// Builds the engine for the problem's game and protocol (the one std::visit) and calls
-// f(engine); returns what f returns.
+// Builds the engine for the problem's game and protocols (the one std::visit; several
+// populations run their protocols block by block: BlockProtocols) and calls f(engine); returns
+// what f returns.
+template <class F>
+decltype(auto) with_tau_leap_engine(const Problem& problem, const CountVector& initial,
+                                    const std::vector<double>& lambda, double tau,
+                                    TauLeapScheme scheme, Engine& rng, F&& f) {
+  const Game game = flat_game(problem);
+  const Delays delays = flat_delays(problem);
+  if (problem.population_count() > 1) {
+    std::vector<Protocol> protocols;
+    for (const Population& population : problem.populations)
+      protocols.push_back(population.protocol);
+    BlockProtocols blocks(problem.layout(), std::move(protocols));
+    return std::visit(
+        [&](const auto& g) -> decltype(auto) {
+          TauLeapEngine<std::decay_t<decltype(g)>, BlockProtocols> engine(
+              g, blocks, delays, problem.layout(), initial, lambda, tau, scheme, rng);
+          return f(engine);
+        },
+        game.model());
+  }
+  return std::visit(
+      [&](const auto& g, const auto& protocol) -> decltype(auto) {
+        TauLeapEngine<std::decay_t<decltype(g)>, std::decay_t<decltype(protocol)>> engine(
+            g, protocol, delays, problem.layout(), initial, lambda, tau, scheme, rng);
+        return f(engine);
+      },
+      game.model(), problem.populations.front().protocol.model());
+}
+
+// One population at rate `lambda`.
 template <class F>
 decltype(auto) with_tau_leap_engine(const Problem& problem, const CountVector& initial,
                                     double lambda, double tau, TauLeapScheme scheme, Engine& rng,
                                     F&& f) {
-  return std::visit(
-      [&](const auto& game, const auto& protocol) -> decltype(auto) {
-        TauLeapEngine<std::decay_t<decltype(game)>, std::decay_t<decltype(protocol)>> engine(
-            game, protocol, problem.delays, initial, lambda, tau, scheme, rng);
-        return f(engine);
-      },
-      problem.game.model(), problem.protocol.model());
+  return with_tau_leap_engine(problem, initial, std::vector<double>{lambda}, tau, scheme, rng,
+                              std::forward<F>(f));
 }
 
 }  // namespace popsim

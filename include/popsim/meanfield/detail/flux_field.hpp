@@ -67,15 +67,16 @@ class FluxField {
     if (!std::isfinite(sum)) fail(x, t);
   }
 
-  // dx/dt at e: departures at `lambda`, instant pairs arrive at once, delayed pairs arrive at
-  // the given rates (already including the rate in force at their departure).
-  void derivative(const FluxEvaluation& e, double lambda, const double* arrivals,
+  // dx/dt at e: pair k departs at rate[k] (its population's lambda), instant pairs arrive at
+  // once, delayed pairs arrive at the given rates (already including the rate in force at their
+  // departure).
+  void derivative(const FluxEvaluation& e, const Vector& rate, const double* arrivals,
                   Vector& dx) const {
     dx.setZero();
     const Index delayed = pairs_.delayed();
     for (Index k = 0; k < pairs_.size(); ++k) {
       const TransitPair& pair = pairs_[k];
-      const double out = lambda * e.q[k];
+      const double out = rate[k] * e.q[k];
       dx[pair.from] -= out;
       dx[pair.to] += k < delayed ? arrivals[k] : out;
     }

@@ -28,15 +28,16 @@ struct HistoryPoint {
   double theta = 0.0;
 };
 
-// The fluxes of one step for every delayed pair (arrays of length pairs.delayed()), each
-// multiplied by `rate` (the revision rate in force during the step, 1 if already included).
+// The fluxes of one step for every delayed pair (arrays of length pairs.delayed()), pair k's
+// multiplied by rate[k] (the revision rate in force during the step for the population it
+// belongs to).
 struct StepFluxes {
   const double* start;       // theta = 0 (right limit)
   const double* third;       // theta = 1/3
   const double* two_thirds;  // theta = 2/3
   const double* end;         // theta = 1 (left limit)
   const double* mass;        // departed during the step (rate included)
-  double rate = 1.0;
+  const double* rate;
 };
 
 class FluxHistory {

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "popsim/analysis/rate_control.hpp"
 #include "popsim/meanfield/detail/flux_field.hpp"
 #include "popsim/meanfield/detail/history.hpp"
 #include "popsim/meanfield/detail/step_planner.hpp"
@@ -26,9 +27,14 @@ std::vector<double> delay_sums(const std::vector<double>& delays, int min_terms,
 
 // Everything the integrator needs that does not depend on the game and protocol types.
 struct KernelSetup {
-  KernelSetup(const Protocol& protocol, const Delays& delays, const MeanfieldOptions& options);
+  // `switches`: the protocols' switching functions on the flat state; `layout`: where each
+  // population's strategies are (the pairs' rates and the switching functions' averages).
+  KernelSetup(std::vector<SwitchingFunction> switches, const Delays& delays, Layout layout,
+              const MeanfieldOptions& options);
 
   TransitPairs pairs;
+  Layout layout;
+  std::vector<int> pair_population;  // the population of each pair (of its strategies)
   Tolerances tol;
   std::vector<SwitchingFunction> switches;
   bool uses_average = false;                      // some switching function involves pbar
@@ -50,7 +56,7 @@ template <class GameT, class ProtocolT>
 class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
-         RatePolicy& policy, const MeanfieldOptions& options, SampleSink sink);
+         RateControl& rates, const MeanfieldOptions& options, SampleSink sink);
   MeanfieldStats run();
 
  private:
@@ -68,6 +74,11 @@ class Kernel {
   double crossing_theta(Index m, double lo, double g_lo, double hi, double g_hi, double h);
   void dense_state(double theta, double h, Vector& out) const;
   void switching(const FluxEvaluation& e, Vector& g) const;
+  // The in-game average payoffs of every block (population) at e, for the switching functions.
+  void block_averages(const Vector& x, const Vector& p, std::vector<double>& out) const;
+  // Each pair's rate from its population's lambda.
+  void set_pair_rates();
+  double transit_of_population(int population) const;
   void accept(Time t0, Time t1);
   void store_history(Time t0, Time t1);
   void after_step(Time t1, Index kink);
@@ -79,14 +90,17 @@ class Kernel {
   FluxField<GameT, ProtocolT> field_;
   const KernelSetup& setup_;
   const TransitPairs& pairs_;
-  RatePolicy& policy_;
+  RateControl& rates_;
   MeanfieldOptions options_;
   SampleSink sink_;
   FluxHistory history_;
   StepPlanner planner_;
   MeanfieldStats stats_;
 
-  double lambda_;
+  std::vector<double> lambda_;            // per population
+  Vector pair_rate_;                      // per pair: its population's lambda
+  std::vector<double> transit_;           // per population, for the rate control
+  mutable std::vector<double> averages_;  // per population, of the switching functions
   Vector x_, x_new_, y_, y_carry_, y_to_;
   bool interior_;  // evaluate the dense output at theta = 1/3, 2/3 of every step
   FluxEvaluation cur_, s2_, s3_, s4_, end_, third_, two_thirds_, dense_;

@@ -19,20 +19,22 @@ inline int sign(double v, double band) {
 
 template <class GameT, class ProtocolT>
 Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
-                                 const KernelSetup& setup, const Vector& x0, RatePolicy& policy,
+                                 const KernelSetup& setup, const Vector& x0, RateControl& rates,
                                  const MeanfieldOptions& options, SampleSink sink)
     : field_(game, protocol, setup.pairs),
       setup_(setup),
       pairs_(setup.pairs),
-      policy_(policy),
+      rates_(rates),
       options_(options),
       sink_(sink),
       history_(setup.pairs, setup.tol.snap),
       // Steps never exceed the smallest delay: every arrival then reads a completed step.
       planner_(std::min(options.step, setup.pairs.min_delay()), options.output_step,
                options.horizon, setup.tol.merge),
-      lambda_(policy.lambda()),
       x_(x0) {
+  for (int q = 0; q < rates.populations(); ++q) lambda_.push_back(rates.lambda(q));
+  transit_.resize(lambda_.size());
+  set_pair_rates();
   const Index n = pairs_.strategies(), all = pairs_.size(), delayed = pairs_.delayed();
   for (FluxEvaluation* e : {&cur_, &s2_, &s3_, &s4_, &end_, &third_, &two_thirds_, &dense_})
     e->resize(n, all);
@@ -125,16 +127,18 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   const double* r1 = r1_.data();
   const double* r2 = r2_.data();
   const double* r4 = r4_.data();
-  field_.derivative(cur_, lambda_, r1, k1_);
+  field_.derivative(cur_, pair_rate_, r1, k1_);
   stage(k1_, 0.5, h, s2_, mid);
-  field_.derivative(s2_, lambda_, r2, k2_);
+  field_.derivative(s2_, pair_rate_, r2, k2_);
   stage(k2_, 0.5, h, s3_, mid);
-  field_.derivative(s3_, lambda_, r2, k3_);
+  field_.derivative(s3_, pair_rate_, r2, k3_);
   stage(k3_, 1.0, h, s4_, t1);
-  field_.derivative(s4_, lambda_, r4, k4_);
+  field_.derivative(s4_, pair_rate_, r4, k4_);
 
-  const double w = lambda_ * h / 6.0;
-  mass_ = w * (cur_.q + 2.0 * (s2_.q + s3_.q) + s4_.q);
+  for (Index k = 0; k < pairs_.size(); ++k) {
+    const double w = pair_rate_[k] * h / 6.0;
+    mass_[k] = w * (cur_.q[k] + 2.0 * (s2_.q[k] + s3_.q[k]) + s4_.q[k]);
+  }
   for (Index g = 0; g < pairs_.groups(); ++g) {
     const auto gi = static_cast<std::size_t>(g);
     history_.delivered(g, cursor_[gi], target_[gi], arrived_.data());
@@ -149,7 +153,7 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   }
   end_.x = x_new_;
   field_.evaluate(end_, t1);
-  field_.derivative(end_, lambda_, r4, k_end_);
+  field_.derivative(end_, pair_rate_, r4, k_end_);
   if (!interior_) return;
   // The dense output at theta = 1/3 and 2/3: the history profile's interior nodes, and extra
   // samples for the kink search (two sign changes inside one step cancel at its ends).
@@ -166,10 +170,45 @@ void Kernel<GameT, ProtocolT>::dense_state(double theta, double h, Vector& out) 
 }
 
 template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::block_averages(const Vector& x, const Vector& p,
+                                              std::vector<double>& out) const {
+  out.assign(lambda_.size(), 0.0);
+  if (!setup_.uses_average) return;
+  if (lambda_.size() == 1) {
+    out[0] = in_game_average(x, p);
+    return;
+  }
+  for (int q = 0; q < setup_.layout.populations(); ++q) {
+    const Block& b = setup_.layout.block(q);
+    out[static_cast<std::size_t>(q)] =
+        in_game_average(x.segment(b.offset, b.size), p.segment(b.offset, b.size));
+  }
+}
+
+template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::switching(const FluxEvaluation& e, Vector& g) const {
-  const double pbar = setup_.uses_average ? in_game_average(e.x, e.p) : 0.0;
-  for (std::size_t m = 0; m < setup_.switches.size(); ++m)
-    g[static_cast<Index>(m)] = switching_value(setup_.switches[m], e.p, pbar);
+  block_averages(e.x, e.p, averages_);
+  for (std::size_t m = 0; m < setup_.switches.size(); ++m) {
+    const SwitchingFunction& f = setup_.switches[m];
+    g[static_cast<Index>(m)] =
+        switching_value(f, e.p, averages_[static_cast<std::size_t>(f.block)]);
+  }
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::set_pair_rates() {
+  pair_rate_.resize(pairs_.size());
+  for (Index k = 0; k < pairs_.size(); ++k)
+    pair_rate_[k] =
+        lambda_[static_cast<std::size_t>(setup_.pair_population[static_cast<std::size_t>(k)])];
+}
+
+template <class GameT, class ProtocolT>
+double Kernel<GameT, ProtocolT>::transit_of_population(int population) const {
+  double sum = 0.0;
+  for (Index k = 0; k < pairs_.delayed(); ++k)
+    if (setup_.pair_population[static_cast<std::size_t>(k)] == population) sum += y_[k];
+  return sum;
 }
 
 // The first sign change of a switching function inside the attempted step, looked for at
@@ -225,7 +264,8 @@ double Kernel<GameT, ProtocolT>::crossing_theta(Index m, double lo, double g_lo,
     theta = (g_lo * hi - g_hi * lo) / (g_lo - g_hi);
     dense_state(theta, h, dense_.x);
     field_.payoff(dense_.x, dense_.p, planner_.now() + theta * h);
-    const double g = switching_value(f, dense_.p, in_game_average(dense_.x, dense_.p));
+    block_averages(dense_.x, dense_.p, averages_);
+    const double g = switching_value(f, dense_.p, averages_[static_cast<std::size_t>(f.block)]);
     if (g * g_hi > 0.0) {
       hi = theta;
       g_hi = g;
@@ -274,7 +314,7 @@ template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::store_history(Time t0, Time t1) {
   history_.append(t0, t1,
                   StepFluxes{cur_.q.data(), third_.q.data(), two_thirds_.q.data(), end_.q.data(),
-                             mass_.data(), lambda_});
+                             mass_.data(), pair_rate_.data()});
 }
 
 template <class GameT, class ProtocolT>
@@ -283,9 +323,16 @@ void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
   Time output_time = 0.0;
   const bool output = planner_.advance(t1, output_time);
   if (kink >= 0) note_kink(kink, t1);
-  const double in_transit = y_.sum();
-  if (policy_.observe(Observation{t1, x_, cur_.p, in_transit})) {
-    lambda_ = policy_.lambda();
+  if (lambda_.size() == 1) {
+    transit_[0] = y_.sum();
+  } else {
+    for (std::size_t q = 0; q < lambda_.size(); ++q)
+      transit_[q] = transit_of_population(static_cast<int>(q));
+  }
+  if (rates_.observe(t1, x_, cur_.p, transit_.data())) {
+    for (std::size_t q = 0; q < lambda_.size(); ++q)
+      lambda_[q] = rates_.lambda(static_cast<int>(q));
+    set_pair_rates();
     register_offsets(t1, setup_.jump_offsets);  // departures jump here, arrivals later
   }
   if (output) emit(output_time);
@@ -301,13 +348,16 @@ void Kernel<GameT, ProtocolT>::check_state(Time t) const {
   const bool finite = x_.allFinite() && y_.allFinite();
   const double lowest = std::min(x_.minCoeff(), y_.size() > 0 ? y_.minCoeff() : 0.0);
   if (finite && lowest >= kLowestShare) return;
-  std::string state;
+  std::string state, rates;
   for (Index i = 0; i < x_.size(); ++i) state += (i ? ", " : "") + fmt::format("{:.6g}", x_[i]);
+  for (std::size_t q = 0; q < lambda_.size(); ++q)
+    rates += (q ? ", " : "") + fmt::format("{:.6g}", lambda_[q]);
+  if (lambda_.size() > 1) rates = "(" + rates + ")";
   throw RuntimeFailure(fmt::format(
       "mean field: the solution left the state space at t = {:.9g} (x = ({}), lowest share "
-      "{:.3g}): the integration is unstable at lambda = {:.6g} with steps of {:.3g}; set a "
+      "{:.3g}): the integration is unstable at lambda = {} with steps of {:.3g}; set a "
       "smaller meanfield.step (or check the payoff map for non-finite values)",
-      t, state, finite ? lowest : std::nan(""), lambda_, options_.step));
+      t, state, finite ? lowest : std::nan(""), rates, options_.step));
 }
 
 // A kink of switching function m at t: its delayed echoes become breakpoints (once, however

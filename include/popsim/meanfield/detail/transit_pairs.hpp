@@ -1,6 +1,7 @@
-// The switches j -> i (j != i) of a delay matrix, ordered for the mean-field solver: pairs with a
-// positive delay first, grouped by delay (every group shares one history lookup per stage), then
-// the pairs with zero delay, whose departures arrive at once.
+// The switches j -> i (j != i) of a delay matrix that are allowed (moves across populations are
+// not), ordered for the mean-field solver: pairs with a positive delay first, grouped by delay
+// (every group shares one history lookup per stage), then the pairs with zero delay, whose
+// departures arrive at once.
 #pragma once
 
 #include <vector>
@@ -30,7 +31,7 @@ class TransitPairs {
   Index group_begin(Index g) const { return group_begin_[static_cast<std::size_t>(g)]; }
   Index group_end(Index g) const { return group_begin_[static_cast<std::size_t>(g) + 1]; }
   const TransitPair& operator[](Index k) const { return pairs_[static_cast<std::size_t>(k)]; }
-  // Index of the pair j -> i.
+  // Index of the pair j -> i; -1 when the move is not allowed.
   Index index(Index from, Index to) const;
   // The smallest positive delay; +infinity when every delay is zero.
   double min_delay() const;

@@ -12,7 +12,8 @@ namespace popsim::kernel_detail {
 inline constexpr Index kDirectLimit = 8;
 
 // Keeps `order` sorted by ascending p; nearly sorted input costs O(n).
-inline void sort_by_payoff(std::vector<Index>& order, const Vector& p) {
+template <class Payoffs>
+void sort_by_payoff(std::vector<Index>& order, const Payoffs& p) {
   for (std::size_t k = 1; k < order.size(); ++k) {
     const Index moving = order[k];
     std::size_t m = k;

@@ -50,7 +50,8 @@ struct Bnn : RevisionScale {
     static constexpr bool kUsesShares = true;
     Kernel(const Bnn& bnn, Index n) : rho_(bnn.rho), gain_(n) {}
     double scale() const { return rho_; }
-    void compute(Index n, const Vector& x, const Vector& p, double* w) {
+    template <class X, class P>
+    void compute(Index n, const X& x, const P& p, double* w) {
       double s = 0.0, xp = 0.0;
       for (Index k = 0; k < n; ++k) {
         s += x[k];
@@ -60,7 +61,8 @@ struct Bnn : RevisionScale {
       for (Index j = 0; j < n; ++j) gain_[j] = positive_part(p[j] - pbar);
       kernel_detail::sums_excluding_self(n, gain_.data(), w);
     }
-    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& /*p*/) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& /*x*/, const P& /*p*/) const {
       return kernel_detail::scan_destination(n, i, u, [&](Index j) { return gain_[j]; });
     }
 

@@ -10,11 +10,13 @@ inline double positive_part(double v) {
 }
 
 // A switching function of a protocol: g = p[up] - p[down], or p[up] - pbar when down < 0 (pbar
-// the in-game average payoff). Where g changes sign a switch rate has a kink: continuous, with a
-// jump in its slope. The mean-field solver lands its steps on those times.
+// the in-game average payoff of population `block`). Where g changes sign a switch rate has a
+// kink: continuous, with a jump in its slope. The mean-field solver lands its steps on those
+// times.
 struct SwitchingFunction {
   Index up;
   Index down;
+  int block = 0;
 };
 
 // The revision scale rho of the protocols whose switch probabilities are rho times a scale-free

@@ -49,7 +49,8 @@ struct Logit {
     static constexpr bool kUsesShares = false;
     Kernel(const Logit& logit, Index n) : eta_(logit.eta), weight_(n) {}
     double scale() const { return scale_; }
-    void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) {
+    template <class X, class P>
+    void compute(Index n, const X& /*x*/, const P& p, double* w) {
       double top = p[0];
       for (Index k = 1; k < n; ++k) top = std::max(top, p[k]);
       double total = 0.0;
@@ -60,7 +61,8 @@ struct Logit {
       scale_ = 1.0 / total;  // total >= 1: the best strategy has weight exp(0)
       kernel_detail::sums_excluding_self(n, weight_.data(), w);
     }
-    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& /*p*/) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& /*x*/, const P& /*p*/) const {
       return kernel_detail::scan_destination(n, i, u, [&](Index j) { return weight_[j]; });
     }
 

@@ -51,7 +51,8 @@ struct Pairwise : RevisionScale {
       for (Index k = 0; k < n; ++k) order_[k] = k;
     }
     double scale() const { return scale_; }
-    void compute(Index n, const Vector& x, const Vector& p, double* w) {
+    template <class X, class P>
+    void compute(Index n, const X& x, const P& p, double* w) {
       double s = 0.0;
       for (Index k = 0; k < n; ++k) s += x[k];
       scale_ = s > 0.0 ? rho_ / s : 0.0;
@@ -73,7 +74,8 @@ struct Pairwise : RevisionScale {
         above_x += x[i];
       }
     }
-    Index destination(Index n, Index i, double u, const Vector& x, const Vector& p) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& x, const P& p) const {
       const double pi = p[i];
       return kernel_detail::scan_destination(
           n, i, u, [&](Index j) { return x[j] * positive_part(p[j] - pi); });

@@ -58,7 +58,8 @@ struct Smith : RevisionScale {
       for (Index k = 0; k < n; ++k) order_[k] = k;
     }
     double scale() const { return rho_; }
-    void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) {
+    template <class X, class P>
+    void compute(Index n, const X& /*x*/, const P& p, double* w) {
       if (n <= kernel_detail::kDirectLimit) {
         // Each unordered pair once: the gap counts for whichever of the two earns less.
         for (Index i = 0; i < n; ++i) w[i] = 0.0;
@@ -81,7 +82,8 @@ struct Smith : RevisionScale {
         above += 1.0;
       }
     }
-    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& /*x*/, const P& p) const {
       const double pi = p[i];
       return kernel_detail::scan_destination(n, i, u,
                                              [&](Index j) { return positive_part(p[j] - pi); });

@@ -67,7 +67,8 @@ struct SmithPower : RevisionScale {
     static constexpr bool kUsesShares = false;
     Kernel(const SmithPower& protocol, Index /*n*/) : rho_(protocol.rho), k_(protocol.k) {}
     double scale() const { return rho_; }
-    void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) const {
+    template <class X, class P>
+    void compute(Index n, const X& /*x*/, const P& p, double* w) const {
       for (Index i = 0; i < n; ++i) w[i] = 0.0;
       for (Index i = 0; i < n; ++i) {
         for (Index j = i + 1; j < n; ++j) {
@@ -77,7 +78,8 @@ struct SmithPower : RevisionScale {
         }
       }
     }
-    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& /*x*/, const P& p) const {
       const double pi = p[i];
       return kernel_detail::scan_destination(n, i, u, [&](Index j) { return gain(p[j] - pi, k_); });
     }

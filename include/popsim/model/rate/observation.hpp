@@ -3,16 +3,21 @@
 #pragma once
 
 #include "popsim/core/types.hpp"
+#include "popsim/model/population.hpp"
 
 namespace popsim {
 
-// What a policy may look at: the in-game shares x (of the whole population), the payoffs
-// p = F(x), and the share of the population in transit.
+// What a policy may look at: the in-game shares x of its population, the payoffs p = F(x) of
+// its strategies, and the share of its population in transit (analysis/rate_control.hpp says
+// what each policy observes when there are several populations). `layout` is set when one
+// policy observes several populations' blocks at once (a shared rate over a multi-population
+// game): the storage function is then summed block by block (model/storage.hpp).
 struct Observation {
   Time t;
   const Vector& x;
   const Vector& p;
   double in_transit;
+  const Layout* layout = nullptr;
 };
 
 struct RateUpdate {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <variant>
@@ -140,8 +141,8 @@ using RateSpec = std::variant<FixedRateSpec, Algorithm1Spec, MeasuredAlgorithm1S
 // lambda at t = 0 (a table's first rate).
 double initial_lambda(const RateSpec& rate);
 
-// The spec's own rules beyond each parameter's range: lambda_min below lambda, a table's rows.
-// Keys are "rate.<key>".
-void check_rate_spec(const RateSpec& rate, Violations& out);
+// Every parameter's range and the spec's own rules beyond them: lambda_min below lambda, a
+// table's rows. Keys are "<prefix>.<key>" (prefix "rate", or "population[2].rate").
+void check_rate_spec(const RateSpec& rate, const std::string& prefix, Violations& out);
 
 }  // namespace popsim

@@ -8,13 +8,13 @@ namespace popsim {
 
 bool StepDown::observe(const Observation& obs, double& lambda) {
   if (S_ref < 0.0) {  // the first observation sets the reference
-    S_ref = smith_storage(obs.x, obs.p, rho);
+    S_ref = observed_storage(obs, rho);
     S_0 = S_ref;
     t_check = obs.t;
     return false;
   }
   if (!reached(obs.t, t_check + period)) return false;
-  const double S = smith_storage(obs.x, obs.p, rho);
+  const double S = observed_storage(obs, rho);
   const bool progress = S <= factor * S_ref || S <= 1e-12 * S_0;
   S_ref = S;
   t_check = obs.t;

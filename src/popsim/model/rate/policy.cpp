@@ -8,8 +8,8 @@ namespace popsim {
 
 bool algorithm1_rule(const Observation& obs, double M, double B, double rho, double delta,
                      double& lambda) {
-  const Vector grad = smith_storage_gradient(obs.p, rho);
-  const Vector vbar = smith_vector_field(obs.x, obs.p, rho);
+  const Vector grad = observed_storage_gradient(obs, rho);
+  const Vector vbar = observed_vector_field(obs, rho);
   const double f = M * (B * vbar.norm() + grad.norm());
   if (!(f > 0.0)) return false;
   const double descent = grad.dot(vbar);

@@ -9,15 +9,17 @@
 namespace popsim {
 namespace {
 
-void check_lambda_min(double lambda, double lambda_min, Violations& out) {
+void check_lambda_min(double lambda, double lambda_min, const std::string& prefix,
+                      Violations& out) {
   if (!(lambda_min >= 0.0 && lambda_min < lambda))
     out.push_back(
-        {"rate.lambda_min",
+        {prefix + ".lambda_min",
          fmt::format("must satisfy 0 <= lambda_min < lambda ({}), got {}", lambda, lambda_min)});
 }
 
-void check_table(const std::vector<std::pair<double, double>>& rows, Violations& out) {
-  const auto fail = [&](const std::string& what) { out.push_back({"rate.table", what}); };
+void check_table(const std::vector<std::pair<double, double>>& rows, const std::string& prefix,
+                 Violations& out) {
+  const auto fail = [&](const std::string& what) { out.push_back({prefix + ".table", what}); };
   if (rows.empty())
     return fail(
         "is required for policy = \"table\": [[0, lambda_0], [t_1, "
@@ -45,13 +47,13 @@ double initial_lambda(const RateSpec& rate) {
       rate);
 }
 
-void check_rate_spec(const RateSpec& rate, Violations& out) {
-  std::visit([&](const auto& spec) { check_ranges(spec, "rate", out); }, rate);
+void check_rate_spec(const RateSpec& rate, const std::string& prefix, Violations& out) {
+  std::visit([&](const auto& spec) { check_ranges(spec, prefix, out); }, rate);
   if (const auto* s = std::get_if<StepDownSpec>(&rate))
-    check_lambda_min(s->lambda, s->lambda_min, out);
+    check_lambda_min(s->lambda, s->lambda_min, prefix, out);
   if (const auto* s = std::get_if<TransitTargetSpec>(&rate))
-    check_lambda_min(s->lambda, s->lambda_min, out);
-  if (const auto* s = std::get_if<RateTableSpec>(&rate)) check_table(s->table, out);
+    check_lambda_min(s->lambda, s->lambda_min, prefix, out);
+  if (const auto* s = std::get_if<RateTableSpec>(&rate)) check_table(s->table, prefix, out);
 }
 
 }  // namespace popsim
