@@ -21,6 +21,7 @@
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/plan.hpp"
 #include "popsim/validate/meanfield_check.hpp"
+#include "popsim/validate/population_errors.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -128,9 +129,17 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::ordered_json summary = validate_summary(plan.base, rows, verdict, plan.threads, wall_s);
+  if (plan.base.population_count() > 1) {
+    std::vector<std::vector<PopulationError>> errors;
+    for (std::size_t k = 0; k < plan.sizes.size(); ++k)
+      errors.push_back(population_errors(run->stores[k], meanfield, plan.base.layout()));
+    write_file_atomically(folder / "validation_populations.csv",
+                          validation_populations_csv(plan.base, plan.sizes, errors));
+    summary["populations"] = population_validation_json(plan.base, plan.sizes, errors);
+  }
   write_file_atomically(folder / "validation.csv", validation_csv(rows));
-  write_json_atomically(folder / "summary.json",
-                        validate_summary(plan.base, rows, verdict, plan.threads, wall_s));
+  write_json_atomically(folder / "summary.json", summary);
   checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);

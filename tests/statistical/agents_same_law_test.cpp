@@ -15,43 +15,10 @@
 
 #include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "two_sample_ks.hpp"
 
 namespace popsim {
 namespace {
-
-// Two-sample KS statistic sup |F_a - F_b|, evaluated after every distinct value (ties handled).
-double ks_statistic(std::vector<double> a, std::vector<double> b) {
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  std::size_t i = 0, j = 0;
-  double d = 0.0;
-  while (i < a.size() && j < b.size()) {
-    const double v = std::min(a[i], b[j]);
-    while (i < a.size() && a[i] == v) ++i;
-    while (j < b.size() && b[j] == v) ++j;
-    d = std::max(d, std::abs(static_cast<double>(i) / static_cast<double>(a.size()) -
-                             static_cast<double>(j) / static_cast<double>(b.size())));
-  }
-  return d;
-}
-
-// Asymptotic p-value of the statistic: the Kolmogorov tail Q(z) with Stephens' correction, by
-// the series that converges fast on each side of z = 1.18 (as in Numerical Recipes' qks).
-double ks_p_value(double d, std::size_t na, std::size_t nb) {
-  const double ne =
-      static_cast<double>(na) * static_cast<double>(nb) / static_cast<double>(na + nb);
-  const double z = (std::sqrt(ne) + 0.12 + 0.11 / std::sqrt(ne)) * d;
-  if (z <= 0.0) return 1.0;
-  const double pi = 3.14159265358979323846;
-  if (z < 1.18) {
-    const double y = std::exp(-pi * pi / (8.0 * z * z));
-    const double cdf =
-        std::sqrt(2.0 * pi) / z * (y + std::pow(y, 9) + std::pow(y, 25) + std::pow(y, 49));
-    return std::clamp(1.0 - cdf, 0.0, 1.0);
-  }
-  const double x = std::exp(-2.0 * z * z);
-  return std::clamp(2.0 * (x - std::pow(x, 4) + std::pow(x, 9)), 0.0, 1.0);
-}
 
 using Simulate = std::function<SimulationResult(const Scenario&, Engine&)>;
 
@@ -84,18 +51,10 @@ void expect_same_law(const Scenario& s, const std::vector<Index>& rows, int repl
   const auto a = sample(s, exact, 1001, replicates, rows);
   const auto b = sample(s, reference, 2002, replicates, rows);
   const char* names[] = {"x1", "x3", "y", "lambda"};
-  const double level = 1e-3 / static_cast<double>(a.size());
-  double smallest = 1.0;
-  for (std::size_t q = 0; q < a.size(); ++q) {
-    const bool constant =
-        std::all_of(a[q].begin(), a[q].end(), [&](double v) { return v == a[q][0]; }) &&
-        a[q] == b[q];
-    if (constant) continue;  // e.g. lambda under a fixed rate
-    const double p = ks_p_value(ks_statistic(a[q], b[q]), a[q].size(), b[q].size());
-    smallest = std::min(smallest, p);
-    EXPECT_GT(p, level) << s.name << ": " << names[q % 4]
-                        << " at t = " << static_cast<double>(rows[q / 4]) / 10.0;
-  }
+  const double smallest = testing::expect_same_laws(a, b, [&](std::size_t q) {
+    return s.name + ": " + names[q % 4] +
+           " at t = " + std::to_string(static_cast<double>(rows[q / 4]) / 10.0);
+  });
   ::testing::Test::RecordProperty("smallest_p_" + s.name, std::to_string(smallest));
 }
 

@@ -56,4 +56,39 @@ double algorithm1_M(Index n, double rho, double B, const Delays& delays) {
   return (1.0 + 2.0 * rho * B * std::sqrt(nd)) * nd * delays.into_totals().norm();
 }
 
+namespace {
+
+// See shared_constants: Smith with the largest rho, else the first other protocol (so that a
+// policy that needs Smith's storage function says so).
+Protocol shared_protocol(const Problem& problem) {
+  double rho = 0.0;
+  for (const Population& population : problem.populations) {
+    const auto* smith = std::get_if<Smith>(&population.protocol.model());
+    if (smith == nullptr) return population.protocol;
+    rho = std::max(rho, smith->rho);
+  }
+  return Protocol{Smith{rho}};
+}
+
+}  // namespace
+
+GovernedConstants population_constants(const Problem& problem, int population) {
+  const Population& p = problem.populations[static_cast<std::size_t>(population)];
+  const double B = problem.population_count() == 1 || problem.coupling == Coupling::kShared
+                       ? jacobian_bound(problem.game)
+                       : jacobian_bound(problem.game, problem.layout().block(population));
+  return {problem.size_of(population), p.protocol, p.delays, B};
+}
+
+GovernedConstants shared_constants(const Problem& problem) {
+  if (problem.coupling == Coupling::kBlocks)
+    return {problem.strategies(), shared_protocol(problem), flat_delays(problem),
+            jacobian_bound(flat_game(problem))};
+  const Index n = problem.game.size();
+  Delays longest{Matrix::Zero(n, n), {}};
+  for (const Population& population : problem.populations)
+    longest.d = longest.d.cwiseMax(population.delays.d);
+  return {n, shared_protocol(problem), std::move(longest), jacobian_bound(problem.game)};
+}
+
 }  // namespace popsim

@@ -62,8 +62,7 @@ ProblemAnalysis analyze(const Problem& problem) {
   a.rho_admissible = a.rho_max_exact = a.algorithm1_applies = true;
   for (int q = 0; q < problem.population_count(); ++q) {
     const Population& p = problem.populations[static_cast<std::size_t>(q)];
-    PopulationAnalysis pa{p.name, problem.size_of(q), p.mass,
-                          jacobian_bound(game, layout.block(q))};
+    PopulationAnalysis pa{p.name, problem.size_of(q), p.mass, population_constants(problem, q).B};
     const AdmissibleScale admissible = admissible_scale(game, p.protocol, layout, masses, q);
     pa.rho_max = admissible.value;
     pa.rho_max_exact = admissible.exact;

@@ -30,9 +30,9 @@ void check_admissible(const Problem& problem, const Game& game, int q, Violation
 
 // Algorithm 1 and the policies whose defaults are multiples of d_max, against the population
 // (or populations) they govern: `prefix` names the rate spec's keys.
-void check_rate_against_game(const RateSpec& rate, const std::string& prefix, Index strategies,
-                             const Protocol& protocol, bool all_smith, const Delays& delays,
-                             double B, Violations& out) {
+void check_rate_against_game(const RateSpec& rate, const std::string& prefix,
+                             const GovernedConstants& governed, bool all_smith, Violations& out) {
+  const Delays& delays = governed.delays;
   const std::string_view policy =
       std::visit([](const auto& s) -> std::string_view { return s.kName; }, rate);
   const bool paper = std::holds_alternative<Algorithm1Spec>(rate);
@@ -44,7 +44,8 @@ void check_rate_against_game(const RateSpec& rate, const std::string& prefix, In
     return;
   }
   if (paper && !std::get<Algorithm1Spec>(rate).M) {
-    const double M = algorithm1_M(strategies, protocol.scale(), B, delays);
+    const double M =
+        algorithm1_M(governed.strategies, governed.protocol.scale(), governed.B, delays);
     if (!std::isfinite(M))
       out.push_back({prefix + ".M", fmt::format("the paper's constant M overflows for this game, "
                                                 "rho and delays; give {}.M",
@@ -68,22 +69,18 @@ void check_problem(const Problem& problem, Violations& out) {
   check_problem_structure(problem, out);
   if (out.size() != before) return;  // the analysis needs a well-formed problem
   const Game game = flat_game(problem);
-  const Layout layout = problem.layout();
-  bool all_smith = true;
-  for (const Population& p : problem.populations) all_smith = all_smith && p.protocol.is_smith();
   for (int q = 0; q < problem.population_count(); ++q) check_admissible(problem, game, q, out);
   if (problem.shared_rate) {
-    check_rate_against_game(*problem.shared_rate, "rate", problem.strategies(),
-                            problem.populations.front().protocol, all_smith, flat_delays(problem),
-                            jacobian_bound(game), out);
+    bool all_smith = true;
+    for (const Population& p : problem.populations) all_smith = all_smith && p.protocol.is_smith();
+    check_rate_against_game(*problem.shared_rate, "rate", shared_constants(problem), all_smith,
+                            out);
     return;
   }
   for (int q = 0; q < problem.population_count(); ++q) {
     const Population& p = problem.populations[static_cast<std::size_t>(q)];
-    const double B = problem.population_count() == 1 ? jacobian_bound(game)
-                                                     : jacobian_bound(game, layout.block(q));
-    check_rate_against_game(p.rate, population_prefix(problem, q) + "rate", problem.size_of(q),
-                            p.protocol, p.protocol.is_smith(), p.delays, B, out);
+    check_rate_against_game(p.rate, population_prefix(problem, q) + "rate",
+                            population_constants(problem, q), p.protocol.is_smith(), out);
   }
 }
 

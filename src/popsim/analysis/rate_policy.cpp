@@ -12,16 +12,7 @@ namespace {
   throw InputError(InputLocation{"", 0, "rate." + key}, what);
 }
 
-// What a policy takes from the problem: the strategies, protocol, delays and Jacobian bound of
-// the population it governs (or of all of them, for a shared rate).
-struct Governed {
-  Index strategies;
-  const Protocol& protocol;
-  const Delays& delays;
-  double B;
-};
-
-double smith_rho(const Governed& governed, std::string_view policy) {
+double smith_rho(const GovernedConstants& governed, std::string_view policy) {
   const auto* smith = std::get_if<Smith>(&governed.protocol.model());
   if (smith == nullptr)
     fail("policy",
@@ -32,7 +23,7 @@ double smith_rho(const Governed& governed, std::string_view policy) {
 // What both forms of Algorithm 1 take from the problem: lambda_0, delta, Smith's rho, B and
 // d_max (M is the paper's bound in one and measured in the other).
 template <class Policy, class Spec>
-Policy algorithm1_basics(const Governed& governed, const Spec& spec) {
+Policy algorithm1_basics(const GovernedConstants& governed, const Spec& spec) {
   Policy policy;
   policy.lambda0 = spec.lambda;
   policy.delta = spec.delta;
@@ -42,7 +33,7 @@ Policy algorithm1_basics(const Governed& governed, const Spec& spec) {
   return policy;
 }
 
-double period_or(const std::optional<double>& period, const Governed& governed,
+double period_or(const std::optional<double>& period, const GovernedConstants& governed,
                  double delays_multiple) {
   const double value = period ? *period : delays_multiple * governed.delays.max();
   if (!(value > 0.0)) fail("period", "is required when no delay is positive");
@@ -50,7 +41,7 @@ double period_or(const std::optional<double>& period, const Governed& governed,
 }
 
 struct Build {
-  const Governed& problem;
+  const GovernedConstants& problem;
 
   RatePolicy operator()(const FixedRateSpec& s) const { return RatePolicy(FixedRate{s.lambda}); }
   RatePolicy operator()(const Algorithm1Spec& s) const {
@@ -97,22 +88,14 @@ struct Build {
 }  // namespace
 
 RatePolicy make_rate_policy(const Problem& problem, int population) {
-  const Population& governed = problem.populations[static_cast<std::size_t>(population)];
-  const Game game = flat_game(problem);
-  const double B = problem.population_count() == 1
-                       ? jacobian_bound(game)
-                       : jacobian_bound(game, problem.layout().block(population));
-  return std::visit(
-      Build{Governed{problem.size_of(population), governed.protocol, governed.delays, B}},
-      governed.rate);
+  const GovernedConstants governed = population_constants(problem, population);
+  return std::visit(Build{governed},
+                    problem.populations[static_cast<std::size_t>(population)].rate);
 }
 
 RatePolicy make_shared_rate_policy(const Problem& problem) {
-  const Game game = flat_game(problem);
-  const Delays delays = flat_delays(problem);
-  return std::visit(Build{Governed{problem.strategies(), problem.populations.front().protocol,
-                                   delays, jacobian_bound(game)}},
-                    *problem.shared_rate);
+  const GovernedConstants governed = shared_constants(problem);
+  return std::visit(Build{governed}, *problem.shared_rate);
 }
 
 }  // namespace popsim

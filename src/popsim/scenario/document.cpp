@@ -127,7 +127,7 @@ Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin, const std::st
     const auto d = s.matrix("d");
     if (!d) s.fail("d", "is required for kind = \"matrix\": d[j][i] = transit time j -> i");
     s.reject_unread("kind, d");
-    return Delays{*d};
+    return Delays{*d, {}};
   }
   s.fail("kind",
          fmt::format("unknown delays '{}' (allowed: abs_diff, uniform, none, matrix)", kind));
@@ -204,6 +204,11 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
                       const std::optional<std::string>& coupling, Scenario& sc) {
   const toml::node* node = table.get("population");
   root.claim("population");
+  const bool shared_rate = table.get("shared_rate") != nullptr;
+  if (shared_rate)
+    root.require(!root.has("rate"), "rate",
+                 "[shared_rate] sets every population's rate; remove [rate] (each population's "
+                 "kappa sets its multiple of the shared rate)");
   const toml::array* array = node != nullptr ? node->as_array() : nullptr;
   if (node != nullptr && (array == nullptr || array->empty() || !array->is_array_of_tables()))
     root.fail("population", "expected one or more [[population]] tables");
@@ -234,6 +239,9 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
     p.name = s.string("name", std::to_string(k + 1));
     any_size = any_size || s.has("strategies");
     p.strategies = s.integer("strategies", default_size);
+    // 0 would mean "the game's" to the model; in a file it is a population without strategies.
+    s.require(p.strategies >= 1 && p.strategies <= 1000, "strategies",
+              fmt::format("a population needs 1 to 1000 strategies, got {}", p.strategies));
     p.mass = s.number("mass", 1.0 / static_cast<double>(array->size()));
     p.kappa = s.number("kappa", 1.0);
     if (s.has("N")) {
@@ -252,18 +260,22 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
     p.delays =
         read_delays(own_or_file(s, root, "delays", sc.origin), size, sc.origin, s.prefix() + ".");
     p.x0 = read_initial(own_or_file(s, root, "initial", sc.origin), size);
-    p.rate = detail::read_rate_section(own_or_file(s, root, "rate", sc.origin));
+    // With [shared_rate] one policy sets every rate; an own rate would be silently ignored.
+    if (shared_rate)
+      s.require(!s.has("rate"), "rate",
+                "[shared_rate] sets every population's rate; remove this one (kappa sets the "
+                "population's multiple of the shared rate)");
+    else
+      p.rate = detail::read_rate_section(own_or_file(s, root, "rate", sc.origin));
     s.reject_unread("name, strategies, mass, N, kappa, protocol, delays, initial, rate");
     sc.populations.push_back(std::move(p));
   }
   if (any_count) {
     if (!all_counts) root.fail("population", "give N for every population or for none (then mass)");
+    // The counts set the masses, and the number of agents unless agents.N gives another (a
+    // validation's sizes, a sweep): the populations then keep their proportions.
     for (Population& p : sc.populations) p.mass /= static_cast<double>(total);
-    TomlSection agents = root.section("agents");
-    agents.require(
-        !agents.has("N") || agents.integer("N", total) == total, "N",
-        fmt::format("the populations' N sum to {}; leave agents.N out or give that", total));
-    sc.agents.N = total;
+    if (!root.section("agents").has("N")) sc.agents.N = total;
   }
   const bool shared = coupling ? *coupling == "shared" : !any_size && !shared_tasks;
   sc.coupling = shared ? Coupling::kShared : Coupling::kBlocks;
@@ -286,8 +298,9 @@ Scenario read_scenario(const toml::table& table, const std::string& path,
   meanfield.reject_unread("step");
   sc.agents = read_agents(root.section("agents"));
   read_populations(root, table, source, coupling, sc);
-  if (const toml::node* shared = table.get("shared_rate"); shared != nullptr)
+  if (const toml::node* shared = table.get("shared_rate"); shared != nullptr) {
     sc.shared_rate = detail::read_rate_section(root.section("shared_rate"));
+  }
   sc.ensemble = read_ensemble(root.section("ensemble"));
   sc.validate = read_validate(root.section("validate"));
   root.reject_unread(

@@ -43,6 +43,25 @@ toml::node_view<toml::node> parse_value(toml::table& holder, const Override& o) 
   return holder["value"];
 }
 
+// `name[k]` (1-based, as in messages): the k-th table of the array of tables `name`.
+toml::table* indexed_table(toml::table& node, const std::string& part, const std::string& key) {
+  const auto bracket = part.find('[');
+  const std::string name = part.substr(0, bracket);
+  std::size_t index = 0;
+  try {
+    index = std::stoul(part.substr(bracket + 1, part.size() - bracket - 2));
+  } catch (const std::exception&) {
+    throw InputError(option(key),
+                     fmt::format("'{}' is not a table index such as {}[1]", part, name));
+  }
+  toml::array* array = node[name].as_array();
+  const std::size_t count = array != nullptr && array->is_array_of_tables() ? array->size() : 0;
+  if (index < 1 || index > count)
+    throw InputError(option(key), fmt::format("there is no {}: the scenario has {} [[{}]] table{}",
+                                              part, count, name, count == 1 ? "" : "s"));
+  return (*array)[index - 1].as_table();
+}
+
 }  // namespace
 
 void apply_overrides(toml::table& table, const std::vector<Override>& overrides,
@@ -51,6 +70,10 @@ void apply_overrides(toml::table& table, const std::vector<Override>& overrides,
     const std::vector<std::string> parts = split_key(o.key);
     toml::table* node = &table;
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      if (parts[k].back() == ']' && parts[k].find('[') != std::string::npos) {
+        node = indexed_table(*node, parts[k], o.key);
+        continue;
+      }
       auto [it, inserted] = node->emplace<toml::table>(parts[k]);
       node = it->second.as_table();
       if (node == nullptr)
