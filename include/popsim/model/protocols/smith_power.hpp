@@ -16,13 +16,17 @@
 
 namespace popsim {
 
-struct SmithPower : RevisionScale {
+struct SmithPower {
   static constexpr std::string_view kName = "smith-power";
   // t -> [t]_+^k is convex and increasing for k >= 1, so Smith's argument holds: the largest
   // row sum sits at a vertex of X_ext for linear and congestion games.
   static constexpr bool kWorstAtVertices = true;
   static constexpr bool kAlwaysAdmissible = false;
 
+  static constexpr const char* kScaleKey = RevisionScale::kScaleKey;
+
+  // Own members rather than RevisionScale's, so that SmithPower{rho, k} initialises both.
+  double rho = 0.25;
   double k = 2.0;
 
   template <class Self, class Fields>
@@ -30,6 +34,7 @@ struct SmithPower : RevisionScale {
     RevisionScale::describe(self, f);
     f.at_least("k", self.k, 1.0);
   }
+  double scale() const { return rho; }
 
   // [gap]_+^k; squares are multiplied out (pow's cost, the same correctly rounded value).
   static double gain(double gap, double k) {
