@@ -104,5 +104,12 @@ TEST(PayoffKernels, CongestionIncrementsMatchDirectEvaluation) {
                             1001);
 }
 
+TEST(PayoffKernels, CallableGamesAreEvaluatedAtEveryChange) {
+  const Matrix A = std::get<LinearGame>(Game::rps(1.0, 2.0).model()).A;
+  const Game game = Game::callable(3, [A](const Vector& x, Vector& p) { p = A * x; });
+  check_incremental_payoffs(game, make_payoff_kernel(std::get<CallableGame>(game.model()), 999),
+                            999);
+}
+
 }  // namespace
 }  // namespace popsim

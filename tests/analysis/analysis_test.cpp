@@ -332,3 +332,32 @@ TEST(Analyze, InadmissibleScaleAndOtherProtocols) {
 
 }  // namespace
 }  // namespace popsim
+
+namespace popsim {
+namespace {
+
+// ---- A game given as a function (the Python module's Game.from_callable) ----
+
+TEST(CallableGame, SampledAnalysisOfRpsAgreesWithTheExactOne) {
+  // The same F as the built-in rps, with DF left to central differences: every number comes
+  // from samples and differences, and is the exact one up to their rounding.
+  const Game exact = Game::rps(1.0, 2.0);
+  const Matrix A = std::get<LinearGame>(exact.model()).A;
+  const Game sampled = Game::callable(3, [A](const Vector& x, Vector& p) { p = A * x; });
+  const Protocol smith{Smith{}};
+  const GameAnalysis e = analyze(exact, smith, Delays::abs_diff(3, 1.0));
+  const GameAnalysis s = analyze(sampled, smith, Delays::abs_diff(3, 1.0));
+  EXPECT_FALSE(s.contractivity.exact);
+  EXPECT_NEAR(s.contractivity.eigenvalue, e.contractivity.eigenvalue, 1e-6);
+  EXPECT_TRUE(s.contractivity.contractive);
+  EXPECT_NEAR(s.B, e.B, 1e-6 * e.B);  // ||A||_2, reached at every state
+  EXPECT_EQ(s.nash_method, "extragradient");
+  EXPECT_FALSE(s.nash_exhaustive);  // sampled contractivity proves no uniqueness
+  ASSERT_EQ(s.nash_equilibria.size(), 1u);
+  expect_vector_near(s.nash_equilibria[0], Vector::Constant(3, 1.0 / 3.0), 1e-8);
+  EXPECT_FALSE(s.rho_max_exact);
+  EXPECT_NEAR(s.rho_max, e.rho_max, 1e-9);  // the sample holds the vertices, where it peaks
+}
+
+}  // namespace
+}  // namespace popsim

@@ -3,6 +3,7 @@
 // std::visit once and then call them without indirection.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <variant>
 
@@ -33,13 +34,37 @@ struct CongestionGame {
   Matrix jacobian(const Vector& x) const;
 };
 
+// A payoff map given as a function (the Python module's Game.from_callable), with its Jacobian
+// or, without one, central differences. The engines cannot update its payoffs incrementally:
+// the exact simulator evaluates F in full at every change of a count (agents/detail/
+// payoff_kernels.hpp), and the analysis samples X_ext where it would be exact for the other
+// games (B, contractivity, admissible rho; Nash equilibria by extragradient). The functions may
+// be called from several threads at once; making them safe to call (and to copy) is theirs.
+struct CallableGame {
+  using Payoff = std::function<void(const Vector& x, Vector& p)>;  // p has size n on entry
+  using Jacobian = std::function<Matrix(const Vector& x)>;
+
+  Index n = 0;
+  Payoff F;
+  Jacobian DF;  // empty: central differences of F
+
+  Index size() const { return n; }
+  void payoff(const Vector& x, Vector& p) const {
+    p.resize(n);
+    F(x, p);
+  }
+  Matrix jacobian(const Vector& x) const;
+};
+
 class Game {
  public:
-  using Model = std::variant<LinearGame, CongestionGame>;
+  using Model = std::variant<LinearGame, CongestionGame, CallableGame>;
 
   static Game rps(double a, double b);
   static Game matrix(Matrix A, Vector c);
   static Game congestion(Vector alpha, Vector beta, double exponent);
+  // kind "callable"; `jacobian` may be empty.
+  static Game callable(Index n, CallableGame::Payoff payoff, CallableGame::Jacobian jacobian = {});
 
   Index size() const;
   void payoff(const Vector& x, Vector& p) const;
@@ -48,7 +73,8 @@ class Game {
   bool is_linear() const { return std::holds_alternative<LinearGame>(model_); }
 
   const Model& model() const { return model_; }
-  const std::string& kind() const { return kind_; }  // "rps", "matrix" or "congestion"
+  // "rps", "matrix", "congestion" or "callable"
+  const std::string& kind() const { return kind_; }
 
  private:
   Game(std::string kind, Model model) : kind_(std::move(kind)), model_(std::move(model)) {}

@@ -63,8 +63,9 @@ bool vertices_are_exact(const Game& game, const Protocol& protocol) {
       std::visit([](const auto& m) { return m.kWorstAtVertices; }, protocol.model());
   if (!at_vertices) return false;
   if (game.is_linear()) return true;
-  const auto& congestion = std::get<CongestionGame>(game.model());
-  return (congestion.beta.array() >= 0.0).all() && congestion.exponent > 0.0;
+  const auto* congestion = std::get_if<CongestionGame>(&game.model());
+  return congestion != nullptr && (congestion->beta.array() >= 0.0).all() &&
+         congestion->exponent > 0.0;
 }
 
 double max_over_vertices(const Game& game, const Protocol& protocol) {

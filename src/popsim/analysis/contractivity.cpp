@@ -37,11 +37,12 @@ double largest_tangent_eigenvalue(const Matrix& jacobian, const Matrix& Q) {
   return solver.eigenvalues().maxCoeff();  // ascending; maxCoeff is robust to NaN ordering
 }
 
-// DF is the same at every state: linear games, and congestion games with exponent 1.
+// DF is the same at every state: linear games, and congestion games with exponent 1 (nothing
+// is known of a callable game's).
 bool jacobian_is_constant(const Game& game) {
   if (const auto* congestion = std::get_if<CongestionGame>(&game.model()))
     return congestion->exponent == 1.0;
-  return true;
+  return game.is_linear();
 }
 
 // Enough states for a fine sample in small dimensions while keeping the total work (one

@@ -18,11 +18,11 @@ constexpr double kSimplexTolerance = 1e-12;
 
 // Congestion games with beta > 0: each F_i strictly decreases in x_i alone, so F is strictly
 // monotone and the equilibrium is unique. Linear games: strictly contractive (negative definite
-// on the tangent space) likewise.
+// on the tangent space) likewise. A callable game's contractivity is only sampled: no proof.
 bool equilibrium_is_unique(const Game& game) {
   if (const auto* congestion = std::get_if<CongestionGame>(&game.model()))
     return (congestion->beta.array() > 0.0).all() && congestion->exponent > 0.0;
-  return contractivity(game).eigenvalue < -1e-12;
+  return game.is_linear() && contractivity(game).eigenvalue < -1e-12;
 }
 
 }  // namespace

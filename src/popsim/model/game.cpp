@@ -22,6 +22,26 @@ Matrix CongestionGame::jacobian(const Vector& x) const {
   return J;
 }
 
+Matrix CallableGame::jacobian(const Vector& x) const {
+  if (DF) return DF(x);
+  // Central differences with a step relative to x_k, one-sided where x_k - h would leave
+  // X_ext (x >= 0), since F may not be defined there (powers of x).
+  Matrix J(n, n);
+  Vector shifted = x, above(n), below(n);
+  for (Index k = 0; k < n; ++k) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[k]));
+    const double low = std::max(x[k] - h, 0.0);
+    const double high = x[k] + h;
+    shifted[k] = high;
+    payoff(shifted, above);
+    shifted[k] = low;
+    payoff(shifted, below);
+    shifted[k] = x[k];
+    J.col(k) = (above - below) / (high - low);
+  }
+  return J;
+}
+
 Game Game::rps(double a, double b) {
   Matrix A(3, 3);
   A << 0.0, -a, b,  //
@@ -37,6 +57,10 @@ Game Game::matrix(Matrix A, Vector c) {
 
 Game Game::congestion(Vector alpha, Vector beta, double exponent) {
   return Game("congestion", CongestionGame{std::move(alpha), std::move(beta), exponent});
+}
+
+Game Game::callable(Index n, CallableGame::Payoff payoff, CallableGame::Jacobian jacobian) {
+  return Game("callable", CallableGame{n, std::move(payoff), std::move(jacobian)});
 }
 
 Index Game::size() const {

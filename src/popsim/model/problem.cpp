@@ -25,6 +25,12 @@ void check_numbers(const Matrix& m, const char* key, Violations& out) {
                    "overflow the model's computations)"});
 }
 
+// The key a game's size is reported against.
+const char* size_key(const Game& game) {
+  if (game.is_linear()) return "game.A";
+  return std::holds_alternative<CongestionGame>(game.model()) ? "game.alpha" : "game";
+}
+
 // False when the game's size is unusable, so that nothing sized by it is checked.
 bool check_game(const Game& game, Violations& out) {
   const std::size_t before = out.size();
@@ -37,24 +43,25 @@ bool check_game(const Game& game, Violations& out) {
                                            linear->A.rows(), linear->c.size())});
     check_numbers(linear->A, "game.A", out);
     check_numbers(linear->c, "game.c", out);
-  } else {
-    const auto& congestion = std::get<CongestionGame>(game.model());
-    if (congestion.beta.size() != congestion.alpha.size())
+  } else if (const auto* congestion = std::get_if<CongestionGame>(&game.model())) {
+    if (congestion->beta.size() != congestion->alpha.size())
       out.push_back({"game.beta", fmt::format("needs {} entries like alpha, got {}",
-                                              congestion.alpha.size(), congestion.beta.size())});
-    else if (!(congestion.beta.array() >= 0.0).all())
+                                              congestion->alpha.size(), congestion->beta.size())});
+    else if (!(congestion->beta.array() >= 0.0).all())
       out.push_back({"game.beta", "entries must be >= 0 (congestion lowers payoffs)"});
-    check_numbers(congestion.alpha, "game.alpha", out);
-    check_numbers(congestion.beta, "game.beta", out);
-    if (!(congestion.exponent >= 1.0 && congestion.exponent <= kMaxMagnitude))
+    check_numbers(congestion->alpha, "game.alpha", out);
+    check_numbers(congestion->beta, "game.beta", out);
+    if (!(congestion->exponent >= 1.0 && congestion->exponent <= kMaxMagnitude))
       out.push_back({"game.exponent", fmt::format("must be >= 1 so that DF stays bounded, got {}",
-                                                  congestion.exponent)});
+                                                  congestion->exponent)});
+  } else if (!std::get<CallableGame>(game.model()).F) {
+    out.push_back({"game", "the payoff function is missing"});
   }
   const Index n = game.size();
   if (out.size() == before && (n < 2 || n > kMaxStrategies))
-    out.push_back({game.is_linear() ? "game.A" : "game.alpha",
-                   fmt::format("a game needs at least 2 strategies and at most {}, got {}",
-                               kMaxStrategies, n)});
+    out.push_back(
+        {size_key(game), fmt::format("a game needs at least 2 strategies and at most {}, got {}",
+                                     kMaxStrategies, n)});
   return out.size() == before;
 }
 

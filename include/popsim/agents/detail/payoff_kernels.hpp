@@ -66,10 +66,26 @@ class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
   }
 };
 
+// A callable game (a Python function, say) has no incremental form: F is evaluated in full at
+// every change of a count, i.e. twice per switch with a delay (departure and arrival) and per
+// arrival; that call is the cost of an event.
+class CallablePayoffs : public PayoffsFromCounts<CallableGame> {
+ public:
+  using PayoffsFromCounts::PayoffsFromCounts;
+
+  void change(Index /*n*/, Index k, Count count, int /*delta*/) {
+    shares_[k] = static_cast<double>(count) / population_;
+    game_.payoff(shares_, p_);
+  }
+};
+
 inline LinearPayoffs make_payoff_kernel(const LinearGame& game, Count population) {
   return {game, population};
 }
 inline CongestionPayoffs make_payoff_kernel(const CongestionGame& game, Count population) {
+  return {game, population};
+}
+inline CallablePayoffs make_payoff_kernel(const CallableGame& game, Count population) {
   return {game, population};
 }
 
