@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/model/storage.hpp"
 #include "popsim/scenario/run.hpp"
@@ -163,6 +164,16 @@ TEST(MeanfieldInvariants, NonFinitePayoffFailsWithTimeAndState) {
     EXPECT_NE(what.find("t = 0"), std::string::npos) << what;
     EXPECT_NE(what.find("x = (0.6, 0.3, 0.1)"), std::string::npos) << what;
   }
+}
+
+// A stop request (SIGINT; Ctrl-C in the Python module) ends the solve with Interrupted; the
+// request is cleared by whoever made it, and the next solve runs in full.
+TEST(MeanfieldInvariants, StopRequestInterruptsAndClears) {
+  const Scenario s = paper_scenario(1.0, 5.0);
+  request_stop();
+  EXPECT_THROW(solve_meanfield(s), Interrupted);
+  clear_stop_request();
+  EXPECT_EQ(solve_meanfield(s).path.rows(), 51);
 }
 
 // Converged to the equilibrium, p_j - p_i is rounding noise whose sign flips are no kinks: the

@@ -102,7 +102,8 @@ MeanfieldOptions meanfield_options(const Problem& problem, const MeanfieldSpec& 
 void check_meanfield(const Problem& problem, const MeanfieldSpec& spec, Violations& out);
 
 // The problem's mean field on its output grid, with the policy of its rate spec. Throws
-// InputError for what check_problem_structure and check_meanfield report.
+// InputError for what check_problem_structure and check_meanfield report, and Interrupted at
+// the first output time after a stop request (core/interrupt.hpp).
 MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldSpec& spec);
 MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& options);
 

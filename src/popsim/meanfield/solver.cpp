@@ -5,6 +5,7 @@
 
 #include "popsim/analysis/rate_policy.hpp"
 #include "popsim/core/error.hpp"
+#include "popsim/core/interrupt.hpp"
 #include "popsim/core/parameters.hpp"
 #include "popsim/meanfield/detail/kernel.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -129,7 +130,12 @@ MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& 
   MeanfieldResult result;
   result.path = Trajectory(problem.strategies());
   result.path.reserve(static_cast<Index>(options.horizon / options.output_step) + 2);
-  auto record = [&](const MeanfieldSample& s) { result.path.append(s.t, s.x, s.y_to, s.lambda); };
+  // A stop request (SIGINT, or Ctrl-C in the Python module) ends a long solve at the next
+  // output time: Interrupted, nothing returned.
+  auto record = [&](const MeanfieldSample& s) {
+    throw_if_stop_requested();
+    result.path.append(s.t, s.x, s.y_to, s.lambda);
+  };
   result.stats = integrate_meanfield(problem.game, problem.protocol, problem.delays, problem.x0,
                                      policy, options, record);
   result.steps = result.stats.steps;
