@@ -28,8 +28,13 @@ class Trajectory {
   Eigen::Map<const Vector> y(Index r) const { return {row(r) + n_, n_}; }
   double lambda(Index r) const { return row(r)[2 * n_]; }
 
- private:
+  // The buffers themselves, for views without copies (the Python module's numpy arrays): the
+  // times, and rows of stride() values x_1..x_n, y_1..y_n, lambda.
+  const Time* times_data() const { return times_.data(); }
+  const double* values_data() const { return values_.data(); }
   Index stride() const { return 2 * n_ + 1; }
+
+ private:
   const double* row(Index r) const { return values_.data() + r * stride(); }
 
   Index n_;

@@ -50,6 +50,8 @@ class ReplicateStore {
   void append_row_to(int replicate, Index row, Trajectory& out, Vector& x_buf, Vector& y_buf) const;
 
   std::size_t bytes() const;
+  // The primary values, [row][replicate][x_1..x_n, y_1..y_n], for views without copies.
+  const double* values_data() const { return values_.data(); }
 
  private:
   void allocate_for(const Trajectory& path);
