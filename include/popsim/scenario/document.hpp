@@ -32,6 +32,10 @@ class ScenarioDocument {
   // was checked to within 1e-9), so that mass is conserved from the start.
   Scenario scenario(Uses uses = Uses::kEverything, const ScenarioLimits& limits = {}) const;
 
+  // The document with its overrides as TOML text that reads back to the same scenario (numbers
+  // in shortest round-trip form; keys sorted, comments and layout not kept).
+  std::string to_toml() const;
+
   const std::string& source() const;
 
  private:

@@ -16,6 +16,7 @@
 #include "rate_reader.hpp"
 #include "toml_fields.hpp"
 #include "toml_section.hpp"
+#include "toml_writer.hpp"
 
 namespace popsim {
 
@@ -236,6 +237,10 @@ Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) con
   require_valid(sc, uses, limits);
   sc.x0 /= sc.x0.sum();
   return sc;
+}
+
+std::string ScenarioDocument::to_toml() const {
+  return detail::write_toml(content_->table);
 }
 
 const std::string& ScenarioDocument::source() const {
