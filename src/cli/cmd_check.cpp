@@ -10,105 +10,16 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "command.hpp"
 #include "popsim/analysis/analysis.hpp"
+#include "popsim/io/check_report.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 
 namespace popsim::cli {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-// JSON has no infinity: an unbounded value is null (and explained in "notes").
-Json finite_or_null(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
-
 std::string scale_name(const Protocol& protocol) {
   return protocol.scale_key();
-}
-
-// The rate spec overrides the paper's constants of Algorithm 1.
-bool overrides_constants(const RateSpec& rate) {
-  if (const auto* paper = std::get_if<Algorithm1Spec>(&rate)) return paper->M || paper->B;
-  if (const auto* measured = std::get_if<MeasuredAlgorithm1Spec>(&rate))
-    return measured->B.has_value();
-  return false;
-}
-
-// Why a number is what it is, wherever it is not simply exact.
-std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& a) {
-  std::vector<std::string> notes;
-  const Protocol& protocol = scenario.protocol;
-  if (!a.contractivity.exact)
-    notes.push_back(fmt::format(
-        "contractivity_eigenvalue is the maximum over a deterministic sample of {} states of "
-        "X_ext (DF is not constant)",
-        a.contractivity.sample_size));
-  if (!a.contractivity.contractive)
-    notes.emplace_back(
-        "the game is not contractive: Algorithm 1's convergence guarantee does "
-        "not apply");
-  if (!a.nash_exhaustive)
-    notes.push_back(
-        fmt::format("Nash equilibria found by {}; the list may be incomplete", a.nash_method));
-  if (a.nash_equilibria.empty())
-    notes.emplace_back("no Nash equilibrium passed the check (Nash inequality to 1e-9)");
-  if (protocol.always_admissible())
-    notes.emplace_back(
-        "logit probabilities are a distribution for every eta: rho_max is null "
-        "(unbounded) and every eta is admissible");
-  else if (!std::isfinite(a.rho_max))
-    notes.emplace_back(
-        "rho_max is null: no revision scale makes a switch probability exceed 1 "
-        "(the payoffs never differ)");
-  else if (!a.rho_max_exact)
-    notes.emplace_back(
-        "rho_max is estimated from a deterministic sample of X_ext refined by a "
-        "local search; it is not exact");
-  if (!a.rho_admissible)
-    notes.push_back(fmt::format(
-        "{} = {} exceeds rho_max = {}: some switch probabilities would "
-        "exceed 1",
-        scale_name(protocol), format_number(protocol.scale()), format_number(a.rho_max)));
-  if (!a.algorithm1_applies)
-    notes.emplace_back("Algorithm 1 needs the smith protocol: algorithm1.M is null");
-  if (overrides_constants(scenario.rate))
-    notes.emplace_back(
-        "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
-        "paper's formula");
-  return notes;
-}
-
-Json check_json(const Scenario& scenario, const GameAnalysis& a) {
-  Json json;
-  json["scenario"] = scenario.source;
-  json["name"] = scenario.name;
-  json["n"] = a.n;
-  json["game"] = {{"kind", scenario.game.kind()}};
-  // The scale under its scenario key (rho or eta) and under a generic name for scripts.
-  json["protocol"] = {{"kind", scenario.protocol.kind()},
-                      {scale_name(scenario.protocol), scenario.protocol.scale()},
-                      {"scale", scenario.protocol.scale()}};
-  json["contractive"] = a.contractivity.contractive;
-  json["contractivity_eigenvalue"] = a.contractivity.eigenvalue;
-  json["contractivity_exact"] = a.contractivity.exact;
-  json["B"] = a.B;
-  Json equilibria = Json::array();
-  for (const Vector& x : a.nash_equilibria)
-    equilibria.push_back(std::vector<double>(x.begin(), x.end()));
-  json["nash_equilibria"] = std::move(equilibria);
-  json["nash_method"] = a.nash_method;
-  json["nash_exhaustive"] = a.nash_exhaustive;
-  json["rho_max"] = finite_or_null(a.rho_max);
-  json["rho_max_exact"] = a.rho_max_exact;
-  json["rho_admissible"] = a.rho_admissible;
-  json["algorithm1"] = {
-      {"M", a.algorithm1_applies ? Json(a.M) : Json(nullptr)}, {"d_max", a.d_max}, {"B", a.B}};
-  json["notes"] = analysis_notes(scenario, a);
-  return json;
 }
 
 std::string state_text(const Vector& x) {

@@ -21,6 +21,7 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/sweep_table.hpp"
@@ -68,13 +69,8 @@ nlohmann::ordered_json checkpoint_plan(const Plan& plan) {
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
                                      const AgentEnsembles& run) {
   const PlannedEnsemble& e = plan.batch.ensembles[k];
-  const Scenario& scenario = e.scenario;
-  nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
-  summary["replicates"] = e.replicates;
-  summary["threads"] = plan.threads;
-  summary["seed"] = scenario.agents.seed;
-  summary["N"] = scenario.agents.N;
-  summary["store_bytes"] = run.stores[k].bytes();
+  nlohmann::ordered_json summary =
+      ensemble_summary_json(e.scenario, e.replicates, plan.threads, run.stores[k].bytes(), wall_s);
   nlohmann::ordered_json sweep = nlohmann::ordered_json::object();
   for (const Override& o : e.point.overrides) sweep[o.key] = o.value;
   if (!plan.batch.axes.empty()) summary["sweep"] = sweep;

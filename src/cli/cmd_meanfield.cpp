@@ -8,33 +8,16 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "command.hpp"
 #include "popsim/analysis/nash.hpp"
 #include "popsim/core/atomic_file.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
 
 namespace popsim::cli {
 namespace {
-
-nlohmann::ordered_json meanfield_summary(const Scenario& scenario, const MeanfieldResult& result,
-                                         const QuantityContext& context, double wall_s) {
-  nlohmann::ordered_json json = summary_header("meanfield", scenario, wall_s);
-  json["steps"] = result.steps;
-  json["lambda_updates"] = rate_updates_json(result.lambda_updates);
-  json["final"] = final_row_json(result.path, context);
-  const MeanfieldOptions options = meanfield_options(scenario, scenario.meanfield);
-  json["method"] = {{"scheme", "rk4 method of steps, conservative flux history"},
-                    {"step", options.step},
-                    {"output_step", options.output_step},
-                    {"horizon", options.horizon},
-                    {"steps_redone_at_kinks", result.stats.rejected},
-                    {"kinks", result.stats.kinks}};
-  return json;
-}
 
 CommandRunner install_meanfield(CLI::App& app, const GlobalOptions& global) {
   auto* sub = app.add_subcommand("meanfield", "the mean-field delay differential equation");
@@ -54,7 +37,7 @@ CommandRunner install_meanfield(CLI::App& app, const GlobalOptions& global) {
     const std::filesystem::path folder = output_folder(*out, scenario, "meanfield");
     write_file_atomically(folder / "trajectory.csv", csv);
     write_json_atomically(folder / "summary.json",
-                          meanfield_summary(scenario, result, context, wall_s));
+                          meanfield_summary_json(scenario, result, context, wall_s));
     if (!global.quiet)
       fmt::print("popsim meanfield: {} rows, {} steps, {} rate update(s) -> {}\n",
                  result.path.rows(), result.steps, result.lambda_updates.size() - 1,

@@ -18,25 +18,12 @@
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/core/random.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 
 namespace popsim::cli {
 namespace {
-
-nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
-                                        const QuantityContext& context, double wall_s) {
-  nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
-  summary["seed"] = scenario.agents.seed;
-  summary["N"] = scenario.agents.N;
-  summary["method"] = method_name(scenario.agents.method);
-  summary["events"] = result.events;
-  summary["events_per_s"] =
-      result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
-  summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
-  summary["final"] = final_row_json(result.path, context);
-  return summary;
-}
 
 int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
@@ -56,7 +43,7 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(folder / "trajectory.csv", trajectory_csv(result.path, context));
   write_json_atomically(folder / "summary.json",
-                        simulate_summary(scenario, result, context, wall_s));
+                        simulate_summary_json(scenario, result, context, wall_s));
   if (!global.quiet)
     fmt::print("simulate: N = {}, {} events in {:.3f} s ({:.3g} events/s); wrote {}\n",
                scenario.agents.N, result.events, result.wall_s,

@@ -16,6 +16,7 @@
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -29,34 +30,6 @@ struct ValidateOptions : CommandOptions {
   std::vector<Count> sizes;
   std::optional<std::string> method;  // overrides agents.method
 };
-
-nlohmann::ordered_json validate_summary(const Scenario& scenario,
-                                        const std::vector<ValidationRow>& rows,
-                                        const ValidationVerdict& verdict, int threads,
-                                        double wall_s) {
-  nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
-  nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
-                         mean_paths = sizes;
-  for (const ValidationRow& row : rows) {
-    sizes.push_back(row.N);
-    means.push_back(row.sup_error_mean);
-    cis.push_back(row.sup_error_ci95);
-    mean_paths.push_back(row.mean_path_error);
-  }
-  summary["N"] = sizes;
-  summary["sup_error_mean"] = means;
-  summary["sup_error_ci95"] = cis;
-  summary["mean_path_error"] = mean_paths;
-  summary["slope"] = verdict.slope;
-  summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
-  summary["errors_decrease"] = verdict.errors_decrease;
-  summary["pass"] = verdict.pass;
-  summary["replicates"] = rows.front().replicates;
-  summary["threads"] = threads;
-  summary["seed"] = scenario.agents.seed;
-  summary["method"] = method_name(scenario.agents.method);
-  return summary;
-}
 
 void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict& verdict) {
   fmt::print("{:>10} {:>10} {:>15} {:>15} {:>16}\n", "N", "replicates", "sup_error_mean",
@@ -130,7 +103,7 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(folder / "validation.csv", validation_csv(rows));
   write_json_atomically(folder / "summary.json",
-                        validate_summary(plan.base, rows, verdict, plan.threads, wall_s));
+                        validation_summary_json(plan.base, rows, verdict, plan.threads, wall_s));
   checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);

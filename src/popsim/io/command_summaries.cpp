@@ -1,0 +1,78 @@
+#include "popsim/io/command_summaries.hpp"
+
+#include "popsim/io/summary.hpp"
+
+namespace popsim {
+
+nlohmann::ordered_json meanfield_summary_json(const Scenario& scenario,
+                                              const MeanfieldResult& result,
+                                              const QuantityContext& context, double wall_s) {
+  nlohmann::ordered_json json = summary_header("meanfield", scenario, wall_s);
+  json["steps"] = result.steps;
+  json["lambda_updates"] = rate_updates_json(result.lambda_updates);
+  json["final"] = final_row_json(result.path, context);
+  const MeanfieldOptions options = meanfield_options(scenario, scenario.meanfield);
+  json["method"] = {{"scheme", "rk4 method of steps, conservative flux history"},
+                    {"step", options.step},
+                    {"output_step", options.output_step},
+                    {"horizon", options.horizon},
+                    {"steps_redone_at_kinks", result.stats.rejected},
+                    {"kinks", result.stats.kinks}};
+  return json;
+}
+
+nlohmann::ordered_json simulate_summary_json(const Scenario& scenario,
+                                             const SimulationResult& result,
+                                             const QuantityContext& context, double wall_s) {
+  nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
+  summary["seed"] = scenario.agents.seed;
+  summary["N"] = scenario.agents.N;
+  summary["method"] = method_name(scenario.agents.method);
+  summary["events"] = result.events;
+  summary["events_per_s"] =
+      result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
+  summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
+  summary["final"] = final_row_json(result.path, context);
+  return summary;
+}
+
+nlohmann::ordered_json ensemble_summary_json(const Scenario& scenario, int replicates, int threads,
+                                             std::size_t store_bytes, double wall_s) {
+  nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
+  summary["replicates"] = replicates;
+  summary["threads"] = threads;
+  summary["seed"] = scenario.agents.seed;
+  summary["N"] = scenario.agents.N;
+  summary["store_bytes"] = store_bytes;
+  return summary;
+}
+
+nlohmann::ordered_json validation_summary_json(const Scenario& scenario,
+                                               const std::vector<ValidationRow>& rows,
+                                               const ValidationVerdict& verdict, int threads,
+                                               double wall_s) {
+  nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
+  nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
+                         mean_paths = sizes;
+  for (const ValidationRow& row : rows) {
+    sizes.push_back(row.N);
+    means.push_back(row.sup_error_mean);
+    cis.push_back(row.sup_error_ci95);
+    mean_paths.push_back(row.mean_path_error);
+  }
+  summary["N"] = sizes;
+  summary["sup_error_mean"] = means;
+  summary["sup_error_ci95"] = cis;
+  summary["mean_path_error"] = mean_paths;
+  summary["slope"] = verdict.slope;
+  summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
+  summary["errors_decrease"] = verdict.errors_decrease;
+  summary["pass"] = verdict.pass;
+  summary["replicates"] = rows.front().replicates;
+  summary["threads"] = threads;
+  summary["seed"] = scenario.agents.seed;
+  summary["method"] = method_name(scenario.agents.method);
+  return summary;
+}
+
+}  // namespace popsim
