@@ -20,6 +20,10 @@ endif()
 set(POPSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 option(POPSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 option(POPSIM_MPI "Distribute ensembles over MPI ranks (OpenMPI: tools/setup --mpi)" OFF)
+# The Python module (src/python/CMakeLists.txt): AUTO builds it when pybind11 is installed
+# (tools/setup installs it) and the build is not sanitized.
+set(POPSIM_PYTHON AUTO CACHE STRING "Build the Python module popsim: AUTO, ON or OFF")
+set_property(CACHE POPSIM_PYTHON PROPERTY STRINGS AUTO ON OFF)
 if(POPSIM_SANITIZE)
   add_compile_options(-fsanitize=${POPSIM_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
@@ -108,6 +112,7 @@ foreach(folder tools python)
 endforeach()
 
 include(GNUInstallDirs)
+add_subdirectory(src/python)
 get_property(POPSIM_LAYER_TARGETS GLOBAL PROPERTY POPSIM_LAYERS)
 install(TARGETS popsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${POPSIM_LAYER_TARGETS} popsim_library EXPORT popsimTargets

@@ -27,6 +27,7 @@ LAYERS = {
     "scenario": ["tuning"],
     "io": ["scenario"],
     "cli": ["io"],
+    "python": ["io"],
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"popsim/([^/"]+)/([^"]*)"')
 
@@ -43,7 +44,8 @@ def below(layer):
 
 
 def files_of(root):
-    """(layer, path) for every C++ file of the library and the command line."""
+    """(layer, path) for every C++ file of the library, the command line and the Python
+    module."""
     for base in (root / "include" / "popsim", root / "src" / "popsim"):
         if not base.is_dir():
             continue
@@ -52,10 +54,11 @@ def files_of(root):
                 for path in sorted(folder.rglob("*")):
                     if path.suffix in (".hpp", ".cpp", ".h"):
                         yield folder.name, path
-    cli = root / "src" / "cli"
-    if cli.is_dir():
-        for path in sorted(cli.glob("*.[ch]pp")):
-            yield "cli", path
+    for top in ("cli", "python"):  # the program and the Python module: one folder each
+        folder = root / "src" / top
+        if folder.is_dir():
+            for path in sorted(folder.glob("*.[ch]pp")):
+                yield top, path
 
 
 def violations(root):

@@ -31,6 +31,7 @@ the figure's default.
 """
 import math
 import os
+import sys
 import tempfile
 
 import numpy as np
@@ -44,13 +45,15 @@ mpl = plt = None  # matplotlib and pyplot, imported by pyplot()
 
 def pyplot():
     """matplotlib.pyplot, imported on the first call (files only, no display) so that reading
-    errors are reported without waiting for it."""
+    errors are reported without waiting for it. A program that imported pyplot itself keeps its
+    backend (the Python module's figures in a notebook are shown inline)."""
     global mpl, plt
     if plt is None:
         try:  # Debian's python3-matplotlib (tools/setup installs it)
             import matplotlib
 
-            matplotlib.use("Agg")
+            if "matplotlib.pyplot" not in sys.modules:
+                matplotlib.use("Agg")
             import matplotlib.pyplot
         except ImportError:
             raise missing_module("matplotlib") from None

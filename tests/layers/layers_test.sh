@@ -19,9 +19,11 @@ expect() {
 expect "back_edge/include/popsim/model/problem.hpp:3: model includes popsim/scenario/scenario.hpp from the layer above it 'scenario'"
 expect "back_edge/src/popsim/meanfield/solver.cpp:2: meanfield includes popsim/agents/detail/engine.hpp from the layer above it 'agents'"
 expect "back_edge/src/popsim/scenario/reader.cpp:2: scenario includes popsim/agents/detail/engine.hpp, an internal header of 'agents'"
-expect "3 include(s) against the layer order"
-# The allowed edge (scenario -> model) is not reported.
+expect "back_edge/src/python/module.cpp:2: python includes popsim/agents/detail/engine.hpp, an internal header of 'agents'"
+expect "4 include(s) against the layer order"
+# The allowed edges (scenario -> model, python -> io) are not reported.
 grep -q "include/popsim/scenario/scenario.hpp" <<<"$out" && fail "back_edge: an allowed edge was reported"
+grep -q "popsim/io/summary.hpp" <<<"$out" && fail "back_edge: python -> io was reported"
 
 [ "$failures" -eq 0 ] && echo "layers_test: all checks passed"
 [ "$failures" -eq 0 ]

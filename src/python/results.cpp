@@ -1,0 +1,296 @@
+// The result objects of _popsim and their numpy views. A view is read-only (the C++ object's
+// CSV writers read the same memory) and its base is the Python object that owns the buffer, so
+// the buffer lives as long as any array over it.
+#include "results.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "popsim/analysis/nash.hpp"
+#include "popsim/io/bench_report.hpp"
+#include "popsim/io/ensemble_csv.hpp"
+#include "popsim/io/trajectory_csv.hpp"
+#include "popsim/io/validation_csv.hpp"
+
+namespace popsim::python {
+
+QuantitySource::QuantitySource(const Scenario& scenario)
+    : game(scenario.game),
+      protocol(scenario.protocol),
+      equilibria(nash_equilibria(scenario.game)) {}
+
+PathData::PathData(QuantitySource source, Trajectory trajectory, std::vector<RateUpdate> updates,
+                   std::string summary_json)
+    : quantities(std::move(source)),
+      path(std::move(trajectory)),
+      lambda_updates(std::move(updates)),
+      summary(std::move(summary_json)) {
+  const Index n = path.strategies();
+  std::vector<double> row(static_cast<std::size_t>(2 * n + 4));
+  derived.reserve(static_cast<std::size_t>(3 * path.rows()));
+  const QuantityContext context = quantities.context();
+  for (Index r = 0; r < path.rows(); ++r) {
+    trajectory_quantities_row(path, r, context, row.data());
+    const auto at = static_cast<std::size_t>(2 * n);
+    derived.insert(derived.end(), {row[at], row[at + 2], row[at + 3]});  // y, storage, dist_ne
+  }
+}
+
+EnsembleData::EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths,
+                           int threads)
+    : quantities(scenario),
+      statistics(ensemble_statistics(replicates, quantities.context(), threads)) {
+  if (keep_paths) store.emplace(std::move(replicates));
+}
+
+namespace {
+
+constexpr auto kDouble = static_cast<py::ssize_t>(sizeof(double));
+
+// A read-only float64 array over `data` with the given shape and strides (in doubles).
+py::array view(py::handle owner, const double* data, std::vector<py::ssize_t> shape,
+               std::vector<py::ssize_t> strides) {
+  for (py::ssize_t& s : strides) s *= kDouble;
+  py::array out(py::dtype::of<double>(), std::move(shape), std::move(strides), data, owner);
+  py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return out;
+}
+
+py::array matrix_copy(const std::vector<Vector>& rows, Index n) {
+  py::array_t<double> out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(n)});
+  auto cells = out.mutable_unchecked<2>();
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (Index i = 0; i < n; ++i) cells(static_cast<py::ssize_t>(r), i) = rows[r][i];
+  return out;
+}
+
+template <class T>
+py::array_t<T> column(const std::vector<ValidationRow>& rows, T ValidationRow::*field) {
+  py::array_t<T> out(static_cast<py::ssize_t>(rows.size()));
+  for (std::size_t k = 0; k < rows.size(); ++k) out.mutable_data()[k] = rows[k].*field;
+  return out;
+}
+
+void bind_path(py::module_& m) {
+  using Self = const PathData&;
+  const auto rows = [](Self d) { return static_cast<py::ssize_t>(d.path.rows()); };
+  const auto n = [](Self d) { return static_cast<py::ssize_t>(d.path.strategies()); };
+  const auto stride = [](Self d) { return static_cast<py::ssize_t>(d.path.stride()); };
+  // Column k of the (T x 2n+1) buffer [x, y, lambda], or `width` columns from it.
+  const auto values = [=](py::object self, py::ssize_t first, py::ssize_t width) -> py::array {
+    Self d = self.cast<Self>();
+    const double* start = d.path.values_data() + first;
+    if (width == 0) return view(self, start, {rows(d)}, {stride(d)});
+    return view(self, start, {rows(d), width}, {stride(d), 1});
+  };
+  const auto derived = [=](py::object self, py::ssize_t k) {
+    Self d = self.cast<Self>();
+    return view(self, d.derived.data() + k, {rows(d)}, {3});
+  };
+  py::class_<PathData>(m, "PathData", "one path (popsim.MeanfieldResult, SimulationResult)")
+      .def_property_readonly("n", n)
+      .def_property_readonly("t",
+                             [=](py::object self) {
+                               Self d = self.cast<Self>();
+                               return view(self, d.path.times_data(), {rows(d)}, {1});
+                             })
+      .def_property_readonly("values",
+                             [=](py::object s) { return values(s, 0, 2 * n(s.cast<Self>()) + 1); })
+      .def_property_readonly("x", [=](py::object s) { return values(s, 0, n(s.cast<Self>())); })
+      .def_property_readonly("y",
+                             [=](py::object s) {
+                               const py::ssize_t k = n(s.cast<Self>());
+                               return values(s, k, k);
+                             })
+      .def_property_readonly("lambda_",
+                             [=](py::object s) { return values(s, 2 * n(s.cast<Self>()), 0); })
+      .def_property_readonly("transit", [=](py::object s) { return derived(s, 0); })
+      .def_property_readonly("storage", [=](py::object s) { return derived(s, 1); })
+      .def_property_readonly("dist_ne", [=](py::object s) { return derived(s, 2); })
+      .def_property_readonly(
+          "lambda_updates",
+          [](Self d) {
+            py::array_t<double> out(
+                {static_cast<py::ssize_t>(d.lambda_updates.size()), py::ssize_t{2}});
+            auto cells = out.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < d.lambda_updates.size(); ++k) {
+              cells(k, 0) = d.lambda_updates[k].t;
+              cells(k, 1) = d.lambda_updates[k].lambda;
+            }
+            return out;
+          })
+      .def_property_readonly(
+          "equilibria",
+          [=](Self d) { return matrix_copy(d.quantities.equilibria, d.path.strategies()); })
+      .def_readonly("summary_json", &PathData::summary)
+      .def("csv", [](Self d) { return trajectory_csv(d.path, d.quantities.context()); });
+}
+
+void bind_ensemble(py::module_& m) {
+  using Self = const EnsembleData&;
+  static_assert(sizeof(Summary) == 5 * sizeof(double), "Summary is five doubles");
+  const auto statistic = [](py::object self, std::size_t field) {
+    Self d = self.cast<Self>();
+    const auto rows = static_cast<py::ssize_t>(d.statistics.times.size());
+    const auto quantities = static_cast<py::ssize_t>(d.statistics.quantities.size());
+    const auto* first = reinterpret_cast<const double*>(d.statistics.cells.data()) + field;
+    return view(self, first, {rows, quantities}, {5 * quantities, 5});
+  };
+  py::class_<EnsembleData, std::shared_ptr<EnsembleData>>(
+      m, "EnsembleData", "one ensemble's statistics and paths (popsim.EnsembleResult)")
+      .def_property_readonly("t",
+                             [](py::object self) {
+                               Self d = self.cast<Self>();
+                               return view(self, d.statistics.times.data(),
+                                           {static_cast<py::ssize_t>(d.statistics.times.size())},
+                                           {1});
+                             })
+      .def_property_readonly("quantities", [](Self d) { return d.statistics.quantities; })
+      .def_property_readonly("mean", [=](py::object s) { return statistic(s, 0); })
+      .def_property_readonly("sd", [=](py::object s) { return statistic(s, 1); })
+      .def_property_readonly("q05", [=](py::object s) { return statistic(s, 2); })
+      .def_property_readonly("q50", [=](py::object s) { return statistic(s, 3); })
+      .def_property_readonly("q95", [=](py::object s) { return statistic(s, 4); })
+      .def_property_readonly("replicates", [](Self d) { return d.statistics.replicates; })
+      .def_property_readonly("paths",
+                             [](py::object self) -> py::object {
+                               Self d = self.cast<Self>();
+                               if (!d.store) return py::none();
+                               const ReplicateStore& s = *d.store;
+                               const auto width = static_cast<py::ssize_t>(2 * s.strategies());
+                               const py::ssize_t replicates = s.replicates();
+                               return view(self, s.values_data(),
+                                           {replicates, static_cast<py::ssize_t>(s.rows()), width},
+                                           {width, replicates * width, 1});
+                             })
+      .def_property_readonly("store_bytes",
+                             [](Self d) -> py::object {
+                               if (!d.store) return py::none();
+                               return py::int_(d.store->bytes());
+                             })
+      .def_readonly("events", &EnsembleData::events)
+      .def_readonly("summary_json", &EnsembleData::summary)
+      .def("csv", [](Self d) { return ensemble_csv(d.statistics); });
+}
+
+void bind_validation(py::module_& m) {
+  using Self = const ValidationData&;
+  py::class_<ValidationData>(m, "ValidationData", "a validation (popsim.ValidationResult)")
+      .def_property_readonly("N", [](Self d) { return column(d.rows, &ValidationRow::N); })
+      .def_property_readonly("replicates",
+                             [](Self d) { return column(d.rows, &ValidationRow::replicates); })
+      .def_property_readonly("sup_error_mean",
+                             [](Self d) { return column(d.rows, &ValidationRow::sup_error_mean); })
+      .def_property_readonly("sup_error_ci95",
+                             [](Self d) { return column(d.rows, &ValidationRow::sup_error_ci95); })
+      .def_property_readonly("mean_path_error",
+                             [](Self d) { return column(d.rows, &ValidationRow::mean_path_error); })
+      .def_property_readonly(
+          "sup_errors",
+          [](Self d) {
+            std::vector<Vector> rows;
+            for (const ValidationRow& row : d.rows)
+              rows.push_back(Eigen::Map<const Vector>(row.sup_errors.data(),
+                                                      static_cast<Index>(row.sup_errors.size())));
+            return matrix_copy(rows, d.rows.front().replicates);
+          })
+      .def_property_readonly("slope", [](Self d) { return d.verdict.slope; })
+      .def_property_readonly("errors_decrease", [](Self d) { return d.verdict.errors_decrease; })
+      .def_property_readonly("slope_in_range", [](Self d) { return d.verdict.slope_in_range; })
+      .def_property_readonly("passed", [](Self d) { return d.verdict.pass; })
+      .def_readonly("summary_json", &ValidationData::summary)
+      .def("csv", [](Self d) { return validation_csv(d.rows); });
+}
+
+void bind_sweep(py::module_& m) {
+  using Self = const SweepData&;
+  py::class_<SweepData>(m, "SweepData", "a sweep (popsim.SweepResult)")
+      .def_property_readonly("axes",
+                             [](Self d) {
+                               py::list axes;
+                               for (const SweepAxis& axis : d.axes)
+                                 axes.append(py::make_tuple(axis.key, axis.values));
+                               return axes;
+                             })
+      .def_property_readonly("points",
+                             [](Self d) {
+                               py::list points;
+                               for (const SweepPoint& point : d.points) {
+                                 py::dict values;
+                                 for (const Override& o : point.overrides)
+                                   values[o.key.c_str()] = o.value;
+                                 points.append(py::make_tuple(values, point.folder));
+                               }
+                               return points;
+                             })
+      .def_readonly("ensembles", &SweepData::ensembles)
+      .def_readonly("events", &SweepData::events)
+      .def("csv", [](Self d) { return d.table; });
+}
+
+py::dict metrics_dict(const PathMetrics& m) {
+  py::dict out;
+  out["reached"] = m.reached;
+  out["t_reach"] = m.t_reach;
+  out["transit_integral"] = m.transit_integral;
+  out["final_lambda"] = m.final_lambda;
+  out["final_distance"] = m.final_distance;
+  out["final_transit"] = m.final_transit;
+  return out;
+}
+
+template <class T>
+py::array_t<T> array_of(const std::vector<T>& values) {
+  return py::array_t<T>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+py::dict path_dict(const BenchPath& path) {
+  py::dict out;
+  out["t"] = array_of(path.t);
+  out["distance"] = array_of(path.distance);
+  out["transit"] = array_of(path.transit);
+  out["lambda"] = array_of(path.lambda);
+  return out;
+}
+
+void bind_bench(py::module_& m) {
+  using Self = const BenchData&;
+  py::class_<BenchData>(m, "BenchData", "a tune-bench (popsim.BenchResult)")
+      .def_property_readonly(
+          "cases",
+          [](Self d) {
+            py::list cases;
+            for (std::size_t k = 0; k < d.spec.cases.size(); ++k) {
+              const BenchOutcome& o = d.results.outcomes[k];
+              py::dict c;
+              c["game"] = d.spec.cases[k].game;
+              c["policy"] = d.spec.cases[k].policy;
+              c["meanfield"] = metrics_dict(o.meanfield);
+              c["meanfield_path"] = path_dict(o.meanfield_path);
+              c["agents"] = o.has_agents ? py::object(metrics_dict(o.agents)) : py::none();
+              c["agents_path"] = o.has_agents ? py::object(path_dict(o.agents_path)) : py::none();
+              c["replicates_reached"] = o.replicates_reached;
+              c["replicates"] = d.spec.agents.replicates;
+              cases.append(c);
+            }
+            return cases;
+          })
+      .def_property_readonly("name", [](Self d) { return d.spec.name; })
+      .def_readonly("summary_json", &BenchData::summary)
+      .def("csv", [](Self d) { return bench_csv(d.spec, d.results); })
+      .def("markdown", [](Self d) { return bench_markdown(d.spec, d.results); })
+      .def("curves_csv", [](Self d) { return bench_curves_csv(d.spec, d.results); });
+}
+
+}  // namespace
+
+void bind_results(py::module_& m) {
+  bind_path(m);
+  bind_ensemble(m);
+  bind_validation(m);
+  bind_sweep(m);
+  bind_bench(m);
+}
+
+}  // namespace popsim::python
