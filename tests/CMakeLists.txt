@@ -39,3 +39,18 @@ foreach(script ${POPSIM_CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The Python module's tests (tests/python/test_*.py, pytest), one ctest per file so that they run
+# in parallel with the rest; test_popsim_plot.py is plot_test.sh's. They import the package
+# assembled in build/python and compare with this build's popsim program.
+if(TARGET popsim_python)
+  file(GLOB POPSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  list(FILTER POPSIM_PYTHON_TESTS EXCLUDE REGEX "/test_popsim_plot\\.py$")
+  foreach(script ${POPSIM_PYTHON_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${script})
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POPSIM_BINARY=$<TARGET_FILE:popsim>")
+  endforeach()
+endif()
