@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmake --install` into a fresh prefix, then the installed program run from another folder: it
-# finds its plotting scripts next to itself and writes the figures; and a program built against
-# the installed headers and libraries (find_package(popsim CONFIG)) runs.
+# finds its plotting scripts next to itself and writes the figures; a program built against
+# the installed headers and libraries (find_package(popsim CONFIG)) runs; and, in a build with
+# the Python module, the installed package imports from its site-packages folder and runs.
 #   usage: install_test.sh BUILD_DIR ROOT
 set -u
 build=$1
@@ -32,6 +33,18 @@ cmake -S "$root/tests/install" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/pr
   { cat "$work/consumer.log"; fail "a program could not be built against the installed popsim"; }
 shares=$("$work/consumer/consumer") || fail "the consumer program failed"
 [ "$(wc -w <<<"$shares")" -eq 3 ] || fail "the consumer printed '$shares'"
+
+site=$(sed -n 's/^POPSIM_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+python=$(sed -n 's/^PYTHON_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [ -n "$site" ]; then
+  (cd "$work/elsewhere" && PYTHONPATH="$work/prefix/$site" "$python" -c "
+import popsim, popsim.plot
+assert popsim.__file__.startswith('$work/prefix/'), popsim.__file__
+r = popsim.meanfield(popsim.Scenario.from_file('$root/tools/scenarios/paper/fig2.toml'))
+popsim.plot.save(popsim.plot.trajectory(r), 'from_python.png')
+") >"$work/python.log" 2>&1 || { cat "$work/python.log"; fail "the installed Python module failed"; }
+  [ -s "$work/elsewhere/from_python.png" ] || fail "no figure from the installed Python module"
+fi
 
 [ "$failures" -eq 0 ] && echo "install_test: all checks passed"
 [ "$failures" -eq 0 ]
