@@ -177,7 +177,7 @@ def benchmark_probe(key: str, bench: Path, name: str, min_time: float | None,
 
 
 def ensemble_command_probe(key: str, popsim: Path, ranks: int, threads: int,
-                           timeout_s: float) -> Probe:
+                           timeout_s: float, replicates: int = 64, agents: int = 10000) -> Probe:
     """`popsim ensemble` of fig1 (N = 10^4, 64 replicates) as a whole process, under mpirun
     when ranks > 1: the wall time includes MPI's start-up, as a user would see it."""
     launch = []
@@ -186,7 +186,8 @@ def ensemble_command_probe(key: str, popsim: Path, ranks: int, threads: int,
         if os.geteuid() == 0:
             launch.append("--allow-run-as-root")
     base = launch + [str(popsim), "ensemble", str(FIG1.relative_to(ROOT)), "--set",
-                     "agents.N=10000", "--replicates", "64", "--threads", str(threads), "--quiet"]
+                     f"agents.N={agents}", "--replicates", str(replicates), "--threads",
+                     str(threads), "--quiet"]
 
     def run() -> dict:
         with tempfile.TemporaryDirectory(prefix="popsim-bench-") as folder:
@@ -197,6 +198,25 @@ def ensemble_command_probe(key: str, popsim: Path, ranks: int, threads: int,
 
 def has_mpi(build: Path) -> bool:
     return cmake_cache(build).get("POPSIM_MPI", "OFF").upper() in ("ON", "1", "TRUE", "YES")
+
+
+def has_python(build: Path) -> bool:
+    """The build made the Python module (build/python/popsim/_popsim*.so)."""
+    return any((build / "python" / "popsim").glob("_popsim*.so"))
+
+
+def python_probe(key: str, build: Path, words: list, timeout_s: float) -> Probe:
+    """bench/python_overhead.py WORDS with the build's package: the numbers it prints."""
+    argv = ["env", f"PYTHONPATH={build / 'python'}", "/usr/bin/python3",
+            str(ROOT / "bench" / "python_overhead.py"), *map(str, words)]
+
+    def run() -> dict:
+        child = checked(run_child(argv, timeout_s))
+        try:
+            return json.loads(child.stdout)
+        except json.JSONDecodeError as e:
+            raise ProbeError(f"{key}: python_overhead.py printed no JSON ({e})") from None
+    return Probe(key, " ".join(argv), run)
 
 
 def parse_simulate_output(folder: Path, population: int) -> dict:
@@ -246,6 +266,9 @@ class Plan:
                                # so that each transit queue has reached its peak
     min_time: float | None     # Google Benchmark --benchmark_min_time for auto-iterated ones
     timeout_s: float = 900.0
+    python_calls: int = 200    # popsim.meanfield() calls timed
+    python_agents: int = 10**6  # popsim.simulate() of fig1 with this N ...
+    python_ensemble: tuple = (10**4, 1000)  # ... and popsim.ensemble() with (N, R), kept paths
 
 
 FIG1_EVENTS_PER_AGENT_TIME = 0.24  # fig1 from (0.6, 0.3, 0.1): measured events / (N T)
@@ -253,7 +276,8 @@ FIG1_EVENTS_PER_AGENT_TIME = 0.24  # fig1 from (0.6, 0.3, 0.1): measured events 
 
 def make_plan(quick: bool) -> Plan:
     if quick:
-        return Plan([10**3, 10**4], [10**3, 10**4, 10**5, 10**6], 2e6, 12.0, 0.05, 300.0)
+        return Plan([10**3, 10**4], [10**3, 10**4, 10**5, 10**6], 2e6, 12.0, 0.05, 300.0,
+                    20, 10**4, (10**3, 100))
     return Plan([10**4, 10**5, 10**6], [10**k for k in range(3, 9)], 2e7, 12.0, None)
 
 
@@ -290,6 +314,17 @@ def make_probes(plan: Plan, build: Path) -> list:
     if has_mpi(build):
         probes += [ensemble_command_probe("mpi/1x2", popsim, 1, 2, t),
                    ensemble_command_probe("mpi/2x1", popsim, 2, 1, t)]
+    if has_python(build):
+        agents, replicates = plan.python_ensemble
+        probes += [benchmark_probe("python/meanfield-c++", bench, "BM_PythonBaselineMeanfieldFig1",
+                                   plan.min_time, t),
+                   python_probe("python/meanfield", build, ["meanfield", plan.python_calls], t),
+                   benchmark_probe("python/simulate-c++", bench,
+                                   f"BM_PythonBaselineSimulateFig1/{plan.python_agents}", None, t),
+                   python_probe("python/simulate", build, ["simulate", plan.python_agents], t),
+                   ensemble_command_probe("python/ensemble-cli", popsim, 1, 2, t, replicates,
+                                          agents),
+                   python_probe("python/ensemble", build, ["ensemble", agents, replicates], t)]
     return probes
 
 
@@ -324,7 +359,44 @@ def mpi_rows() -> list:
                 lambda v: v["mpi/2x1"]["real_s"] / v["mpi/1x2"]["real_s"])]
 
 
-def make_rows(plan: Plan, clock: str, mpi: bool = False) -> list:
+def python_rows(plan: Plan, bench_time) -> list:
+    """The Python module against the same work in C++ (bench/python_overhead.py and
+    bench/python_baseline_bench.cpp) and against the command line."""
+    section = "Python module over the same C++ run (fig1, T = 30)"
+    n, (agents, replicates) = power(plan.python_agents), plan.python_ensemble
+    mf, mf_cpp, sim, sim_cpp = ("python/meanfield", "python/meanfield-c++", "python/simulate",
+                                "python/simulate-c++")
+    return [
+        Row(section, "mean field: the library calls in C++", "ms", 1e-3,
+            lambda v: bench_time(v[mf_cpp])),
+        Row(section, "mean field: popsim.meanfield()", "ms", 1e-3, lambda v: bench_time(v[mf])),
+        Row(section, "mean field: the call less its C++ work, measured inside the call", "ms",
+            1e-3, lambda v: v[mf]["overhead_s"], Target("<=", 1.0, "< 1 ms")),
+        Row(section, "mean field: popsim.meanfield() less the C++ benchmark", "ms", 1e-3,
+            lambda v: bench_time(v[mf]) - bench_time(v[mf_cpp])),
+        Row(section, f"agents, N = {n}: the library calls in C++", "s", 1.0,
+            lambda v: bench_time(v[sim_cpp])),
+        Row(section, f"agents, N = {n}: popsim.simulate()", "s", 1.0,
+            lambda v: bench_time(v[sim])),
+        Row(section, f"agents, N = {n}: the call less its C++ work, measured inside the call",
+            "%", 0.01, lambda v: v[sim]["overhead_s"] / v[sim]["work_s"],
+            Target("<=", 5.0, "< 5%")),
+        Row(section, f"agents, N = {n}: popsim.simulate() over the C++ benchmark, less 1", "%",
+            0.01, lambda v: bench_time(v[sim]) / bench_time(v[sim_cpp]) - 1.0),
+        Row(section, f"ensemble, N = {power(agents)}, R = {replicates}: popsim ensemble, "
+            "2 threads (process, wall)", "s", 1.0,
+            lambda v: v["python/ensemble-cli"]["real_s"]),
+        Row(section, "ensemble: popsim.ensemble(keep_paths=True), 2 threads (wall)", "s", 1.0,
+            lambda v: v["python/ensemble"]["real_s"]),
+        Row(section, "ensemble: time, popsim.ensemble() / popsim ensemble", "x", 1.0,
+            lambda v: v["python/ensemble"]["real_s"] / v["python/ensemble-cli"]["real_s"],
+            Target("<=", 1.2, "<= 1.2")),
+        Row(section, "ensemble: peak memory growth during the call / the paths array's size",
+            "x", 1.0, lambda v: v["python/ensemble"]["rss_growth"]
+            / v["python/ensemble"]["paths_bytes"], Target("<=", 1.1, "< 1.1"))]
+
+
+def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -> list:
     def bench_time(r):  # seconds per iteration
         return r["cpu_s"] if clock == "cpu" else r["real_s"]
 
@@ -348,6 +420,8 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False) -> list:
                  / v["ensemble/1"]["process_cpu_s"])]
     if mpi:
         rows += mpi_rows()
+    if python:
+        rows += python_rows(plan, bench_time)
     return rows + tau_leap_rows(bench_time)
 
 
@@ -477,7 +551,7 @@ def contention(repetitions: list) -> float | None:
     ratios = []
     for rep in repetitions:
         for key, r in rep.items():
-            if not isinstance(r, dict) or key.startswith("ensemble/"):
+            if not isinstance(r, dict) or "ensemble" in key:  # the multi-threaded ones
                 continue
             wall = r.get("real_s", r.get("loop_wall_s"))
             if wall and r.get("cpu_s"):
@@ -561,6 +635,17 @@ bench/results.json for the exact commands):
   --replicates 64` as a whole process, `--threads 2` alone vs `mpirun -np 2 ... --threads 1`.
 - tau-leaping: BM_TauLeapFig1/k (bench/tau_leap_bench.cpp): simulate_tau_leap on fig1 with
   N = 10^k, tau = 0.002, T = 30, midpoint scheme; the cost should not grow with N.
+- Python module (builds with it only): `bench/python_overhead.py` times popsim.meanfield(fig1)
+  (median of 200 calls), popsim.simulate(fig1, N = 10^6) and popsim.ensemble(fig1, N = 10^4,
+  R = 1000, threads=2, keep_paths=True) in one process each; BM_PythonBaselineMeanfieldFig1
+  and BM_PythonBaselineSimulateFig1 (bench/python_baseline_bench.cpp) make the same library
+  calls in C++ (read the parsed scenario, run, derive storage and dist_ne, build the summary).
+  "Measured inside the call": the call's wall time less the wall_s its C++ work reports (the
+  same run, so no noise between processes); the "less the C++ benchmark" rows compare two
+  processes. The ensemble is compared with `popsim ensemble ... --replicates 1000 --threads 2`
+  as a whole process (it also writes its files and checkpoint); memory: the growth of the peak
+  resident size (VmHWM, reset before the call) over the size before it, against
+  paths.nbytes = R T 2n 8 bytes.
 - Status compares the median with the target; min and max show the spread."""
 
 
@@ -673,7 +758,12 @@ def parse_args(argv: list) -> argparse.Namespace:
     p.add_argument("--from-json", type=Path, default=None, metavar="RESULTS_JSON",
                    help="run nothing: print (and with --write-results, write) that report")
     p.add_argument("--dry-run", action="store_true", help="print the plan and run nothing")
+    p.add_argument("--only", metavar="PREFIX", default=None,
+                   help="run only the measurements whose key starts with PREFIX (e.g. python/;"
+                   " --dry-run lists the keys) and print their rows; not with --write-results")
     args = p.parse_args(argv)
+    if args.only and args.write_results:
+        p.error("--only measures part of the table; --write-results writes all of it")
     if args.repetitions is None:
         args.repetitions = 1 if args.quick else 5
     if args.repetitions < 1:
@@ -697,12 +787,16 @@ def measure(args: argparse.Namespace) -> dict:
     check_build(args.build)
     plan = make_plan(args.quick)
     probes = make_probes(plan, args.build)
-    rows = make_rows(plan, args.clock, has_mpi(args.build))
+    rows = make_rows(plan, args.clock, has_mpi(args.build), has_python(args.build))
+    if args.only:
+        probes = [p for p in probes if p.key.startswith(args.only)]
     before, start = list(os.getloadavg()), time.perf_counter()
     commit = git_info()  # before the run writes results.json
     repetitions = run_probes(probes, args.repetitions,
                              lambda line: print(line, file=sys.stderr, flush=True))
     fill_rows(rows, repetitions)
+    if args.only:  # the rows of the probes that ran
+        rows = [row for row in rows if row.samples]
     return {
         "command": os.environ.get("POPSIM_BENCH_INVOKED_AS",
                                   "tools/bench_suite.py " + " ".join(sys.argv[1:])).strip(),
@@ -725,7 +819,7 @@ def dry_run(args: argparse.Namespace) -> None:
     for probe in make_probes(plan, args.build):
         print(f"  {probe.key}: {probe.describe}")
     print("rows:")
-    for row in make_rows(plan, args.clock, has_mpi(args.build)):
+    for row in make_rows(plan, args.clock, has_mpi(args.build), has_python(args.build)):
         target = f"  [target {row.target.text}]" if row.target else ""
         print(f"  {row.section} | {row.label} ({row.unit}){target}")
 

@@ -36,15 +36,19 @@ ScenarioHandle with_seed(const ScenarioHandle& handle, std::optional<std::uint64
 namespace {
 
 // The result of a command that makes one path (MeanfieldResult, SimulationResult) with its
-// summary.json, which reads the path's last row before the path moves into the data.
+// summary.json, which reads the path's last row before the path moves into the data; wall_s
+// is the whole of the C++ work, the derived columns included (what the bench's overhead rows
+// subtract from the time of the Python call).
 template <class Result, class SummaryOf>
 std::unique_ptr<PathData> path_data(const Scenario& scenario, Result& result, SummaryOf summary_of,
                                     Clock::time_point start) {
   QuantitySource quantities(scenario);
-  std::string summary =
-      summary_of(scenario, result, quantities.context(), seconds_since(start)).dump();
-  return std::make_unique<PathData>(std::move(quantities), std::move(result.path),
-                                    result.lambda_updates, std::move(summary));
+  nlohmann::ordered_json summary = summary_of(scenario, result, quantities.context(), 0.0);
+  auto data = std::make_unique<PathData>(std::move(quantities), std::move(result.path),
+                                         result.lambda_updates, "");
+  summary["wall_s"] = seconds_since(start);
+  data->summary = summary.dump();
+  return data;
 }
 
 std::string check(const ScenarioHandle& handle) {

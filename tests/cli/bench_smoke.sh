@@ -54,7 +54,12 @@ def raises(call, what):
         return
     failures.append(what + ": no ProbeError")
 
-# Benchmarks of both plans are listed by popsim_bench (when it was built).
+# Benchmarks of both plans are listed by popsim_bench (when it was built), the Python module's
+# too; its rows carry its targets.
+b.has_python = lambda build: True
+python_targets = {r.target.text for r in b.make_rows(b.make_plan(False), "cpu", python=True)
+                  if r.section.startswith("Python") and r.target}
+check(python_targets == {"< 1 ms", "< 5%", "<= 1.2", "< 1.1"}, f"Python targets {python_targets}")
 for quick in (False, True):
     for probe in b.make_probes(b.make_plan(quick), Path("build")):
         if probe.benchmark and names:
