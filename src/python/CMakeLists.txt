@@ -25,7 +25,10 @@ endif()
 
 set(package ${PROJECT_BINARY_DIR}/python/popsim)
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(popsim_python MODULE ${sources})
+# NO_EXTRAS: without pybind11's link-time optimization, whose serial link takes a minute on 2
+# cores (and warns, which -Werror builds would refuse) for no measurable gain: the engines are
+# in the static libraries, compiled without it.
+pybind11_add_module(popsim_python MODULE NO_EXTRAS ${sources})
 set_target_properties(popsim_python PROPERTIES OUTPUT_NAME _popsim LIBRARY_OUTPUT_DIRECTORY
                                                ${package})
 target_link_libraries(popsim_python PRIVATE popsim::popsim fmt::fmt popsim_warnings)
