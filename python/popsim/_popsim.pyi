@@ -65,7 +65,7 @@ class EnsembleData:
     q95: np.ndarray
     replicates: int
     paths: Optional[np.ndarray]
-    store_bytes: Optional[int]
+    store_bytes: int
     events: Optional[int]
     summary_json: str
     def csv(self) -> str: ...

@@ -1,7 +1,6 @@
 // ensemble, sweep, validate and tune_bench as library calls: the plans, batches and reductions
 // of the command line's ensemble, validate and tune-bench, without checkpoints or files. A
 // progress callback, called from the waiting Python thread, sees the finished replicates.
-#include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
@@ -69,32 +68,36 @@ int thread_count(std::optional<int> threads) {
   return count;
 }
 
-// The plan's ensembles, run on one pool: one EnsembleData per ensemble.
-std::vector<std::shared_ptr<EnsembleData>> run_plan(const EnsemblePlan& plan, int threads,
-                                                    bool keep_paths, ProgressReport& progress,
-                                                    std::uint64_t& events, double& wall_s,
-                                                    Clock::time_point start) {
-  const std::vector<AgentRun> runs = plan.runs();
+// The plan's ensembles, run on one pool: one EnsembleData per ensemble, each with the
+// summary.json of popsim ensemble (wall_s from `start`), and the agent events of all of them.
+struct PlanRun {
+  std::vector<std::shared_ptr<EnsembleData>> ensembles;
+  std::uint64_t events = 0;
+};
+
+PlanRun run_plan(const EnsemblePlan& plan, int threads, bool keep_paths, ProgressReport& progress,
+                 Clock::time_point start) {
   progress.set_total(total_of(plan.replicates()));
-  AgentEnsembles run = run_agent_ensembles(runs, plan.replicates(), threads, progress.options());
-  events = run.events;
-  std::vector<std::shared_ptr<EnsembleData>> out;
+  AgentEnsembles run =
+      run_agent_ensembles(plan.runs(), plan.replicates(), threads, progress.options());
+  PlanRun out{{}, run.events};
   for (std::size_t k = 0; k < plan.ensembles.size(); ++k)
-    out.push_back(std::make_shared<EnsembleData>(plan.ensembles[k].scenario,
-                                                 std::move(run.stores[k]), keep_paths, threads));
-  wall_s = seconds_since(start);
-  for (std::size_t k = 0; k < out.size(); ++k) {
+    out.ensembles.push_back(std::make_shared<EnsembleData>(
+        plan.ensembles[k].scenario, std::move(run.stores[k]), keep_paths, threads));
+  const double wall_s = seconds_since(start);
+  for (std::size_t k = 0; k < out.ensembles.size(); ++k) {
+    EnsembleData& data = *out.ensembles[k];
     const PlannedEnsemble& e = plan.ensembles[k];
-    const std::size_t bytes = out[k]->store ? out[k]->store->bytes() : 0;
     nlohmann::ordered_json summary =
-        ensemble_summary_json(e.scenario, e.replicates, threads, bytes, wall_s);
+        ensemble_summary_json(e.scenario, e.replicates, threads, data.store_bytes, wall_s);
     if (!plan.axes.empty()) {  // as the point's summary.json of popsim ensemble --sweep
       summary["sweep"] = nlohmann::ordered_json::object();
       for (const Override& o : e.point.overrides) summary["sweep"][o.key] = o.value;
     }
-    out[k]->summary = summary.dump();
+    data.summary = summary.dump();
   }
-  if (out.size() == 1) out.front()->events = events;  // the batch counts all ensembles at once
+  // The batch counts the events of all its ensembles together.
+  if (out.ensembles.size() == 1) out.ensembles.front()->events = out.events;
   return out;
 }
 
@@ -108,10 +111,7 @@ std::shared_ptr<EnsembleData> ensemble(const ScenarioHandle& handle, std::option
       [&] {
         const auto start = Clock::now();
         const EnsemblePlan plan = with_seed(handle, seed).plan_ensembles({}, replicates);
-        std::uint64_t events = 0;
-        double wall_s = 0.0;
-        data = run_plan(plan, thread_count(threads), keep_paths, progress, events, wall_s, start)
-                   .front();
+        data = run_plan(plan, thread_count(threads), keep_paths, progress, start).ensembles.front();
       },
       progress.tick());
   return data;
@@ -129,9 +129,9 @@ std::unique_ptr<SweepData> sweep(
       [&] {
         const auto start = Clock::now();
         const EnsemblePlan plan = with_seed(handle, seed).plan_ensembles(data->axes, replicates);
-        double wall_s = 0.0;
-        data->ensembles = run_plan(plan, thread_count(threads), keep_paths, progress, data->events,
-                                   wall_s, start);
+        PlanRun run = run_plan(plan, thread_count(threads), keep_paths, progress, start);
+        data->ensembles = std::move(run.ensembles);
+        data->events = run.events;
         std::vector<EnsembleStatistics> statistics;
         for (const PlannedEnsemble& e : plan.ensembles) data->points.push_back(e.point);
         for (const auto& e : data->ensembles) statistics.push_back(e->statistics);

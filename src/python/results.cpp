@@ -40,7 +40,8 @@ PathData::PathData(QuantitySource source, Trajectory trajectory, std::vector<Rat
 EnsembleData::EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths,
                            int threads)
     : quantities(scenario),
-      statistics(ensemble_statistics(replicates, quantities.context(), threads)) {
+      statistics(ensemble_statistics(replicates, quantities.context(), threads)),
+      store_bytes(replicates.bytes()) {
   if (keep_paths) store.emplace(std::move(replicates));
 }
 
@@ -164,11 +165,7 @@ void bind_ensemble(py::module_& m) {
                                            {replicates, static_cast<py::ssize_t>(s.rows()), width},
                                            {width, replicates * width, 1});
                              })
-      .def_property_readonly("store_bytes",
-                             [](Self d) -> py::object {
-                               if (!d.store) return py::none();
-                               return py::int_(d.store->bytes());
-                             })
+      .def_readonly("store_bytes", &EnsembleData::store_bytes)
       .def_readonly("events", &EnsembleData::events)
       .def_readonly("summary_json", &EnsembleData::summary)
       .def("csv", [](Self d) { return ensemble_csv(d.statistics); });

@@ -51,6 +51,7 @@ struct EnsembleData {
 
   QuantitySource quantities;
   EnsembleStatistics statistics;
+  std::size_t store_bytes = 0;  // what the replicates' paths took, kept or not (summary.json)
   std::optional<ReplicateStore> store;
   std::optional<std::uint64_t> events;  // agent events; unknown for a point of a sweep
   std::string summary;

@@ -97,7 +97,8 @@ def test_ensemble_equals_popsim_ensemble(cli, tmp_path):
     pd.testing.assert_frame_equal(result.to_pandas(), read_frame(tmp_path / "ensemble.csv"),
                                   check_exact=True)
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert result.summary["replicates"] == summary["replicates"] == result.replicates == 8
+    assert without_wall_clock(result.summary) == without_wall_clock(summary)
+    assert result.replicates == 8 and result.events > 0
     assert result.quantities == ["x1", "x2", "x3", "y1", "y2", "y3", "y", "lambda", "storage",
                                  "dist_ne"]
     x1 = result["x1"]
@@ -133,6 +134,7 @@ def test_validate_equals_popsim_validate(cli, tmp_path):
     assert done.returncode == (0 if result.passed else 1), done.stderr
     assert result.to_csv() == (tmp_path / "validation.csv").read_text()
     summary = json.loads((tmp_path / "summary.json").read_text())
+    assert without_wall_clock(result.summary) == without_wall_clock(summary)
     assert result.slope == summary["slope"] and list(result.N) == sizes
     assert result.sup_errors.shape == (2, 4)
     assert np.allclose(result.sup_errors.mean(axis=1), result.sup_error_mean, rtol=1e-15)
