@@ -205,15 +205,15 @@ def test_progress_bar_is_drawn_on_stderr(capsys):
 
 def test_engines_run_without_the_gil():
     """Python code keeps running in this thread while another thread's ensemble runs."""
-    scenario = small(**{"agents.N": 20000, "time.horizon": 30.0})
+    scenario = small(**{"agents.N": 10**5, "time.horizon": 30.0})  # about 0.1 s of work
     worker = threading.Thread(target=popsim.ensemble, args=(scenario,),
-                              kwargs={"replicates": 8, "threads": 1})
+                              kwargs={"replicates": 4, "threads": 1})
     ticks = 0
     worker.start()
     while worker.is_alive():
         ticks += 1
         time.sleep(0.001)
-    assert ticks >= 20
+    assert ticks >= 20  # with the GIL held throughout, this loop would not run at all
 
 
 def test_every_public_name_is_documented():
