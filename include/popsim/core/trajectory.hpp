@@ -39,6 +39,11 @@ class Trajectory {
   const double* data() const { return values_.data(); }
   const std::vector<Time>& times() const { return times_; }
 
+  // The buffers themselves, for views without copies (the Python module's numpy arrays): the
+  // times, and rows of stride() values.
+  const Time* times_data() const { return times_.data(); }
+  const double* values_data() const { return values_.data(); }
+
  private:
   const double* row(Index r) const { return values_.data() + r * stride(); }
 

@@ -22,6 +22,10 @@ struct PopulationError {
 std::vector<PopulationError> population_errors(const ReplicateStore& store,
                                                const Trajectory& reference, const Layout& layout);
 
+// The same for every size's replicates (stores in the order of the sizes).
+std::vector<std::vector<PopulationError>> population_errors(
+    const std::vector<ReplicateStore>& stores, const Trajectory& reference, const Layout& layout);
+
 // The least-squares slope of log(sup_error_mean) against log N for one population, over the
 // sizes (rows of errors: one per size, as population_errors gives them).
 double population_slope(const std::vector<Count>& sizes,

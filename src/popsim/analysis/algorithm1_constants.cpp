@@ -4,8 +4,28 @@
 #include <cmath>
 
 #include "popsim/core/error.hpp"
+#include "sampling.hpp"
 
 namespace popsim {
+namespace {
+
+// Nothing is known of a callable game's DF: the maximum of its rows' norm over the analysis'
+// sample of X_ext, within about 10^8 flops of SVDs (an estimate from below). With several
+// populations the sample of all strategies holds every population's states (their masses sum
+// to 1).
+double sampled_bound(const CallableGame& g, const Block& rows) {
+  const double cube = std::pow(static_cast<double>(g.size()), 3.0);
+  const auto budget = static_cast<std::size_t>(std::clamp(1e8 / cube, 3.0, 5000.0));
+  double bound = 0.0;
+  for (const Vector& x : detail::extended_state_sample(g.size(), budget)) {
+    const Matrix J = g.jacobian(x).middleRows(rows.offset, rows.size);
+    if (!J.allFinite()) throw RuntimeFailure("DF is not finite somewhere on X_ext (the bound B)");
+    bound = std::max(bound, Eigen::JacobiSVD<Matrix>(J).singularValues()(0));
+  }
+  return bound;
+}
+
+}  // namespace
 
 double jacobian_bound(const Game& game) {
   struct Bound {
@@ -20,6 +40,7 @@ double jacobian_bound(const Game& game) {
       // DF is diagonal with |entries| beta_i e x_i^(e-1), largest at x_i = 1 when e >= 1.
       return (g.beta.cwiseAbs() * g.exponent).maxCoeff();
     }
+    double operator()(const CallableGame& g) const { return sampled_bound(g, {0, g.size()}); }
   };
   return std::visit(Bound{game}, game.model());
 }
@@ -47,6 +68,7 @@ double jacobian_bound(const Game& game, const Block& rows) {
       }
       return bound;
     }
+    double operator()(const CallableGame& g) const { return sampled_bound(g, rows); }
   };
   return std::visit(Bound{rows}, game.model());
 }

@@ -32,6 +32,14 @@ std::vector<PopulationError> population_errors(const ReplicateStore& store,
   return out;
 }
 
+std::vector<std::vector<PopulationError>> population_errors(
+    const std::vector<ReplicateStore>& stores, const Trajectory& reference, const Layout& layout) {
+  std::vector<std::vector<PopulationError>> out;
+  for (const ReplicateStore& store : stores)
+    out.push_back(population_errors(store, reference, layout));
+  return out;
+}
+
 double population_slope(const std::vector<Count>& sizes,
                         const std::vector<std::vector<PopulationError>>& errors, int population) {
   std::vector<double> log_n, log_error;

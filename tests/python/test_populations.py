@@ -1,0 +1,62 @@
+"""Several populations from Python: the same bytes as the command line for the classes and
+bimatrix scenarios, columns named as in trajectory.csv, one population's block, a rate per
+population, mass conserved per population, and the per-population validation table."""
+import json
+
+import numpy as np
+
+import popsim
+from conftest import ROOT, sets
+
+POPULATIONS = ROOT / "tools" / "scenarios" / "populations"
+CHEAP = {"agents.N": 2000, "time.horizon": 8.0}
+
+
+def test_meanfield_of_two_classes_equals_the_command_line(cli, tmp_path):
+    path = POPULATIONS / "classes.toml"
+    cli("meanfield", path, "--out", tmp_path)
+    result = popsim.meanfield(popsim.Scenario.from_file(path))
+    assert result.to_csv() == (tmp_path / "trajectory.csv").read_text()
+    header = (tmp_path / "trajectory.csv").read_text().splitlines()[0].split(",")
+    assert result.columns == header
+    assert result.populations == ["fast", "slow"] and result.strategies == [3, 3]
+    assert result.n == 6 and result.x.shape == (len(result), 6)
+    assert result.lambda_.shape == (len(result), 2)  # one rate per class
+    assert np.all(result.lambda_[:, 0] == 1.0) and np.all(result.lambda_[:, 1] == 0.1)
+    x_slow, y_slow = result.block("slow")
+    assert np.array_equal(x_slow, result.x[:, 3:]) and np.array_equal(
+        result.column("x.slow.2"), result.x[:, 4])
+    # Each class keeps its mass 0.5 (the solver's conservation, to rounding).
+    assert np.max(np.abs(x_slow.sum(axis=1) + y_slow.sum(axis=1) - 0.5)) < 1e-12
+    # y.<p> is the population's transit share summed in the writer's order: equal to rounding.
+    assert np.allclose(result.column("y.slow"), y_slow.sum(axis=1), rtol=0, atol=1e-15)
+    frame = result.to_pandas()
+    assert list(frame.columns) == header and frame.shape == (len(result), len(header))
+
+
+def test_simulate_and_validate_two_populations(cli, tmp_path):
+    path = POPULATIONS / "bimatrix.toml"
+    scenario = popsim.Scenario.from_file(path).set(CHEAP)
+    cli("simulate", path, *sets(CHEAP), "--seed", 5, "--out", tmp_path / "s")
+    result = popsim.simulate(scenario, seed=5)
+    assert result.to_csv() == (tmp_path / "s" / "trajectory.csv").read_text()
+    assert len(result.rate_updates) == 2
+    assert np.array_equal(result.lambda_updates, result.rate_updates[0])
+    done = cli("validate", path, *sets(CHEAP), "--N", "200,2000", "--replicates", 3, "--out",
+               tmp_path / "v", check=False)
+    validation = popsim.validate(scenario, N=[200, 2000], replicates=3, threads=2)
+    assert done.returncode == (0 if validation.passed else 1), done.stderr
+    assert validation.populations_csv() == \
+        (tmp_path / "v" / "validation_populations.csv").read_text()
+    summary = json.loads((tmp_path / "v" / "summary.json").read_text())
+    assert validation.summary["populations"] == summary["populations"]
+
+
+def test_ensemble_names_every_population(tmp_path):
+    scenario = popsim.Scenario.from_file(POPULATIONS / "classes.toml").set(CHEAP)
+    result = popsim.ensemble(scenario, replicates=3, threads=2, keep_paths=True)
+    assert result.populations == ["fast", "slow"] and result.n == 6
+    assert "lambda.slow" in result.quantities and "x.fast.1" in result.quantities
+    assert result.paths.shape[2] == 12  # x and y of both classes
+    # (the mean of three 0.1 is 0.1 to rounding)
+    assert np.allclose(result["lambda.slow"].mean, 0.1, rtol=0, atol=1e-15)
