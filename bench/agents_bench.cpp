@@ -1,6 +1,8 @@
 // Benchmarks of the agent simulators:
 //   BM_RandomFloor            one exponential1 + one uniform01: what a switch must draw
 //   BM_ExactEvent/n           one event of the exact simulator, n = 3, 10, 30, 100 strategies
+//   BM_ExactEventPopulations/P   one event, P = 1 or 2 populations of 3 strategies sharing the
+//                             game of BM_ExactEvent/3 (masses 1/P, the same rate)
 //   BM_Fig1Exact, BM_Fig1Reference   paper fig1, N = 10^6, T = 10, both simulators
 //   BM_ExactScale/N           fig1 T = 10 for N = 10^3 .. 10^7: events/s, transit memory and
 //                             peak RSS (run one N per process for a per-N peak:
@@ -11,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "../tests/paper_scenarios.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
@@ -76,6 +80,34 @@ void BM_ExactEvent(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ExactEvent)->Arg(3)->Arg(10)->Arg(30)->Arg(100);
+
+// cyclic(3) played by P classes of equal mass that share the game (P = 1: cyclic(3) itself).
+Scenario cyclic_classes(int classes, Count population) {
+  Scenario s = cyclic(3, population);
+  if (classes == 1) return s;
+  s.coupling = Coupling::kShared;
+  Population one = s.populations.front();
+  one.mass = 1.0 / classes;
+  s.populations.assign(static_cast<std::size_t>(classes), one);
+  for (int p = 0; p < classes; ++p)
+    s.populations[static_cast<std::size_t>(p)].name = "class" + std::to_string(p + 1);
+  return s;
+}
+
+void BM_ExactEventPopulations(benchmark::State& state) {
+  const Scenario s = cyclic_classes(static_cast<int>(state.range(0)), 1000000);
+  Engine rng = stream(1, 0);
+  const std::vector<double> lambda(s.populations.size(), 1.0);
+  with_exact_engine(s, initial_population_counts(s, s.agents.N), lambda, rng, [&](auto& sim) {
+    while (sim.advance(5.0) != AgentEvent::kNone) {
+    }  // warm up, as BM_ExactEvent
+    const double forever = std::numeric_limits<double>::infinity();
+    for (auto _ : state) benchmark::DoNotOptimize(sim.advance(forever));
+    return 0;
+  });
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExactEventPopulations)->Arg(1)->Arg(2);
 
 template <class Simulate>
 void run_fig1(benchmark::State& state, Simulate&& simulate) {

@@ -308,6 +308,9 @@ def make_probes(plan: Plan, build: Path) -> list:
     for threads in (1, 2):
         probes.append(benchmark_probe(f"ensemble/{threads}", bench, f"BM_EnsembleFig1/{threads}",
                                       None, t))
+    for count in (1, 2):
+        probes.append(benchmark_probe(f"populations/{count}", bench,
+                                      f"BM_ExactEventPopulations/{count}", plan.min_time, t))
     for k in TAU_LEAP_EXPONENTS:
         probes.append(benchmark_probe(f"tauleap/{k}", bench, f"BM_TauLeapFig1/{k}",
                                       plan.min_time, t))
@@ -418,6 +421,14 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
              Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
                  "x", 1.0, lambda v: v["ensemble/2"]["process_cpu_s"]
                  / v["ensemble/1"]["process_cpu_s"])]
+    section = "Several populations: exact simulator, cost per event (cyclic RPS, n = 3 each)"
+    rows += [Row(section, "P = 1 population of 3 strategies", "ns", 1e-9,
+                 lambda v: bench_time(v["populations/1"])),
+             Row(section, "P = 2 populations of 3 strategies sharing the game", "ns", 1e-9,
+                 lambda v: bench_time(v["populations/2"])),
+             Row(section, "cost per event, P = 2 over P = 1", "x", 1.0,
+                 lambda v: bench_time(v["populations/2"]) / bench_time(v["populations/1"]),
+                 Target("<=", 1.3, "<= 1.3"))]
     if mpi:
         rows += mpi_rows()
     if python:
@@ -629,6 +640,9 @@ bench/results.json for the exact commands):
   trajectory.csv (column y times N). Bytes per agent in transit = RSS growth over the smallest
   N divided by that peak: the constant part cancels.
 - mean field: BM_MeanfieldFig1T100, BM_MeanfieldFourStrategyNonGridT100 (solve_meanfield only).
+- several populations: BM_ExactEventPopulations/1 and /2 (bench/agents_bench.cpp): one event of
+  the exact simulator, N = 10^6, for the cyclic 3-strategy RPS played by 1 population or by 2
+  classes of mass 1/2 sharing it, after a warm-up to t = 5.
 - ensemble: BM_EnsembleFig1/1 and /2 (run_agent_ensembles, 64 replicates of fig1 N = 10^4,
   T = 30; median of its 3 internal repetitions per process), wall clock.
 - ensemble over MPI (MPI builds only): `popsim ensemble fig1.toml --set agents.N=10000

@@ -128,6 +128,9 @@ def build_parser():
     for figure in (trajectory, rate, simplex, validation):
         figure.add_argument("--out", metavar="FILE", help="the figure file (default: "
                             "FIGURE.png in the folder of the first input)")
+    for figure in (trajectory, rate, simplex):
+        figure.add_argument("--population", metavar="NAME", help="with several populations: "
+                            "the one to draw (required then; default file FIGURE_NAME.png)")
     return parser
 
 

@@ -4,8 +4,8 @@ import os
 from . import figures
 from .errors import PlotError
 from .readers import (ENSEMBLE_FILE, SUMMARY_FILE, TRAJECTORY_FILE, VALIDATION_FILE, Ensemble,
-                      Trajectory, Validation, input_file, load_ensemble, load_trajectory,
-                      load_validation, read_summary)
+                      Trajectory, Validation, by_population, input_file, load_ensemble,
+                      load_trajectory, load_validation, read_summary)
 from .style import FORMATS, Style
 
 
@@ -67,8 +67,31 @@ def command_figure(args):
     load_first, option, load_second = FIGURE_INPUTS[args.figure]
     first = optional(load_first, args.source)
     second = optional(load_second, getattr(args, option)) if option else None
-    out, fmt = output_path(args.out, home_of(first, second), args.figure, args.format)
+    home = home_of(first, second)
+    name = args.figure
+    if args.figure != "validation":
+        first, second, name = one_population(args, first, second)
+    out, fmt = output_path(args.out, home, name, args.format)
     write_figure(args, args.figure, out, fmt, first, second)
+
+
+def one_population(args, first, second):
+    """The inputs restricted to the population --population names (and the default figure
+    name FIGURE_NAME); the inputs themselves when they have one population."""
+    parts = populations_of(first, second, None)
+    if parts == [(None, (first, second, None))]:
+        if args.population is not None:
+            source = first if first is not None else second
+            raise PlotError(source.path, "has one population: --population does not apply")
+        return first, second, args.figure
+    names = [p for p, _ in parts]
+    if args.population not in names:
+        source = first if first is not None else second
+        what = f"no population '{args.population}'" if args.population else "several populations"
+        raise PlotError(source.path, f"{what}: choose one with --population (allowed: "
+                        f"{', '.join(names)})")
+    views = dict(parts)[args.population]
+    return views[0], views[1], f"{args.figure}_{args.population}"
 
 
 RUN_PARTS = (("meanfield", TRAJECTORY_FILE), ("simulate", TRAJECTORY_FILE),
@@ -111,26 +134,47 @@ def command_run(args):
     replicate = find_replicate(found, trajectory)
     validation = optional(Validation, found.get("validate"))  # all read before any is drawn
 
-    def write(figure, first, second=None):
-        write_figure(args, figure, os.path.join(folder, f"{figure}.{fmt}"), fmt, first, second)
+    def write(figure, first, second=None, population=None):
+        name = figure_name(population)(figure)
+        write_figure(args, figure, os.path.join(folder, f"{name}.{fmt}"), fmt, first, second)
 
     def skip(figure, why):
         if not args.quiet:
             print(f"skipped {figure}: {why}")
 
-    if trajectory is not None or ensemble is not None:
-        write("trajectory", trajectory, ensemble)
-        if figures.tuned(trajectory, ensemble):
-            write("lambda", trajectory, ensemble)
-        else:
-            skip("lambda", "the revision rate never changes")
-    shown = [s for s in (trajectory, replicate) if s is not None]
-    if shown and shown[0].n == 3:
-        write("simplex", trajectory, replicate)
-    elif shown:
-        skip("simplex", f"{shown[0].n} strategies, the simplex plot needs 3")
+    # Several populations: each population's figures (trajectory_<p>, lambda_<p>, simplex_<p>).
+    for population, (views, ensemble_view, replicate_view) in populations_of(
+            trajectory, ensemble, replicate):
+        named = figure_name(population)
+        if views is not None or ensemble_view is not None:
+            write("trajectory", views, ensemble_view, population)
+            if figures.tuned(views, ensemble_view):
+                write("lambda", views, ensemble_view, population)
+            else:
+                skip(named("lambda"), "the revision rate never changes")
+        shown = [s for s in (views, replicate_view) if s is not None]
+        if shown and shown[0].n == 3:
+            write("simplex", views, replicate_view, population)
+        elif shown:
+            skip(named("simplex"), f"{shown[0].n} strategies, the simplex plot needs 3")
     if validation is not None:
         write("validation", validation)
+
+
+def figure_name(population):
+    return lambda figure: figure if population is None else f"{figure}_{population}"
+
+
+def populations_of(trajectory, ensemble, replicate):
+    """[(population, (trajectory, ensemble, replicate))] per population (None: just one), each
+    input restricted to that population; the inputs must name the same populations."""
+    sources = [(s, dict(by_population(s))) for s in (trajectory, ensemble, replicate)]
+    given = [(s, parts) for s, parts in sources if s is not None]
+    order = list(given[0][1]) if given else [None]
+    for source, parts in given[1:]:
+        if list(parts) != order:
+            raise PlotError(source.path, f"has the populations {list(parts)}, expected {order}")
+    return [(p, tuple(parts.get(p) for _, parts in sources)) for p in order]
 
 
 def find_replicate(found, trajectory):

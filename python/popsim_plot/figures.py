@@ -112,7 +112,8 @@ def tuned(trajectory, ensemble):
         return False
     values = np.concatenate([stats[k] for k in ("mean", "q05", "q95")])
     values = values[np.isfinite(values)]
-    return values.size > 0 and np.ptp(values) > 0
+    # The mean of R equal rates may differ from them in the last bit: that is no tuning.
+    return values.size > 0 and np.ptp(values) > 1e-12 * np.abs(values).max()
 
 
 def log_time_wanted(times, choice, tuned_run):

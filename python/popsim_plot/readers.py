@@ -17,7 +17,8 @@ from .errors import PlotError
 
 TRAJECTORY_FILE, ENSEMBLE_FILE, VALIDATION_FILE, SUMMARY_FILE = (
     "trajectory.csv", "ensemble.csv", "validation.csv", "summary.json")
-TRAJECTORY_HEADER = "t,x1,...,xn,y1,...,yn,y,lambda,storage,dist_ne"
+TRAJECTORY_HEADER = ("t,x1,...,xn,y1,...,yn,y,lambda,storage,dist_ne (or, for several "
+                     "populations p, x.<p>.<i>, y.<p>.<i>, ..., lambda.<p>)")
 ENSEMBLE_COLUMNS = ("t", "quantity", "mean", "sd", "q05", "q50", "q95")
 VALIDATION_COLUMNS = ("N", "replicates", "sup_error_mean", "sup_error_ci95", "mean_path_error")
 
@@ -77,6 +78,29 @@ def strategy_count(header):
     return n if all(f"y{i}" in header for i in range(1, n + 1)) else 0
 
 
+def population_blocks(header):
+    """[(name, n_p), ...] of the populations whose columns x.<p>.1..x.<p>.n_p and y.<p>.i are
+    all in `header`, in the order of their x columns; [] when there are none."""
+    blocks = []
+    for name in header:
+        parts = name.split(".")
+        if len(parts) == 3 and parts[0] == "x" and parts[2] == "1":
+            n = 1
+            while f"x.{parts[1]}.{n + 1}" in header:
+                n += 1
+            if not all(f"y.{parts[1]}.{i}" in header for i in range(1, n + 1)):
+                return []
+            blocks.append((parts[1], n))
+    return blocks
+
+
+def share_columns(blocks, n, var):
+    """The names of the x or y columns: x1..xn, or x.<p>.<i> block by block."""
+    if not blocks:
+        return [f"{var}{i}" for i in range(1, n + 1)]
+    return [f"{var}.{p}.{i}" for p, size in blocks for i in range(1, size + 1)]
+
+
 def check_times(path, t, lines=None):
     """Times increase from row to row (rows at `lines`, default: following the header)."""
     if len(t) == 0:
@@ -95,19 +119,22 @@ class Trajectory:
 
     def __init__(self, path):
         header, rows = read_table(path)
-        n = strategy_count(header)
-        if header[0] != "t" or n == 0 or "lambda" not in header:
+        self.populations = population_blocks(header)  # [(name, n_p)]; [] for one population
+        n = strategy_count(header) or sum(size for _, size in self.populations)
+        rates = [f"lambda.{p}" for p, _ in self.populations] or ["lambda"]
+        if header[0] != "t" or n == 0 or any(r not in header for r in rates):
             hint = " (this is an ensemble.csv)" if header[:2] == ["t", "quantity"] else ""
             raise PlotError(path, f"unexpected header '{','.join(header)}'{hint}; expected "
                             f"'{TRAJECTORY_HEADER}'")
         self.path, self.n = path, n
         self.t = numeric_column(path, header, rows, "t")
         check_times(path, self.t)
-        self.x = np.column_stack([numeric_column(path, header, rows, f"x{i}")
-                                  for i in range(1, n + 1)])
-        self.y_to = np.column_stack([numeric_column(path, header, rows, f"y{i}")
-                                     for i in range(1, n + 1)])
-        self.lam = numeric_column(path, header, rows, "lambda")
+        self.x, self.y_to = (
+            np.column_stack([numeric_column(path, header, rows, name)
+                             for name in share_columns(self.populations, n, var)])
+            for var in "xy")
+        self.lams = [numeric_column(path, header, rows, r) for r in rates]
+        self.lam = self.lams[0]
         self.summary = read_summary(os.path.join(os.path.dirname(path), SUMMARY_FILE))
 
     @property
@@ -155,11 +182,14 @@ class Ensemble:
         for line, row in enumerate(rows, start=2):
             lines.setdefault(row[index].strip(), []).append(line)
         self.path, self.quantities = path, {}
-        self.n = strategy_count(list(lines))
+        self.populations = population_blocks(list(lines))
+        self.n = strategy_count(list(lines)) or sum(size for _, size in self.populations)
         if self.n == 0:
-            raise PlotError(path, "no rows for the quantities x1..xn and y1..yn")
-        shares = [f"{v}{i}" for v in "xy" for i in range(1, self.n + 1)]
-        for name in (q for q in shares + ["lambda"] if q in lines):  # the others are not drawn
+            raise PlotError(path, "no rows for the quantities x1..xn and y1..yn (or x.<p>.<i> "
+                            "and y.<p>.<i>)")
+        shares = [q for v in "xy" for q in share_columns(self.populations, self.n, v)]
+        rates = [f"lambda.{p}" for p, _ in self.populations] or ["lambda"]
+        for name in (q for q in shares + rates if q in lines):  # the others are not drawn
             subset = [rows[line - 2] for line in lines[name]]
             self.quantities[name] = {
                 c: numeric_column(path, header, subset, c, c == "t" or (c == "mean" and
@@ -173,6 +203,43 @@ class Ensemble:
         """'mean of R runs', or 'ensemble mean' when the summary does not say R."""
         replicates = (self.summary or {}).get("replicates")
         return f"mean of {replicates} runs" if isinstance(replicates, int) else "ensemble mean"
+
+
+class PopulationView:
+    """One population of a Trajectory or an Ensemble of several, with the attributes the
+    figures read for one population: n, t, x, y_to, lam, lambda_updates, label, path, summary
+    (trajectory), or n, quantities (x1..xn, y1..yn, lambda), label, path (ensemble)."""
+
+    def __init__(self, source, k):
+        name, size = source.populations[k]
+        first = sum(s for _, s in source.populations[:k])
+        self.name, self.n, self.path, self.summary = name, size, source.path, source.summary
+        self.label = f"{source.label}, {name}"
+        self.populations = []
+        if isinstance(source, Trajectory):
+            self.t = source.t
+            self.x = source.x[:, first:first + size]
+            self.y_to = source.y_to[:, first:first + size]
+            self.lam = source.lams[k]
+            updates = ((source.summary or {}).get("rate_updates") or {}).get(name)
+            self.lambda_updates = np.array(updates, dtype=float) if updates else None
+        else:
+            self.quantities = {}
+            for var in "xy":
+                for i in range(1, size + 1):
+                    stats = source.quantities.get(f"{var}.{name}.{i}")
+                    if stats is not None:
+                        self.quantities[f"{var}{i}"] = stats
+            if f"lambda.{name}" in source.quantities:
+                self.quantities["lambda"] = source.quantities[f"lambda.{name}"]
+
+
+def by_population(source):
+    """[(name, view)] of each population of `source` (a Trajectory or an Ensemble, or None),
+    [(None, source)] when it has one population."""
+    if source is None or not getattr(source, "populations", []):
+        return [(None, source)]
+    return [(name, PopulationView(source, k)) for k, (name, _) in enumerate(source.populations)]
 
 
 class Validation:

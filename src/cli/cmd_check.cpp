@@ -32,11 +32,24 @@ std::string number_text(double value) {
   return std::isfinite(value) ? format_number(value) : "unbounded";
 }
 
+// How the game's strategies are the populations': shared by all, or one block each.
+std::string game_coupling_text(const Problem& problem) {
+  if (problem.population_count() == 1) return "";
+  if (problem.coupling == Coupling::kShared)
+    return fmt::format(" ({} populations of the game's {} strategies, paid at the aggregate state)",
+                       problem.population_count(), problem.game.size());
+  std::string sizes;
+  for (int q = 0; q < problem.population_count(); ++q)
+    sizes += (q ? " + " : "") + std::to_string(problem.size_of(q));
+  return fmt::format(" ({} populations: {})", problem.population_count(), sizes);
+}
+
 std::string check_report(const Scenario& scenario, const ProblemAnalysis& analysis) {
   const GameAnalysis& a = analysis.game;
   const Protocol& protocol = scenario.populations.front().protocol;
   std::string out = fmt::format("popsim check: {} ({})\n", scenario.name, scenario.source);
-  out += fmt::format("  game         {}, n = {}\n", scenario.game.kind(), a.n);
+  out += fmt::format("  game         {}, n = {}{}\n", scenario.game.kind(), a.n,
+                     game_coupling_text(scenario));
   out += fmt::format("  protocol     {}, {} = {}\n", protocol.kind(), scale_name(protocol),
                      format_number(protocol.scale()));
   out += fmt::format(
@@ -57,13 +70,17 @@ std::string check_report(const Scenario& scenario, const ProblemAnalysis& analys
                      a.algorithm1_applies ? format_number(a.M) : "n/a (needs smith)",
                      format_number(a.d_max));
   if (scenario.population_count() > 1)
-    for (const PopulationAnalysis& p : analysis.populations)
+    for (std::size_t q = 0; q < analysis.populations.size(); ++q) {
+      const PopulationAnalysis& p = analysis.populations[q];
+      const Protocol& own = scenario.populations[q].protocol;
       out += fmt::format(
-          "  population   {}: n = {}, mass {}, B = {}, rho_max = {} ({}), "
+          "  population   {}: n = {}, mass {}, {} {} = {}, B = {}, rho_max = {} ({}), "
           "Algorithm 1 M = {}, d_max = {}\n",
-          p.name, p.n, format_number(p.mass), format_number(p.B), number_text(p.rho_max),
+          p.name, p.n, format_number(p.mass), own.kind(), scale_name(own),
+          format_number(own.scale()), format_number(p.B), number_text(p.rho_max),
           p.rho_admissible ? "admissible" : "NOT admissible",
           p.algorithm1_applies ? format_number(p.M) : "n/a", format_number(p.d_max));
+    }
   for (const std::string& note : analysis_notes(scenario, a)) out += "  note: " + note + "\n";
   return out;
 }

@@ -60,3 +60,45 @@ def test_ensemble_names_every_population(tmp_path):
     assert result.paths.shape[2] == 12  # x and y of both classes
     # (the mean of three 0.1 is 0.1 to rounding)
     assert np.allclose(result["lambda.slow"].mean, 0.1, rtol=0, atol=1e-15)
+
+
+def plot(*words):
+    import subprocess
+    import sys
+    return subprocess.run([sys.executable, str(ROOT / "tools" / "plot.py"), *map(str, words)],
+                          capture_output=True, text=True)
+
+
+def test_figures_per_population(cli, tmp_path):
+    path = POPULATIONS / "classes.toml"
+    cli("meanfield", path, *sets(CHEAP), "--out", tmp_path / "meanfield")
+    cli("ensemble", path, *sets(CHEAP), "--replicates", 2, "--out", tmp_path / "ensemble")
+    done = plot("run", tmp_path)
+    assert done.returncode == 0, done.stderr
+    drawn = sorted(p.name for p in (tmp_path / "figures").iterdir())
+    assert drawn == ["simplex_fast.png", "simplex_slow.png", "trajectory_fast.png",
+                     "trajectory_slow.png"], drawn  # fixed rates: no lambda figure
+    refused = plot("trajectory", tmp_path / "meanfield")
+    assert refused.returncode == 2 and "choose one with --population (allowed: fast, slow)" \
+        in refused.stderr, refused.stderr
+    done = plot("simplex", tmp_path / "meanfield", "--population", "slow")
+    assert done.returncode == 0 and (tmp_path / "meanfield" / "simplex_slow.png").is_file()
+
+
+def test_python_figures_per_population():
+    import matplotlib
+    import matplotlib.text
+    matplotlib.use("Agg")
+    import pytest
+    scenario = popsim.Scenario.from_file(POPULATIONS / "classes.toml").set(CHEAP)
+    mean_field = popsim.meanfield(scenario)
+    ensemble = popsim.ensemble(scenario, replicates=2, threads=2)
+    fig = popsim.plot.trajectory(mean_field, ensemble, population="fast")
+    texts = {t.get_text() for t in fig.findobj(matplotlib.text.Text)}
+    assert {"mean field, fast", "mean of 2 runs, fast"} <= texts, texts
+    slow = popsim.plot.trajectory(mean_field, population="slow")
+    x_slow, _ = mean_field.block("slow")
+    drawn = slow.axes[0].lines[0].get_ydata()  # strategy 1 of the slow class
+    assert np.array_equal(drawn, x_slow[:, 0])
+    with pytest.raises(ValueError, match="population="):
+        popsim.plot.simplex(mean_field)

@@ -51,7 +51,9 @@ ProblemAnalysis analyze(const Problem& problem) {
   GameAnalysis& a = result.game;
   a.n = game.size();
   a.contractivity = contractivity(game, layout, masses);
-  a.B = jacobian_bound(game);
+  // Classes sharing one game: the game's own B, the constant their Algorithm 1 uses
+  // (algorithm1_constants.hpp), not the P-times-larger bound of the tiled flat game.
+  a.B = problem.coupling == Coupling::kShared ? jacobian_bound(problem.game) : jacobian_bound(game);
   NashResult nash = problem.coupling == Coupling::kShared
                         ? find_nash_equilibria(problem.game)
                         : multi_population_equilibria(game, layout, masses);

@@ -3,13 +3,29 @@
 #include "popsim/io/summary.hpp"
 
 namespace popsim {
+namespace {
+
+// lambda_updates (the first population's), and with several populations rate_updates: every
+// population's, by name.
+void add_rate_updates(const Problem& problem,
+                      const std::vector<std::vector<RateUpdate>>& rate_updates,
+                      const std::vector<RateUpdate>& first, nlohmann::ordered_json& json) {
+  json["lambda_updates"] = rate_updates_json(first);
+  if (problem.population_count() == 1) return;
+  nlohmann::ordered_json all = nlohmann::ordered_json::object();
+  for (std::size_t p = 0; p < rate_updates.size(); ++p)
+    all[problem.populations[p].name] = rate_updates_json(rate_updates[p]);
+  json["rate_updates"] = all;
+}
+
+}  // namespace
 
 nlohmann::ordered_json meanfield_summary_json(const Scenario& scenario,
                                               const MeanfieldResult& result,
                                               const QuantityContext& context, double wall_s) {
   nlohmann::ordered_json json = summary_header("meanfield", scenario, wall_s);
   json["steps"] = result.steps;
-  json["lambda_updates"] = rate_updates_json(result.lambda_updates);
+  add_rate_updates(scenario, result.rate_updates, result.lambda_updates, json);
   json["final"] = final_row_json(result.path, context);
   const MeanfieldOptions options = meanfield_options(scenario, scenario.meanfield);
   json["method"] = {{"scheme", "rk4 method of steps, conservative flux history"},
@@ -31,7 +47,7 @@ nlohmann::ordered_json simulate_summary_json(const Scenario& scenario,
   summary["events"] = result.events;
   summary["events_per_s"] =
       result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
-  summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
+  add_rate_updates(scenario, result.rate_updates, result.lambda_updates, summary);
   summary["final"] = final_row_json(result.path, context);
   return summary;
 }

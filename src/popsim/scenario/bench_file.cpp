@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -100,8 +101,46 @@ void for_each_table(const toml::table& root, const std::string& key, const TomlS
 }
 
 struct GameEntry {
-  Scenario scenario;  // the game's file with the bench's grid and agents
+  Scenario scenario;  // the game's file with the bench's grid, agents and own overrides
+  // Population p's instance of each policy runs at rate_scale[p] times the policy's rates.
+  std::vector<double> rate_scale;
 };
+
+// `set = ["key=value", ...]`: overrides of the game's file, as --set on the command line.
+std::vector<Override> game_overrides(TomlSection& s) {
+  std::vector<Override> out;
+  if (!s.has("set")) return out;
+  s.claim("set");
+  const toml::array* array = (*s.table())["set"].as_array();
+  const auto bad = [&] { s.fail("set", "must be an array of \"key=value\" strings"); };
+  if (array == nullptr) bad();
+  for (const toml::node& element : *array) {
+    const auto* text = element.as_string();
+    if (text == nullptr) bad();
+    const std::string& entry = text->get();
+    const auto equals = entry.find('=');
+    if (equals == std::string::npos || equals == 0)
+      s.fail("set", fmt::format("expected \"key=value\", got '{}'", entry));
+    out.push_back({entry.substr(0, equals), entry.substr(equals + 1)});
+  }
+  return out;
+}
+
+// `rate_scale = [f_1, ..., f_P]`, one factor > 0 per population (default all 1).
+std::vector<double> read_rate_scale(TomlSection& s, const Scenario& scenario) {
+  const auto count = static_cast<std::size_t>(scenario.population_count());
+  const std::optional<Vector> given = s.vector("rate_scale");
+  if (!given) return std::vector<double>(count, 1.0);
+  s.require(static_cast<std::size_t>(given->size()) == count, "rate_scale",
+            fmt::format("needs one factor per population ({}), got {}", count, given->size()));
+  s.require(
+      !scenario.shared_rate, "rate_scale",
+      "does not apply to a game with a [shared_rate] (its populations' kappa set the ratios)");
+  for (const double f : *given)
+    s.require(f > 0.0 && std::isfinite(f), "rate_scale",
+              fmt::format("factors must be > 0, got {}", f));
+  return {given->begin(), given->end()};
+}
 
 std::vector<GameEntry> read_games(const toml::table& root, const TomlSource& source,
                                   const GridOverrides& grid, const BenchAgents& agents) {
@@ -111,10 +150,16 @@ std::vector<GameEntry> read_games(const toml::table& root, const TomlSource& sou
     const auto file = s.optional_string("file");
     if (!file) s.fail("file", "is required: the game's scenario file, relative to the bench file");
     const GridOverrides mine = read_grid(s, grid);
-    s.reject_unread("file, horizon, output_step, meanfield_step, control_step");
+    const std::optional<std::string> name = s.optional_string("name");
     ScenarioDocument document = ScenarioDocument::from_file((base / *file).string());
+    document.set(game_overrides(s));
     document.set(overrides_for(mine, agents));
-    games.push_back({document.scenario(Uses::kMeanfield | Uses::kAgents)});
+    GameEntry entry{document.scenario(Uses::kMeanfield | Uses::kAgents), {}};
+    if (name) entry.scenario.name = *name;
+    entry.rate_scale = read_rate_scale(s, entry.scenario);
+    s.reject_unread(
+        "file, name, set, rate_scale, horizon, output_step, meanfield_step, control_step");
+    games.push_back(std::move(entry));
     for (std::size_t k = 0; k + 1 < games.size(); ++k)
       s.require(
           games[k].scenario.name != games.back().scenario.name, "file",
@@ -182,9 +227,15 @@ BenchSpec load_bench(const std::string& path) {
     for (auto& [name, section] : policies) {
       BenchCase c{game.scenario.name, name, game.scenario, game.scenario.meanfield,
                   game.scenario.agents};
-      // The policy governs every population of the game (each its own instance).
+      // The policy sets the game's shared rate when it has one (each population revising at
+      // kappa_p lambda, so the rates keep their ratios), else governs every population, each
+      // with its own instance at rate_scale[p] times the policy's rates.
       const RateSpec rate = detail::read_rate_section(section);
-      for (Population& population : c.problem.populations) population.rate = rate;
+      if (c.problem.shared_rate)
+        c.problem.shared_rate = rate;
+      else
+        for (std::size_t p = 0; p < c.problem.populations.size(); ++p)
+          c.problem.populations[p].rate = scaled_rates(rate, game.rate_scale[p]);
       check_policy(c.problem, section);
       spec.cases.push_back(std::move(c));
     }

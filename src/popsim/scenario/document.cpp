@@ -244,6 +244,11 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
     s.require(p.strategies >= 1 && p.strategies <= 1000, "strategies",
               fmt::format("a population needs 1 to 1000 strategies, got {}", p.strategies));
     p.mass = s.number("mass", 1.0 / static_cast<double>(array->size()));
+    // kappa scales the shared rate; without one it would be silently ignored.
+    if (s.has("kappa") && !shared_rate)
+      s.fail("kappa",
+             "sets the population's multiple of the [shared_rate]; without a [shared_rate] give "
+             "the population its own rate instead");
     p.kappa = s.number("kappa", 1.0);
     if (s.has("N")) {
       s.require(!s.has("mass"), "N", "give mass or N, not both");

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "popsim/core/types.hpp"
-#include "popsim/model/block_protocols.hpp"
+#include "popsim/model/population.hpp"
 #include "popsim/model/protocol.hpp"
 
 namespace popsim {
@@ -21,22 +21,50 @@ struct KernelsOf<std::variant<Protocols...>> {
   using type = std::variant<typename Protocols::Kernel...>;
 };
 
-class BlockRates {
+// Any protocol's kernel, chosen at run time: the kernel of BlockRates when the populations'
+// protocols differ in kind.
+class AnyKernel {
  public:
-  static constexpr bool kUsesShares = true;
-  using AnyKernel = KernelsOf<ProtocolModel>::type;
+  static constexpr bool kUsesShares = true;  // whichever kernel it holds gets current shares
+  using Variant = KernelsOf<ProtocolModel>::type;
 
-  BlockRates(const BlockProtocols& protocols, std::vector<double> lambda)
-      : layout_(protocols.layout()), lambda_(std::move(lambda)), factor_(lambda_.size(), 0.0) {
-    for (int q = 0; q < layout_.populations(); ++q) {
-      const Index n = layout_.block(q).size;
-      kernels_.push_back(std::visit(
-          [n](const auto& m) -> AnyKernel {
-            return typename std::decay_t<decltype(m)>::Kernel(m, n);
-          },
-          protocols.protocol(q).model()));
-    }
+  AnyKernel(const Protocol& protocol, Index n)
+      : kernel_(std::visit(
+            [n](const auto& m) -> Variant {
+              return typename std::decay_t<decltype(m)>::Kernel(m, n);
+            },
+            protocol.model())) {}
+
+  double scale() const {
+    return std::visit([](const auto& k) { return k.scale(); }, kernel_);
   }
+  template <class X, class P>
+  void compute(Index n, const X& x, const P& p, double* w) {
+    std::visit([&](auto& k) { k.compute(n, x, p, w); }, kernel_);
+  }
+  template <class X, class P>
+  Index destination(Index n, Index i, double u, const X& x, const P& p) const {
+    return std::visit([&](const auto& k) { return k.destination(n, i, u, x, p); }, kernel_);
+  }
+
+ private:
+  Variant kernel_;
+};
+
+// Kernel: one protocol kind for every population (the common case: classes with one protocol
+// and their own rates), known at compile time, so no dispatch per event; with BlockSize > 0
+// every block has BlockSize strategies and the loops unroll. AnyKernel for mixed kinds
+// (BlockRates).
+template <class Kernel, int BlockSize = -1>
+class UniformBlockRates {
+ public:
+  static constexpr bool kUsesShares = Kernel::kUsesShares;
+
+  UniformBlockRates(const Layout& layout, std::vector<Kernel> kernels, std::vector<double> lambda)
+      : layout_(layout),
+        kernels_(std::move(kernels)),
+        lambda_(std::move(lambda)),
+        factor_(lambda_.size(), 0.0) {}
 
   double scale() const { return 1.0; }
   void set_lambda(int population, double lambda) {
@@ -46,41 +74,44 @@ class BlockRates {
   template <class X, class P>
   void compute(Index /*n*/, const X& x, const P& p, double* w) {
     for (int q = 0; q < layout_.populations(); ++q) {
-      const Block& b = layout_.block(q);
-      double* block_w = w + b.offset;
-      const double scale = std::visit(
-          [&](auto& kernel) {
-            kernel.compute(b.size, x.segment(b.offset, b.size), p.segment(b.offset, b.size),
-                           block_w);
-            return kernel.scale();
-          },
-          kernels_[static_cast<std::size_t>(q)]);
-      const double factor = lambda_[static_cast<std::size_t>(q)] * scale;
-      factor_[static_cast<std::size_t>(q)] = factor;
-      for (Index k = 0; k < b.size; ++k) block_w[k] *= factor;
+      const auto k = static_cast<std::size_t>(q);
+      const Index offset = layout_.block(q).offset, size = block_size(q);
+      kernels_[k].compute(size, segment(x, offset, size), segment(p, offset, size), w + offset);
+      factor_[k] = lambda_[k] * kernels_[k].scale();
+      for (Index i = 0; i < size; ++i) w[offset + i] *= factor_[k];
     }
   }
 
-  // u in [0, w_i) of the last compute(): the destination within i's population.
   template <class X, class P>
   Index destination(Index /*n*/, Index i, double u, const X& x, const P& p) const {
     const int q = layout_.population_of(i);
-    const Block& b = layout_.block(q);
-    const double raw = u / factor_[static_cast<std::size_t>(q)];
-    return b.offset + std::visit(
-                          [&](const auto& kernel) {
-                            return kernel.destination(b.size, i - b.offset, raw,
-                                                      x.segment(b.offset, b.size),
-                                                      p.segment(b.offset, b.size));
-                          },
-                          kernels_[static_cast<std::size_t>(q)]);
+    const auto k = static_cast<std::size_t>(q);
+    const Index offset = layout_.block(q).offset, size = block_size(q);
+    return offset + kernels_[k].destination(size, i - offset, u / factor_[k],
+                                            segment(x, offset, size), segment(p, offset, size));
   }
 
  private:
+  Index block_size(int q) const {
+    if constexpr (BlockSize > 0)
+      return BlockSize;
+    else
+      return layout_.block(q).size;
+  }
+  template <class V>
+  static auto segment(const V& v, Index offset, Index size) {
+    if constexpr (BlockSize > 0)
+      return v.template segment<BlockSize>(offset);
+    else
+      return v.segment(offset, size);
+  }
+
   Layout layout_;
-  std::vector<AnyKernel> kernels_;
+  std::vector<Kernel> kernels_;
   std::vector<double> lambda_;
-  std::vector<double> factor_;  // lambda_q times kernel q's scale, of the last compute()
+  std::vector<double> factor_;
 };
+
+using BlockRates = UniformBlockRates<AnyKernel>;
 
 }  // namespace popsim

@@ -32,7 +32,6 @@
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
-#include "popsim/model/block_protocols.hpp"
 #include "popsim/model/delays.hpp"
 #include "popsim/model/problem.hpp"
 
@@ -228,6 +227,53 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
+// Several populations: UniformBlockRates when they all use one kind of protocol (fixed sizes
+// for two populations of three strategies, the common classes case), else BlockRates.
+template <class F>
+decltype(auto) with_block_engine(const Problem& problem, const Game& game, const Delays& delays,
+                                 const CountVector& initial, const std::vector<double>& lambda,
+                                 Engine& rng, F&& f) {
+  const Layout layout = problem.layout();
+  bool uniform = true, two_by_three = layout.populations() == 2;
+  for (int q = 0; q < layout.populations(); ++q) {
+    const auto& model = problem.populations[static_cast<std::size_t>(q)].protocol.model();
+    uniform = uniform && model.index() == problem.populations.front().protocol.model().index();
+    two_by_three = two_by_three && layout.block(q).size == 3;
+  }
+  return std::visit(
+      [&](const auto& g, const auto& first) -> decltype(auto) {
+        auto payoffs = make_payoff_kernel(g, initial.sum());
+        using P = decltype(payoffs);
+        using Model = std::decay_t<decltype(first)>;
+        using Kernel = typename Model::Kernel;
+        if (uniform) {
+          std::vector<Kernel> kernels;
+          for (int q = 0; q < layout.populations(); ++q)
+            kernels.emplace_back(
+                std::get<Model>(problem.populations[static_cast<std::size_t>(q)].protocol.model()),
+                layout.block(q).size);
+          if (two_by_three) {
+            using R = UniformBlockRates<Kernel, 3>;
+            ExactEngine<P, R, 6> engine(payoffs, R(layout, std::move(kernels), lambda), delays,
+                                        initial, 1.0, rng);
+            return f(engine);
+          }
+          using R = UniformBlockRates<Kernel>;
+          ExactEngine<P, R> engine(payoffs, R(layout, std::move(kernels), lambda), delays, initial,
+                                   1.0, rng);
+          return f(engine);
+        }
+        std::vector<AnyKernel> kernels;
+        for (int q = 0; q < layout.populations(); ++q)
+          kernels.emplace_back(problem.populations[static_cast<std::size_t>(q)].protocol,
+                               layout.block(q).size);
+        ExactEngine<P, BlockRates> engine(payoffs, BlockRates(layout, std::move(kernels), lambda),
+                                          delays, initial, 1.0, rng);
+        return f(engine);
+      },
+      game.model(), problem.populations.front().protocol.model());
+}
+
 // Builds the engine for the problem's game and protocols (the one std::visit; three strategies
 // of one population, the paper's case, get a fixed-size engine; several populations run their
 // kernels block by block: BlockRates) with the populations' rates `lambda`, and calls
@@ -237,20 +283,8 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
                                  const std::vector<double>& lambda, Engine& rng, F&& f) {
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
-  if (problem.population_count() > 1) {
-    std::vector<Protocol> protocols;
-    for (const Population& population : problem.populations)
-      protocols.push_back(population.protocol);
-    const BlockProtocols blocks(problem.layout(), std::move(protocols));
-    return std::visit(
-        [&](const auto& g) -> decltype(auto) {
-          auto payoffs = make_payoff_kernel(g, initial.sum());
-          ExactEngine<decltype(payoffs), BlockRates> engine(payoffs, BlockRates(blocks, lambda),
-                                                            delays, initial, 1.0, rng);
-          return f(engine);
-        },
-        game.model());
-  }
+  if (problem.population_count() > 1)
+    return with_block_engine(problem, game, delays, initial, lambda, rng, std::forward<F>(f));
   return std::visit(
       [&](const auto& g, const auto& protocol) -> decltype(auto) {
         auto payoffs = make_payoff_kernel(g, initial.sum());

@@ -141,6 +141,11 @@ using RateSpec = std::variant<FixedRateSpec, Algorithm1Spec, MeasuredAlgorithm1S
 // lambda at t = 0 (a table's first rate).
 double initial_lambda(const RateSpec& rate);
 
+// The spec with every rate it holds (lambda, lambda_min, a table's rates) multiplied by
+// `factor` > 0, its other parameters as they are: the same policy for a population that
+// revises `factor` times as fast.
+RateSpec scaled_rates(RateSpec rate, double factor);
+
 // Every parameter's range and the spec's own rules beyond them: lambda_min below lambda, a
 // table's rows. Keys are "<prefix>.<key>" (prefix "rate", or "population[2].rate").
 void check_rate_spec(const RateSpec& rate, const std::string& prefix, Violations& out);

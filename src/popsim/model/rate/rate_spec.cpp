@@ -47,6 +47,23 @@ double initial_lambda(const RateSpec& rate) {
       rate);
 }
 
+RateSpec scaled_rates(RateSpec rate, double factor) {
+  std::visit(
+      [factor](auto& spec) {
+        using Spec = std::decay_t<decltype(spec)>;
+        if constexpr (std::is_same_v<Spec, RateTableSpec>) {
+          for (auto& row : spec.table) row.second *= factor;
+        } else {
+          spec.lambda *= factor;
+          if constexpr (std::is_same_v<Spec, StepDownSpec> ||
+                        std::is_same_v<Spec, TransitTargetSpec>)
+            spec.lambda_min *= factor;
+        }
+      },
+      rate);
+  return rate;
+}
+
 void check_rate_spec(const RateSpec& rate, const std::string& prefix, Violations& out) {
   std::visit([&](const auto& spec) { check_ranges(spec, prefix, out); }, rate);
   if (const auto* s = std::get_if<StepDownSpec>(&rate))
