@@ -1,6 +1,8 @@
 // Benchmarks of the agent simulators:
 //   BM_RandomFloor            one exponential1 + one uniform01: what a switch must draw
 //   BM_ExactEvent/n           one event of the exact simulator, n = 3, 10, 30, 100 strategies
+//   BM_ExactEventPopulations/P   one event, P = 1 or 2 populations of 3 strategies sharing the
+//                             game of BM_ExactEvent/3 (masses 1/P, the same rate)
 //   BM_Fig1Exact, BM_Fig1Reference   paper fig1, N = 10^6, T = 10, both simulators
 //   BM_ExactScale/N           fig1 T = 10 for N = 10^3 .. 10^7: events/s, transit memory and
 //                             peak RSS (run one N per process for a per-N peak:
@@ -11,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "../tests/paper_scenarios.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
@@ -36,11 +40,12 @@ Scenario cyclic(Index n, Count population) {
   }
   Scenario s = fig1(population, 1e9);
   s.game = Game::matrix(A, Vector::Zero(n));
-  s.protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
-  s.delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
-  s.x0.resize(n);
-  for (Index i = 0; i < n; ++i) s.x0[i] = 1.0 + 0.5 * std::sin(static_cast<double>(i));
-  s.x0 /= s.x0.sum();
+  s.populations[0].protocol = Protocol{Smith{0.5 / (b + static_cast<double>(n - 2) * a)}};
+  s.populations[0].delays = Delays::abs_diff(n, 3.0 / static_cast<double>(n));
+  s.populations[0].x0.resize(n);
+  for (Index i = 0; i < n; ++i)
+    s.populations[0].x0[i] = 1.0 + 0.5 * std::sin(static_cast<double>(i));
+  s.populations[0].x0 /= s.populations[0].x0.sum();
   return s;
 }
 
@@ -63,7 +68,7 @@ BENCHMARK(BM_RandomFloor);
 void BM_ExactEvent(benchmark::State& state) {
   const Scenario s = cyclic(state.range(0), 1000000);
   Engine rng = stream(1, 0);
-  with_exact_engine(s, initial_counts(s.x0, s.agents.N), 1.0, rng, [&](auto& sim) {
+  with_exact_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng, [&](auto& sim) {
     while (sim.advance(5.0) != AgentEvent::kNone) {
     }  // warm up: queues filled, rings grown
     const double forever = std::numeric_limits<double>::infinity();
@@ -75,6 +80,34 @@ void BM_ExactEvent(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ExactEvent)->Arg(3)->Arg(10)->Arg(30)->Arg(100);
+
+// cyclic(3) played by P classes of equal mass that share the game (P = 1: cyclic(3) itself).
+Scenario cyclic_classes(int classes, Count population) {
+  Scenario s = cyclic(3, population);
+  if (classes == 1) return s;
+  s.coupling = Coupling::kShared;
+  Population one = s.populations.front();
+  one.mass = 1.0 / classes;
+  s.populations.assign(static_cast<std::size_t>(classes), one);
+  for (int p = 0; p < classes; ++p)
+    s.populations[static_cast<std::size_t>(p)].name = "class" + std::to_string(p + 1);
+  return s;
+}
+
+void BM_ExactEventPopulations(benchmark::State& state) {
+  const Scenario s = cyclic_classes(static_cast<int>(state.range(0)), 1000000);
+  Engine rng = stream(1, 0);
+  const std::vector<double> lambda(s.populations.size(), 1.0);
+  with_exact_engine(s, initial_population_counts(s, s.agents.N), lambda, rng, [&](auto& sim) {
+    while (sim.advance(5.0) != AgentEvent::kNone) {
+    }  // warm up, as BM_ExactEvent
+    const double forever = std::numeric_limits<double>::infinity();
+    for (auto _ : state) benchmark::DoNotOptimize(sim.advance(forever));
+    return 0;
+  });
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExactEventPopulations)->Arg(1)->Arg(2);
 
 template <class Simulate>
 void run_fig1(benchmark::State& state, Simulate&& simulate) {
@@ -111,7 +144,7 @@ void BM_ExactScale(benchmark::State& state) {
   double transit_bytes = 0.0;
   for (auto _ : state) {
     Engine rng = stream(1, 0);
-    with_exact_engine(s, initial_counts(s.x0, population), 1.0, rng, [&](auto& sim) {
+    with_exact_engine(s, initial_counts(s.populations[0].x0, population), 1.0, rng, [&](auto& sim) {
       for (int k = 1; k <= 1000; ++k) {  // 1000 checkpoints, as output_step = 0.01 would give
         while (sim.advance(0.01 * k) != AgentEvent::kNone) {
         }

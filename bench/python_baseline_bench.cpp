@@ -22,10 +22,8 @@ namespace {
 const std::string kFig1 = std::string(POPSIM_SOURCE_DIR) + "/tools/scenarios/paper/fig1.toml";
 
 // The derived columns of every row, as the module keeps them; returns their sum (kept alive).
-double derive(const Scenario& scenario, const Trajectory& path,
-              const std::vector<Vector>& equilibria) {
-  const QuantityContext context{scenario.game, scenario.protocol, equilibria};
-  std::vector<double> row(static_cast<std::size_t>(2 * path.strategies() + 4));
+double derive(const Trajectory& path, const QuantityContext& context) {
+  std::vector<double> row(trajectory_quantities(context, path.strategies()).size());
   double sum = 0.0;
   for (Index r = 0; r < path.rows(); ++r) {
     trajectory_quantities_row(path, r, context, row.data());
@@ -39,9 +37,9 @@ void BM_PythonBaselineMeanfieldFig1(benchmark::State& state) {
   for (auto _ : state) {
     const Scenario scenario = document.scenario(Uses::kMeanfield);
     const MeanfieldResult result = solve_meanfield(scenario);
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    benchmark::DoNotOptimize(derive(scenario, result.path, equilibria));
-    const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+    const PathQuantities quantities(scenario);  // the equilibria, as the module finds them
+    const QuantityContext context = quantities.context();
+    benchmark::DoNotOptimize(derive(result.path, context));
     benchmark::DoNotOptimize(meanfield_summary_json(scenario, result, context, 0.0).dump());
   }
 }
@@ -60,9 +58,9 @@ void BM_PythonBaselineSimulateFig1(benchmark::State& state) {
     const Scenario scenario = document.scenario(Uses::kAgents);
     Engine engine = stream(scenario.agents.seed, 0);
     const SimulationResult result = simulate_agents(scenario, engine);
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    benchmark::DoNotOptimize(derive(scenario, result.path, equilibria));
-    const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+    const PathQuantities quantities(scenario);  // the equilibria, as the module finds them
+    const QuantityContext context = quantities.context();
+    benchmark::DoNotOptimize(derive(result.path, context));
     benchmark::DoNotOptimize(simulate_summary_json(scenario, result, context, 0.0).dump());
   }
 }

@@ -40,17 +40,21 @@ class ScenarioHandle:
     def source(self) -> str: ...
     def name(self) -> str: ...
 
+class PopulationNames:
+    names: list[str]
+    strategies: list[int]
+
 class PathData:
     n: int
+    populations: PopulationNames
     t: np.ndarray
     values: np.ndarray
     x: np.ndarray
     y: np.ndarray
     lambda_: np.ndarray
-    transit: np.ndarray
-    storage: np.ndarray
-    dist_ne: np.ndarray
-    lambda_updates: np.ndarray
+    names: list[str]
+    derived: np.ndarray
+    rate_updates: list[np.ndarray]
     equilibria: np.ndarray
     summary_json: str
     def csv(self) -> str: ...
@@ -58,6 +62,7 @@ class PathData:
 class EnsembleData:
     t: np.ndarray
     quantities: list[str]
+    populations: PopulationNames
     mean: np.ndarray
     sd: np.ndarray
     q05: np.ndarray
@@ -83,6 +88,7 @@ class ValidationData:
     passed: bool
     summary_json: str
     def csv(self) -> str: ...
+    def populations_csv(self) -> str: ...
 
 class SweepData:
     axes: list[tuple[str, list[str]]]

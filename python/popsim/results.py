@@ -47,23 +47,60 @@ class Trajectory(_Summarized):
     transit (T) their sum (the csv's y), lambda_ (T) the rate in force, storage (T) Smith's
     storage function (NaN for other protocols), dist_ne (T) the distance to the nearest Nash
     equilibrium (NaN when none is known); lambda_updates (K x 2) every change [t, lambda] from
-    [0, lambda_0]; equilibria (E x n) the Nash equilibria the distance refers to."""
+    [0, lambda_0]; equilibria (E x n) the Nash equilibria the distance refers to.
+
+    With several populations, x and y hold every population's block in order (n is the total;
+    populations and strategies give the names and sizes, block(name) one population's x and y),
+    lambda_ is T x P (one column per population), lambda_updates is the first population's and
+    rate_updates every population's; column(name) reads any column of trajectory.csv by name
+    (x.<p>.<i>, y.<p>, lambda.<p>, ...)."""
 
     n: int
     t: np.ndarray
     x: np.ndarray
     y: np.ndarray
-    transit: np.ndarray
-    lambda_: np.ndarray
-    storage: np.ndarray
-    dist_ne: np.ndarray
 
     def __init__(self, data: Any):
         _take(self, data, Trajectory.__annotations__)
+        self.populations: list = list(data.populations.names)
+        self.strategies: list = list(data.populations.strategies)
+        self._derived = data.derived
+        self._names = list(data.names)
+        self.lambda_: np.ndarray = data.lambda_  # T, or T x P for several populations
+        self.transit: np.ndarray = self.column("y")
+        self.storage: np.ndarray = self.column("storage")
+        self.dist_ne: np.ndarray = self.column("dist_ne")
+
+    def column(self, name: str) -> np.ndarray:
+        """The column of trajectory.csv called `name` (a view where one exists)."""
+        try:
+            k = self._names.index(name)
+        except ValueError:
+            raise KeyError(f"{name!r} is not a column (allowed: {', '.join(self._names)})") \
+                from None
+        if k < self.n:
+            return self.x[:, k]
+        if k < 2 * self.n:
+            return self.y[:, k - self.n]
+        return self._derived[:, k - 2 * self.n]
+
+    def block(self, population: str) -> tuple:
+        """(x, y) of one population, each T x n_p (views)."""
+        if population not in self.populations:
+            raise KeyError(f"{population!r} is not a population (allowed: "
+                           f"{', '.join(self.populations)})")
+        p = self.populations.index(population)
+        first = sum(self.strategies[:p])
+        last = first + self.strategies[p]
+        return self.x[:, first:last], self.y[:, first:last]
 
     @cached_property
+    def rate_updates(self) -> list:
+        return self._data.rate_updates
+
+    @property
     def lambda_updates(self) -> np.ndarray:
-        return self._data.lambda_updates
+        return self.rate_updates[0]
 
     @cached_property
     def equilibria(self) -> np.ndarray:
@@ -71,14 +108,13 @@ class Trajectory(_Summarized):
 
     @property
     def columns(self) -> list:
-        """The header of trajectory.csv: t, x1..xn, y1..yn, y, lambda, storage, dist_ne."""
-        return (["t"] + _names("x", self.n) + _names("y", self.n)
-                + ["y", "lambda", "storage", "dist_ne"])
+        """The header of trajectory.csv: t, x1..xn, y1..yn, y, lambda, storage, dist_ne (with
+        several populations: t, x.<p>.<i>, y.<p>.<i>, y.<p>, y, lambda.<p>, storage, dist_ne)."""
+        return ["t"] + self._names
 
     def to_pandas(self):
         """A DataFrame with one row per output time and the columns of trajectory.csv."""
-        columns = [self.t[:, None], self.x, self.y, self.transit[:, None],
-                   self.lambda_[:, None], self.storage[:, None], self.dist_ne[:, None]]
+        columns = [self.t[:, None], self.x, self.y, self._derived]
         return _pandas().DataFrame(np.hstack(columns), columns=self.columns)
 
     def to_csv(self) -> str:
@@ -130,7 +166,9 @@ class EnsembleResult(_Summarized):
     mean, sd, q05, q50, q95, each T x Q (column k is quantities[k]; NaN where a quantity is
     undefined); result["x1"] gives one quantity's five columns. paths, with keep_paths=True:
     every replicate's x then y at every output time, R x T x 2n (a view of the engine's store;
-    replicate r drew from the random stream (seed, r)), else None."""
+    replicate r drew from the random stream (seed, r)), else None. With several populations the
+    quantities are named as in trajectory.csv (x.<p>.<i>, ..., lambda.<p>), populations and
+    strategies give the populations' names and sizes and n is their total."""
 
     t: np.ndarray
     quantities: list
@@ -145,7 +183,9 @@ class EnsembleResult(_Summarized):
 
     def __init__(self, data: Any):
         _take(self, data, EnsembleResult.__annotations__)
-        self.n: int = (len(self.quantities) - 4) // 2
+        self.populations: list = list(data.populations.names)
+        self.strategies: list = list(data.populations.strategies)
+        self.n: int = sum(self.strategies)
 
     def __getitem__(self, quantity: str) -> QuantityStatistics:
         try:
@@ -215,6 +255,11 @@ class ValidationResult(_Summarized):
     def to_csv(self) -> str:
         """validation.csv as the command line writes it (the same bytes)."""
         return self._data.csv()
+
+    def populations_csv(self) -> str:
+        """validation_populations.csv (several populations; "" for one): each population's
+        error per N, as the command line writes it."""
+        return self._data.populations_csv()
 
     def __repr__(self) -> str:
         return (f"<popsim.ValidationResult: N = {list(self.N)}, slope {self.slope:.3f}, "

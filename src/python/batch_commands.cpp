@@ -18,10 +18,12 @@
 #include "popsim/io/bench_summary.hpp"
 #include "popsim/io/command_summaries.hpp"
 #include "popsim/io/sweep_table.hpp"
+#include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/bench_file.hpp"
 #include "popsim/scenario/run.hpp"
 #include "popsim/validate/meanfield_check.hpp"
+#include "popsim/validate/population_errors.hpp"
 #include "results.hpp"
 
 namespace popsim::python {
@@ -169,9 +171,14 @@ std::unique_ptr<ValidationData> validate(const ScenarioHandle& handle,
         for (std::size_t k = 0; k < N.size(); ++k)
           data->rows.push_back(validation_row(N[k], run.stores[k], meanfield));
         data->verdict = judge_validation(data->rows);
-        data->summary =
-            validation_summary_json(base, data->rows, data->verdict, workers, seconds_since(start))
-                .dump();
+        nlohmann::ordered_json summary =
+            validation_summary_json(base, data->rows, data->verdict, workers, seconds_since(start));
+        if (base.population_count() > 1) {  // as popsim validate: per population
+          const auto errors = population_errors(run.stores, meanfield, base.layout());
+          data->populations_table = validation_populations_csv(base, N, errors);
+          summary["populations"] = population_validation_json(base, N, errors);
+        }
+        data->summary = summary.dump();
       },
       progress.tick());
   return data;

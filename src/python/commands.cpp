@@ -42,10 +42,10 @@ namespace {
 template <class Result, class SummaryOf>
 std::unique_ptr<PathData> path_data(const Scenario& scenario, Result& result, SummaryOf summary_of,
                                     Clock::time_point start) {
-  QuantitySource quantities(scenario);
+  PathQuantities quantities(scenario);
   nlohmann::ordered_json summary = summary_of(scenario, result, quantities.context(), 0.0);
-  auto data = std::make_unique<PathData>(std::move(quantities), std::move(result.path),
-                                         result.lambda_updates, "");
+  auto data = std::make_unique<PathData>(std::move(quantities), scenario, std::move(result.path),
+                                         result.rate_updates, "");
   summary["wall_s"] = seconds_since(start);
   data->summary = summary.dump();
   return data;
@@ -55,7 +55,7 @@ std::string check(const ScenarioHandle& handle) {
   std::string json;
   run_interruptible([&] {
     const Scenario scenario = handle.load(Uses::kEverything);
-    json = check_json(scenario, analyze(scenario.game, scenario.protocol, scenario.delays)).dump();
+    json = check_json(scenario, analyze(scenario)).dump();
   });
   return json;
 }

@@ -15,31 +15,35 @@
 
 namespace popsim::python {
 
-QuantitySource::QuantitySource(const Scenario& scenario)
-    : game(scenario.game),
-      protocol(scenario.protocol),
-      equilibria(nash_equilibria(scenario.game)) {}
+PopulationNames::PopulationNames(const Problem& problem) {
+  for (int p = 0; p < problem.population_count(); ++p) {
+    names.push_back(problem.populations[static_cast<std::size_t>(p)].name);
+    strategies.push_back(problem.size_of(p));
+  }
+}
 
-PathData::PathData(QuantitySource source, Trajectory trajectory, std::vector<RateUpdate> updates,
-                   std::string summary_json)
+PathData::PathData(PathQuantities source, const Problem& problem, Trajectory trajectory,
+                   std::vector<std::vector<RateUpdate>> updates, std::string summary_json)
     : quantities(std::move(source)),
+      populations(problem),
       path(std::move(trajectory)),
-      lambda_updates(std::move(updates)),
+      rate_updates(std::move(updates)),
       summary(std::move(summary_json)) {
-  const Index n = path.strategies();
-  std::vector<double> row(static_cast<std::size_t>(2 * n + 4));
-  derived.reserve(static_cast<std::size_t>(3 * path.rows()));
   const QuantityContext context = quantities.context();
+  names = trajectory_quantities(context, path.strategies());
+  const auto first = static_cast<std::size_t>(2 * path.strategies());
+  std::vector<double> row(names.size());
+  derived.reserve((names.size() - first) * static_cast<std::size_t>(path.rows()));
   for (Index r = 0; r < path.rows(); ++r) {
     trajectory_quantities_row(path, r, context, row.data());
-    const auto at = static_cast<std::size_t>(2 * n);
-    derived.insert(derived.end(), {row[at], row[at + 2], row[at + 3]});  // y, storage, dist_ne
+    derived.insert(derived.end(), row.begin() + static_cast<std::ptrdiff_t>(first), row.end());
   }
 }
 
 EnsembleData::EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths,
                            int threads)
     : quantities(scenario),
+      populations(scenario),
       statistics(ensemble_statistics(replicates, quantities.context(), threads)),
       store_bytes(replicates.bytes()) {
   if (keep_paths) store.emplace(std::move(replicates));
@@ -73,57 +77,79 @@ py::array_t<T> column(const std::vector<ValidationRow>& rows, T ValidationRow::*
   return out;
 }
 
+py::array updates_array(const std::vector<RateUpdate>& updates) {
+  py::array_t<double> out({static_cast<py::ssize_t>(updates.size()), py::ssize_t{2}});
+  auto cells = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < updates.size(); ++k) {
+    cells(k, 0) = updates[k].t;
+    cells(k, 1) = updates[k].lambda;
+  }
+  return out;
+}
+
+void bind_populations(py::module_& m) {
+  py::class_<PopulationNames>(m, "PopulationNames", "the populations' names and sizes")
+      .def_readonly("names", &PopulationNames::names)
+      .def_readonly("strategies", &PopulationNames::strategies);
+}
+
 void bind_path(py::module_& m) {
   using Self = const PathData&;
   const auto rows = [](Self d) { return static_cast<py::ssize_t>(d.path.rows()); };
   const auto n = [](Self d) { return static_cast<py::ssize_t>(d.path.strategies()); };
   const auto stride = [](Self d) { return static_cast<py::ssize_t>(d.path.stride()); };
-  // Column k of the (T x 2n+1) buffer [x, y, lambda], or `width` columns from it.
+  // `width` columns of the (T x stride) buffer [x, y, lambda of each population] from `first`;
+  // width 0: column `first` alone, as a vector.
   const auto values = [=](py::object self, py::ssize_t first, py::ssize_t width) -> py::array {
     Self d = self.cast<Self>();
     const double* start = d.path.values_data() + first;
     if (width == 0) return view(self, start, {rows(d)}, {stride(d)});
     return view(self, start, {rows(d), width}, {stride(d), 1});
   };
-  const auto derived = [=](py::object self, py::ssize_t k) {
-    Self d = self.cast<Self>();
-    return view(self, d.derived.data() + k, {rows(d)}, {3});
-  };
   py::class_<PathData>(m, "PathData", "one path (popsim.MeanfieldResult, SimulationResult)")
       .def_property_readonly("n", n)
+      .def_readonly("populations", &PathData::populations)
       .def_property_readonly("t",
                              [=](py::object self) {
                                Self d = self.cast<Self>();
                                return view(self, d.path.times_data(), {rows(d)}, {1});
                              })
       .def_property_readonly("values",
-                             [=](py::object s) { return values(s, 0, 2 * n(s.cast<Self>()) + 1); })
+                             [=](py::object s) { return values(s, 0, stride(s.cast<Self>())); })
       .def_property_readonly("x", [=](py::object s) { return values(s, 0, n(s.cast<Self>())); })
       .def_property_readonly("y",
                              [=](py::object s) {
                                const py::ssize_t k = n(s.cast<Self>());
                                return values(s, k, k);
                              })
+      // One population: its rate (T); several: T x P.
       .def_property_readonly("lambda_",
-                             [=](py::object s) { return values(s, 2 * n(s.cast<Self>()), 0); })
-      .def_property_readonly("transit", [=](py::object s) { return derived(s, 0); })
-      .def_property_readonly("storage", [=](py::object s) { return derived(s, 1); })
-      .def_property_readonly("dist_ne", [=](py::object s) { return derived(s, 2); })
-      .def_property_readonly(
-          "lambda_updates",
-          [](Self d) {
-            py::array_t<double> out(
-                {static_cast<py::ssize_t>(d.lambda_updates.size()), py::ssize_t{2}});
-            auto cells = out.mutable_unchecked<2>();
-            for (std::size_t k = 0; k < d.lambda_updates.size(); ++k) {
-              cells(k, 0) = d.lambda_updates[k].t;
-              cells(k, 1) = d.lambda_updates[k].lambda;
-            }
-            return out;
-          })
-      .def_property_readonly(
-          "equilibria",
-          [=](Self d) { return matrix_copy(d.quantities.equilibria, d.path.strategies()); })
+                             [=](py::object s) {
+                               Self d = s.cast<Self>();
+                               const py::ssize_t P = stride(d) - 2 * n(d);
+                               return values(s, 2 * n(d), P == 1 ? 0 : P);
+                             })
+      .def_readonly("names", &PathData::names)
+      .def_property_readonly("derived",
+                             [=](py::object self) {
+                               Self d = self.cast<Self>();
+                               const auto width =
+                                   static_cast<py::ssize_t>(d.names.size()) - 2 * n(d);
+                               return view(self, d.derived.data(), {rows(d), width}, {width, 1});
+                             })
+      .def_property_readonly("rate_updates",
+                             [](Self d) {
+                               py::list out;
+                               for (const auto& updates : d.rate_updates)
+                                 out.append(updates_array(updates));
+                               return out;
+                             })
+      .def_property_readonly("equilibria",
+                             [](Self d) {
+                               const std::vector<Vector>& e = d.quantities.equilibria();
+                               return matrix_copy(
+                                   e, e.empty() ? d.path.strategies() : e.front().size());
+                             })
       .def_readonly("summary_json", &PathData::summary)
       .def("csv", [](Self d) { return trajectory_csv(d.path, d.quantities.context()); });
 }
@@ -148,6 +174,7 @@ void bind_ensemble(py::module_& m) {
                                            {1});
                              })
       .def_property_readonly("quantities", [](Self d) { return d.statistics.quantities; })
+      .def_readonly("populations", &EnsembleData::populations)
       .def_property_readonly("mean", [=](py::object s) { return statistic(s, 0); })
       .def_property_readonly("sd", [=](py::object s) { return statistic(s, 1); })
       .def_property_readonly("q05", [=](py::object s) { return statistic(s, 2); })
@@ -197,7 +224,8 @@ void bind_validation(py::module_& m) {
       .def_property_readonly("slope_in_range", [](Self d) { return d.verdict.slope_in_range; })
       .def_property_readonly("passed", [](Self d) { return d.verdict.pass; })
       .def_readonly("summary_json", &ValidationData::summary)
-      .def("csv", [](Self d) { return validation_csv(d.rows); });
+      .def("csv", [](Self d) { return validation_csv(d.rows); })
+      .def("populations_csv", [](Self d) { return d.populations_table; });
 }
 
 void bind_sweep(py::module_& m) {
@@ -283,6 +311,7 @@ void bind_bench(py::module_& m) {
 }  // namespace
 
 void bind_results(py::module_& m) {
+  bind_populations(m);
   bind_path(m);
   bind_ensemble(m);
   bind_validation(m);

@@ -12,8 +12,7 @@
 #include "popsim/core/trajectory.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
 #include "popsim/ensemble/statistics.hpp"
-#include "popsim/model/game.hpp"
-#include "popsim/model/protocol.hpp"
+#include "popsim/model/problem.hpp"
 #include "popsim/model/rate/policy.hpp"
 #include "popsim/scenario/scenario.hpp"
 #include "popsim/scenario/sweep.hpp"
@@ -22,25 +21,25 @@
 
 namespace popsim::python {
 
-// What the derived quantities (storage, dist_ne) and the CSV writers need of a scenario.
-struct QuantitySource {
-  Game game;
-  Protocol protocol;
-  std::vector<Vector> equilibria;  // the Nash equilibria the analysis finds
+// The populations' names and numbers of strategies, in order (one unnamed population: "").
+struct PopulationNames {
+  std::vector<std::string> names;
+  std::vector<Index> strategies;
 
-  explicit QuantitySource(const Scenario& scenario);
-  QuantityContext context() const { return {game, protocol, equilibria}; }
+  explicit PopulationNames(const Problem& problem);
 };
 
 // One path: a mean field or a run of agents, with its command's summary.json (JSON text).
 struct PathData {
-  PathData(QuantitySource source, Trajectory trajectory, std::vector<RateUpdate> updates,
-           std::string summary_json);
+  PathData(PathQuantities source, const Problem& problem, Trajectory trajectory,
+           std::vector<std::vector<RateUpdate>> updates, std::string summary_json);
 
-  QuantitySource quantities;
+  PathQuantities quantities;  // the context of the derived columns
+  PopulationNames populations;
   Trajectory path;
-  std::vector<double> derived;  // per row: y (the share in transit), storage, dist_ne
-  std::vector<RateUpdate> lambda_updates;
+  std::vector<std::string> names;                     // trajectory.csv's columns after t
+  std::vector<double> derived;                        // names[2n:] (from y or y.<p> on), row by row
+  std::vector<std::vector<RateUpdate>> rate_updates;  // of every population
   std::string summary;
 };
 
@@ -49,7 +48,8 @@ struct EnsembleData {
   // The statistics of `replicates` on `threads` threads; the store is kept when keep_paths.
   EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths, int threads);
 
-  QuantitySource quantities;
+  PathQuantities quantities;
+  PopulationNames populations;
   EnsembleStatistics statistics;
   std::size_t store_bytes = 0;  // what the replicates' paths took, kept or not (summary.json)
   std::optional<ReplicateStore> store;
@@ -61,6 +61,7 @@ struct ValidationData {
   std::vector<ValidationRow> rows;
   ValidationVerdict verdict;
   std::string summary;
+  std::string populations_table;  // validation_populations.csv; empty for one population
 };
 
 struct SweepData {

@@ -36,7 +36,28 @@ TEST(ScenarioToml, ReadsBackToTheSameDocument) {
   EXPECT_EQ(b.time.horizon, 12.5);
   EXPECT_EQ(b.agents.N, 1000);
   EXPECT_TRUE(b.ensemble.present);  // an empty table stays a table
-  EXPECT_EQ(std::get<RateTableSpec>(a.rate).table, std::get<RateTableSpec>(b.rate).table);
+  EXPECT_EQ(std::get<RateTableSpec>(a.populations[0].rate).table,
+            std::get<RateTableSpec>(b.populations[0].rate).table);
+}
+
+// [[population]] tables are written back as an array of inline tables, which reads back to
+// the same populations.
+TEST(ScenarioToml, PopulationsReadBack) {
+  const std::string path =
+      std::string(POPSIM_SOURCE_DIR) + "/tools/scenarios/populations/classes.toml";
+  ScenarioDocument document = ScenarioDocument::from_file(path);
+  document.set(Override{"population[2].rate.lambda", "0.05"});
+  const Scenario a = document.read();
+  const Scenario b = ScenarioDocument::from_text(document.to_toml(), "again.toml").read();
+  ASSERT_EQ(b.population_count(), 2);
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(a.populations[p].name, b.populations[p].name);
+    EXPECT_EQ(a.populations[p].mass, b.populations[p].mass);
+    EXPECT_EQ(std::get<FixedRateSpec>(a.populations[p].rate).lambda,
+              std::get<FixedRateSpec>(b.populations[p].rate).lambda);
+  }
+  EXPECT_EQ(std::get<FixedRateSpec>(b.populations[1].rate).lambda, 0.05);
+  EXPECT_EQ(b.coupling, Coupling::kShared);
 }
 
 TEST(ScenarioToml, NumbersInShortestRoundTripForm) {

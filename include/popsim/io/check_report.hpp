@@ -16,7 +16,8 @@ namespace popsim {
 std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& analysis);
 
 // The check's JSON object: scenario, name, n, game, protocol, contractivity, B, the Nash
-// equilibria, rho_max, Algorithm 1's constants and the notes.
-nlohmann::ordered_json check_json(const Scenario& scenario, const GameAnalysis& analysis);
+// equilibria, rho_max, Algorithm 1's constants, with several populations the coupling and each
+// population's bounds, and the notes.
+nlohmann::ordered_json check_json(const Scenario& scenario, const ProblemAnalysis& analysis);
 
 }  // namespace popsim

@@ -24,11 +24,29 @@ bool overrides_constants(const RateSpec& rate) {
   return false;
 }
 
+// Each population's own bounds (a problem with several populations).
+Json populations_json(const ProblemAnalysis& analysis) {
+  Json list = Json::array();
+  for (const PopulationAnalysis& p : analysis.populations)
+    list.push_back({{"name", p.name},
+                    {"n", p.n},
+                    {"mass", p.mass},
+                    {"B", p.B},
+                    {"rho_max", finite_or_null(p.rho_max)},
+                    {"rho_max_exact", p.rho_max_exact},
+                    {"rho_admissible", p.rho_admissible},
+                    {"algorithm1",
+                     {{"M", p.algorithm1_applies ? Json(p.M) : Json(nullptr)},
+                      {"d_max", p.d_max},
+                      {"B", p.B}}}});
+  return list;
+}
+
 }  // namespace
 
 std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& a) {
   std::vector<std::string> notes;
-  const Protocol& protocol = scenario.protocol;
+  const Protocol& protocol = scenario.populations.front().protocol;
   if (!a.contractivity.exact)
     notes.push_back(fmt::format(
         "contractivity_eigenvalue is the maximum over a deterministic sample of {} states of "
@@ -62,23 +80,25 @@ std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnal
         protocol.scale_key(), format_number(protocol.scale()), format_number(a.rho_max)));
   if (!a.algorithm1_applies)
     notes.emplace_back("Algorithm 1 needs the smith protocol: algorithm1.M is null");
-  if (overrides_constants(scenario.rate))
+  if (overrides_constants(scenario.populations.front().rate))
     notes.emplace_back(
         "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
         "paper's formula");
   return notes;
 }
 
-nlohmann::ordered_json check_json(const Scenario& scenario, const GameAnalysis& a) {
+nlohmann::ordered_json check_json(const Scenario& scenario, const ProblemAnalysis& analysis) {
+  const GameAnalysis& a = analysis.game;
+  const Protocol& protocol = scenario.populations.front().protocol;
   Json json;
   json["scenario"] = scenario.source;
   json["name"] = scenario.name;
   json["n"] = a.n;
   json["game"] = {{"kind", scenario.game.kind()}};
   // The scale under its scenario key (rho or eta) and under a generic name for scripts.
-  json["protocol"] = {{"kind", scenario.protocol.kind()},
-                      {scenario.protocol.scale_key(), scenario.protocol.scale()},
-                      {"scale", scenario.protocol.scale()}};
+  json["protocol"] = {{"kind", protocol.kind()},
+                      {protocol.scale_key(), protocol.scale()},
+                      {"scale", protocol.scale()}};
   json["contractive"] = a.contractivity.contractive;
   json["contractivity_eigenvalue"] = a.contractivity.eigenvalue;
   json["contractivity_exact"] = a.contractivity.exact;
@@ -94,6 +114,10 @@ nlohmann::ordered_json check_json(const Scenario& scenario, const GameAnalysis& 
   json["rho_admissible"] = a.rho_admissible;
   json["algorithm1"] = {
       {"M", a.algorithm1_applies ? Json(a.M) : Json(nullptr)}, {"d_max", a.d_max}, {"B", a.B}};
+  if (scenario.population_count() > 1) {
+    json["coupling"] = scenario.coupling == Coupling::kShared ? "shared" : "blocks";
+    json["populations"] = populations_json(analysis);
+  }
   json["notes"] = analysis_notes(scenario, a);
   return json;
 }
