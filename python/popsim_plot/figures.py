@@ -31,6 +31,7 @@ the figure's default.
 """
 import math
 import os
+import sys
 import tempfile
 
 import numpy as np
@@ -44,13 +45,15 @@ mpl = plt = None  # matplotlib and pyplot, imported by pyplot()
 
 def pyplot():
     """matplotlib.pyplot, imported on the first call (files only, no display) so that reading
-    errors are reported without waiting for it."""
+    errors are reported without waiting for it. A program that imported pyplot itself keeps its
+    backend (the Python module's figures in a notebook are shown inline)."""
     global mpl, plt
     if plt is None:
         try:  # Debian's python3-matplotlib (tools/setup installs it)
             import matplotlib
 
-            matplotlib.use("Agg")
+            if "matplotlib.pyplot" not in sys.modules:
+                matplotlib.use("Agg")
             import matplotlib.pyplot
         except ImportError:
             raise missing_module("matplotlib") from None
@@ -109,7 +112,8 @@ def tuned(trajectory, ensemble):
         return False
     values = np.concatenate([stats[k] for k in ("mean", "q05", "q95")])
     values = values[np.isfinite(values)]
-    return values.size > 0 and np.ptp(values) > 0
+    # The mean of R equal rates may differ from them in the last bit: that is no tuning.
+    return values.size > 0 and np.ptp(values) > 1e-12 * np.abs(values).max()
 
 
 def log_time_wanted(times, choice, tuned_run):

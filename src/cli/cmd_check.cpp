@@ -13,10 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "command.hpp"
 #include "popsim/analysis/analysis.hpp"
+#include "popsim/io/check_report.hpp"
 #include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 #include "popsim/scenario/plan.hpp"
@@ -25,96 +24,8 @@
 namespace popsim::cli {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-// JSON has no infinity: an unbounded value is null (and explained in "notes").
-Json finite_or_null(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
-
 std::string scale_name(const Protocol& protocol) {
   return protocol.scale_key();
-}
-
-// The rate spec overrides the paper's constants of Algorithm 1.
-bool overrides_constants(const RateSpec& rate) {
-  if (const auto* paper = std::get_if<Algorithm1Spec>(&rate)) return paper->M || paper->B;
-  if (const auto* measured = std::get_if<MeasuredAlgorithm1Spec>(&rate))
-    return measured->B.has_value();
-  return false;
-}
-
-// Why a number is what it is, wherever it is not simply exact.
-std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& a) {
-  std::vector<std::string> notes;
-  const Protocol& protocol = scenario.protocol;
-  if (!a.contractivity.exact)
-    notes.push_back(fmt::format(
-        "contractivity_eigenvalue is the maximum over a deterministic sample of {} states of "
-        "X_ext (DF is not constant)",
-        a.contractivity.sample_size));
-  if (!a.contractivity.contractive)
-    notes.emplace_back(
-        "the game is not contractive: Algorithm 1's convergence guarantee does "
-        "not apply");
-  if (!a.nash_exhaustive)
-    notes.push_back(
-        fmt::format("Nash equilibria found by {}; the list may be incomplete", a.nash_method));
-  if (a.nash_equilibria.empty())
-    notes.emplace_back("no Nash equilibrium passed the check (Nash inequality to 1e-9)");
-  if (protocol.always_admissible())
-    notes.emplace_back(
-        "logit probabilities are a distribution for every eta: rho_max is null "
-        "(unbounded) and every eta is admissible");
-  else if (!std::isfinite(a.rho_max))
-    notes.emplace_back(
-        "rho_max is null: no revision scale makes a switch probability exceed 1 "
-        "(the payoffs never differ)");
-  else if (!a.rho_max_exact)
-    notes.emplace_back(
-        "rho_max is estimated from a deterministic sample of X_ext refined by a "
-        "local search; it is not exact");
-  if (!a.rho_admissible)
-    notes.push_back(fmt::format(
-        "{} = {} exceeds rho_max = {}: some switch probabilities would "
-        "exceed 1",
-        scale_name(protocol), format_number(protocol.scale()), format_number(a.rho_max)));
-  if (!a.algorithm1_applies)
-    notes.emplace_back("Algorithm 1 needs the smith protocol: algorithm1.M is null");
-  if (overrides_constants(scenario.rate))
-    notes.emplace_back(
-        "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
-        "paper's formula");
-  return notes;
-}
-
-Json check_json(const Scenario& scenario, const GameAnalysis& a) {
-  Json json;
-  json["scenario"] = scenario.source;
-  json["name"] = scenario.name;
-  json["n"] = a.n;
-  json["game"] = {{"kind", scenario.game.kind()}};
-  // The scale under its scenario key (rho or eta) and under a generic name for scripts.
-  json["protocol"] = {{"kind", scenario.protocol.kind()},
-                      {scale_name(scenario.protocol), scenario.protocol.scale()},
-                      {"scale", scenario.protocol.scale()}};
-  json["contractive"] = a.contractivity.contractive;
-  json["contractivity_eigenvalue"] = a.contractivity.eigenvalue;
-  json["contractivity_exact"] = a.contractivity.exact;
-  json["B"] = a.B;
-  Json equilibria = Json::array();
-  for (const Vector& x : a.nash_equilibria)
-    equilibria.push_back(std::vector<double>(x.begin(), x.end()));
-  json["nash_equilibria"] = std::move(equilibria);
-  json["nash_method"] = a.nash_method;
-  json["nash_exhaustive"] = a.nash_exhaustive;
-  json["rho_max"] = finite_or_null(a.rho_max);
-  json["rho_max_exact"] = a.rho_max_exact;
-  json["rho_admissible"] = a.rho_admissible;
-  json["algorithm1"] = {
-      {"M", a.algorithm1_applies ? Json(a.M) : Json(nullptr)}, {"d_max", a.d_max}, {"B", a.B}};
-  json["notes"] = analysis_notes(scenario, a);
-  return json;
 }
 
 std::string state_text(const Vector& x) {
@@ -127,10 +38,24 @@ std::string number_text(double value) {
   return std::isfinite(value) ? format_number(value) : "unbounded";
 }
 
-std::string check_report(const Scenario& scenario, const GameAnalysis& a) {
-  const Protocol& protocol = scenario.protocol;
+// How the game's strategies are the populations': shared by all, or one block each.
+std::string game_coupling_text(const Problem& problem) {
+  if (problem.population_count() == 1) return "";
+  if (problem.coupling == Coupling::kShared)
+    return fmt::format(" ({} populations of the game's {} strategies, paid at the aggregate state)",
+                       problem.population_count(), problem.game.size());
+  std::string sizes;
+  for (int q = 0; q < problem.population_count(); ++q)
+    sizes += (q ? " + " : "") + std::to_string(problem.size_of(q));
+  return fmt::format(" ({} populations: {})", problem.population_count(), sizes);
+}
+
+std::string check_report(const Scenario& scenario, const ProblemAnalysis& analysis) {
+  const GameAnalysis& a = analysis.game;
+  const Protocol& protocol = scenario.populations.front().protocol;
   std::string out = fmt::format("popsim check: {} ({})\n", scenario.name, scenario.source);
-  out += fmt::format("  game         {}, n = {}\n", scenario.game.kind(), a.n);
+  out += fmt::format("  game         {}, n = {}{}\n", scenario.game.kind(), a.n,
+                     game_coupling_text(scenario));
   out += fmt::format("  protocol     {}, {} = {}\n", protocol.kind(), scale_name(protocol),
                      format_number(protocol.scale()));
   out += fmt::format(
@@ -150,15 +75,29 @@ std::string check_report(const Scenario& scenario, const GameAnalysis& a) {
   out += fmt::format("  Algorithm 1  M = {}, d_max = {}\n",
                      a.algorithm1_applies ? format_number(a.M) : "n/a (needs smith)",
                      format_number(a.d_max));
+  if (scenario.population_count() > 1)
+    for (std::size_t q = 0; q < analysis.populations.size(); ++q) {
+      const PopulationAnalysis& p = analysis.populations[q];
+      const Protocol& own = scenario.populations[q].protocol;
+      out += fmt::format(
+          "  population   {}: n = {}, mass {}, {} {} = {}, B = {}, rho_max = {} ({}), "
+          "Algorithm 1 M = {}, d_max = {}\n",
+          p.name, p.n, format_number(p.mass), own.kind(), scale_name(own),
+          format_number(own.scale()), format_number(p.B), number_text(p.rho_max),
+          p.rho_admissible ? "admissible" : "NOT admissible",
+          p.algorithm1_applies ? format_number(p.M) : "n/a", format_number(p.d_max));
+    }
   for (const std::string& note : analysis_notes(scenario, a)) out += "  note: " + note + "\n";
   return out;
 }
+
+using Json = nlohmann::ordered_json;
 
 struct PointCheck {
   SweepPoint point;
   Scenario scenario;
   Violations refused;  // what a command that runs everything would refuse, in order
-  GameAnalysis analysis;
+  ProblemAnalysis analysis;
 };
 
 // Every point read and checked; the analysis needs a well-formed problem, so a point whose game,
@@ -184,7 +123,7 @@ std::vector<PointCheck> check_points(const std::string& path,
       throw sweep_point_error(point, e);
     }
     check.refused = check_scenario(check.scenario, Uses::kEverything, limits_for(global));
-    check.analysis = analyze(check.scenario.game, check.scenario.protocol, check.scenario.delays);
+    check.analysis = analyze(check.scenario);
     checks.push_back(std::move(check));
   }
   print_notes(notes, global);
@@ -192,8 +131,8 @@ std::vector<PointCheck> check_points(const std::string& path,
 }
 
 std::string point_line(const PointCheck& c) {
-  const GameAnalysis& a = c.analysis;
-  const Protocol& protocol = c.scenario.protocol;
+  const GameAnalysis& a = c.analysis.game;
+  const Protocol& protocol = c.scenario.populations.front().protocol;
   std::string line = fmt::format(
       "  {}: contractive {} ({}), rho_max {}, {} = {} {}, {} equilibri{}", c.point.folder,
       a.contractivity.contractive ? "yes" : "no", format_number(a.contractivity.eigenvalue),
@@ -247,7 +186,7 @@ CommandRunner install_check(CLI::App& app, const GlobalOptions& global) {
   return [path, as_json, sweeps, &global] {
     if (!sweeps->empty()) return run_check_sweep(*path, *sweeps, *as_json, global);
     const Scenario scenario = load_for_command(*path, global, Uses::kEverything);
-    const GameAnalysis analysis = analyze(scenario.game, scenario.protocol, scenario.delays);
+    const ProblemAnalysis analysis = analyze(scenario);
     if (*as_json)
       fmt::print("{}\n", check_json(scenario, analysis).dump(2));
     else if (!global.quiet)

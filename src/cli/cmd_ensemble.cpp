@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "command.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/ensemble/statistics.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/sweep_summary.hpp"
@@ -74,13 +75,8 @@ nlohmann::ordered_json checkpoint_plan(const Plan& plan) {
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
                                      const AgentEnsembles& run, const PointMetrics& metrics) {
   const PlannedEnsemble& e = plan.batch.ensembles[k];
-  const Scenario& scenario = e.scenario;
-  nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
-  summary["replicates"] = e.replicates;
-  put_threads(summary, plan.threads);
-  summary["seed"] = scenario.agents.seed;
-  summary["N"] = scenario.agents.N;
-  summary["store_bytes"] = run.stores[k].bytes();
+  nlohmann::ordered_json summary =
+      ensemble_summary_json(e.scenario, e.replicates, plan.threads, run.stores[k].bytes(), wall_s);
   if (!plan.batch.axes.empty()) {
     summary["sweep"] = sweep_point_json(e.point);
     summary["metrics"] = ensemble_metrics_json(metrics, plan.metrics);
@@ -108,12 +104,12 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const Scenario& scenario = ensembles[k].scenario;
     points.push_back(ensembles[k].point);
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    statistics.push_back(ensemble_statistics(
-        run.stores[k], QuantityContext{scenario.game, scenario.protocol, equilibria},
-        plan.threads.used));
+    const PathQuantities quantities(scenario);
+    statistics.push_back(
+        ensemble_statistics(run.stores[k], quantities.context(), plan.threads.used));
     if (!plan.batch.axes.empty())
-      metrics.push_back(ensemble_point_metrics(run.stores[k], equilibria, plan.metrics));
+      metrics.push_back(
+          ensemble_point_metrics(scenario, run.stores[k], quantities.equilibria(), plan.metrics));
   }
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const auto point_folder = folder / ensembles[k].point.folder;

@@ -10,11 +10,10 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "command.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/sweep_table.hpp"
@@ -38,22 +37,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-nlohmann::ordered_json meanfield_summary(const Scenario& scenario, const MeanfieldResult& result,
-                                         const QuantityContext& context, double wall_s) {
-  nlohmann::ordered_json json = summary_header("meanfield", scenario, wall_s);
-  json["steps"] = result.steps;
-  json["lambda_updates"] = rate_updates_json(result.lambda_updates);
-  json["final"] = final_row_json(result.path, context);
-  const MeanfieldOptions options = meanfield_options(scenario, scenario.meanfield);
-  json["method"] = {{"scheme", "rk4 method of steps, conservative flux history"},
-                    {"step", options.step},
-                    {"output_step", options.output_step},
-                    {"horizon", options.horizon},
-                    {"steps_redone_at_kinks", result.stats.rejected},
-                    {"kinks", result.stats.kinks}};
-  return json;
-}
-
 int run_single(const MeanfieldCommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   sweep_metric_options(options.metric_flags, false);  // refuses the sweep-only options
@@ -63,14 +46,14 @@ int run_single(const MeanfieldCommandOptions& options, const GlobalOptions& glob
                      "KEY=V1,V2,...); one solve runs on one thread");
   const Scenario scenario = load_for_command(options.scenario, global, Uses::kMeanfield);
   const MeanfieldResult result = solve_meanfield(scenario, scenario.meanfield);
-  const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-  const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+  const PathQuantities quantities(scenario);
+  const QuantityContext context = quantities.context();
   const std::string csv = trajectory_csv(result.path, context);
   const double wall_s = seconds_since(start);
   const std::filesystem::path folder = output_folder(options.out, scenario, "meanfield");
   write_file_atomically(folder / "trajectory.csv", csv);
   write_json_atomically(folder / "summary.json",
-                        meanfield_summary(scenario, result, context, wall_s));
+                        meanfield_summary_json(scenario, result, context, wall_s));
   if (!global.quiet)
     fmt::print("popsim meanfield: {} rows, {} steps, {} rate update(s) -> {}\n", result.path.rows(),
                result.steps, result.lambda_updates.size() - 1, folder.string());
@@ -119,13 +102,14 @@ int run_sweep(const MeanfieldCommandOptions& options, const GlobalOptions& globa
   std::vector<OnePathMetrics> metrics;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Scenario& scenario = points[k].scenario;
-    const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-    const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+    const PathQuantities quantities(scenario);
+    const QuantityContext context = quantities.context();
     const Trajectory& path = results[k].path;
     sweep_points.push_back(points[k].point);
     finals.push_back(final_quantities(path, context));
-    metrics.push_back(one_path_metrics(meanfield_bench_path(path, equilibria), metric_options));
-    nlohmann::ordered_json summary = meanfield_summary(scenario, results[k], context, wall_s);
+    metrics.push_back(one_path_metrics(
+        meanfield_bench_path(scenario, path, quantities.equilibria()), metric_options));
+    nlohmann::ordered_json summary = meanfield_summary_json(scenario, results[k], context, wall_s);
     summary["sweep"] = sweep_point_json(points[k].point);
     summary["metrics"] = path_metrics_json(metrics.back(), metric_options);
     const auto point_folder = folder / points[k].point.folder;

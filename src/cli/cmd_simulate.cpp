@@ -14,11 +14,12 @@
 #include "command.hpp"
 #include "popsim/agents/memory_estimate.hpp"
 #include "popsim/agents/simulate.hpp"
-#include "popsim/analysis/nash.hpp"
+#include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/core/random.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/trajectory_csv.hpp"
 
@@ -38,26 +39,6 @@ std::string work_done(const Scenario& scenario, const SimulationResult& result) 
                      per_second(result.events, result.wall_s));
 }
 
-nlohmann::ordered_json simulate_summary(const Scenario& scenario, const SimulationResult& result,
-                                        const QuantityContext& context, double wall_s) {
-  nlohmann::ordered_json summary = summary_header("simulate", scenario, wall_s);
-  summary["seed"] = scenario.agents.seed;
-  summary["N"] = scenario.agents.N;
-  summary["method"] = method_name(scenario.agents.method);
-  summary["events"] = result.events;
-  summary["events_per_s"] = per_second(result.events, result.wall_s);
-  if (scenario.agents.method == AgentMethod::kTauLeap) {
-    // A leap moves many agents at once: agents per second says nothing about the simulator's
-    // speed, leaps per second does.
-    summary["agents_moved"] = result.events;
-    summary["leaps"] = result.leaps;
-    summary["leaps_per_s"] = per_second(result.leaps, result.wall_s);
-  }
-  summary["lambda_updates"] = rate_updates_json(result.lambda_updates);
-  summary["final"] = final_row_json(result.path, context);
-  return summary;
-}
-
 int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario =
@@ -72,14 +53,14 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const SimulationResult result = simulate_agents(scenario, scenario.agents, engine);
   if (result.interrupted) throw Interrupted();
 
-  const std::vector<Vector> equilibria = nash_equilibria(scenario.game);
-  const QuantityContext context{scenario.game, scenario.protocol, equilibria};
+  const PathQuantities quantities(scenario);
+  const QuantityContext context = quantities.context();
   const auto folder = output_folder(options.out, scenario, "simulate");
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(folder / "trajectory.csv", trajectory_csv(result.path, context));
   write_json_atomically(folder / "summary.json",
-                        simulate_summary(scenario, result, context, wall_s));
+                        simulate_summary_json(scenario, result, context, wall_s));
   if (!global.quiet)
     fmt::print("simulate: N = {}, {}; wrote {}\n", scenario.agents.N, work_done(scenario, result),
                folder.string());

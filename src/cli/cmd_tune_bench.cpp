@@ -62,8 +62,7 @@ int run_tune_bench(const TuneBenchOptions& options, const GlobalOptions& global)
   write_file_atomically(dir / "tune_bench.csv", bench_csv(spec, results));
   write_file_atomically(dir / "tune_bench.md", bench_markdown(spec, results));
   write_file_atomically(dir / "curves.csv", bench_curves_csv(spec, results));
-  nlohmann::ordered_json summary = bench_summary_json(spec, results, threads.used, wall_s);
-  summary["threads_requested"] = threads.requested;
+  const nlohmann::ordered_json summary = bench_summary_json(spec, results, threads, wall_s);
   write_json_atomically(dir / "summary.json", summary);
   if (options.figures && !draw_figure(dir, options.format, global.quiet))
     throw RuntimeFailure(fmt::format(

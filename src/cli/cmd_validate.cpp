@@ -19,11 +19,13 @@
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
 #include "popsim/ensemble/memory_estimate.hpp"
+#include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/plan.hpp"
 #include "popsim/validate/meanfield_check.hpp"
+#include "popsim/validate/population_errors.hpp"
 
 namespace popsim::cli {
 namespace {
@@ -32,38 +34,6 @@ struct ValidateOptions : CommandOptions {
   std::vector<std::string> sizes;     // --N, read by whole_option
   std::optional<std::string> method;  // overrides agents.method
 };
-
-nlohmann::ordered_json validate_summary(const Scenario& scenario,
-                                        const std::vector<ValidationRow>& rows,
-                                        const ValidationVerdict& verdict, ThreadCount threads,
-                                        double wall_s) {
-  nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
-  nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
-                         mean_paths = sizes;
-  for (const ValidationRow& row : rows) {
-    sizes.push_back(row.N);
-    means.push_back(row.sup_error_mean);
-    cis.push_back(row.sup_error_ci95);
-    mean_paths.push_back(row.mean_path_error);
-  }
-  summary["N"] = sizes;
-  summary["sup_error_mean"] = means;
-  summary["sup_error_ci95"] = cis;
-  summary["mean_path_error"] = mean_paths;
-  summary["slope"] = verdict.slope;
-  summary["slope_ci"] = {verdict.slope_ci_low, verdict.slope_ci_high};
-  summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
-  summary["errors_decrease"] = verdict.errors_decrease;
-  summary["errors_decrease_beyond_noise"] = verdict.decrease_beyond_noise;
-  summary["verdict"] = outcome_name(verdict.outcome);
-  summary["reason"] = verdict.reason;
-  summary["pass"] = verdict.pass;
-  summary["replicates"] = rows.front().replicates;
-  put_threads(summary, threads);
-  summary["seed"] = scenario.agents.seed;
-  summary["method"] = method_name(scenario.agents.method);
-  return summary;
-}
 
 void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict& verdict) {
   fmt::print("{:>10} {:>10} {:>15} {:>15} {:>16}\n", "N", "replicates", "sup_error_mean",
@@ -149,9 +119,16 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
 
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::ordered_json summary =
+      validation_summary_json(plan.base, rows, verdict, plan.threads, wall_s);
+  if (plan.base.population_count() > 1) {
+    const auto errors = population_errors(run->stores, meanfield, plan.base.layout());
+    write_file_atomically(folder / "validation_populations.csv",
+                          validation_populations_csv(plan.base, plan.sizes, errors));
+    summary["populations"] = population_validation_json(plan.base, plan.sizes, errors);
+  }
   write_file_atomically(folder / "validation.csv", validation_csv(rows));
-  write_json_atomically(folder / "summary.json",
-                        validate_summary(plan.base, rows, verdict, plan.threads, wall_s));
+  write_json_atomically(folder / "summary.json", summary);
   checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);

@@ -117,10 +117,9 @@ long long whole_option(const std::string& text, const std::string& option, long 
 }
 
 ThreadCount thread_count(const std::optional<std::string>& option, bool quiet) {
-  ThreadCount count;
   const int cores = default_threads();
-  count.requested = option ? static_cast<int>(whole_option(*option, "--threads", 1, 1024)) : cores;
-  count.used = std::min(count.requested, cores);
+  const ThreadCount count = threads_for(
+      option ? static_cast<int>(whole_option(*option, "--threads", 1, 1024)) : cores, "--threads");
   static bool noted = false;  // `popsim run` asks once per part
   if (count.used < count.requested && !noted && !quiet && is_output_rank()) {
     noted = true;
@@ -148,11 +147,6 @@ void guard_memory(const std::string& command, const Scenario& scenario, double t
                          "transit), more than the {} available; use {}",
                          command, byte_text(total), byte_text(transit),
                          byte_text(static_cast<double>(*available)), fmt::join(remedies, ", or ")));
-}
-
-void put_threads(nlohmann::ordered_json& summary, ThreadCount threads) {
-  summary["threads"] = threads.used;
-  summary["threads_requested"] = threads.requested;
 }
 
 void add_sweep_metric_options(CLI::App* sub, SweepMetricFlags& flags) {

@@ -93,18 +93,9 @@ std::filesystem::path output_folder(const std::optional<std::string>& out, const
 long long whole_option(const std::string& text, const std::string& option, long long low,
                        long long high);
 
-// --threads as asked for and as run: oneTBB never runs more threads than the cores this process
-// may use, so more are not promised (summary.json records both).
-struct ThreadCount {
-  int requested = 1;
-  int used = 1;
-};
 // --threads (default: every core), checked; more than there are cores are cut down to the cores,
 // with a note on stderr once per process (not with `quiet`, nor on MPI ranks other than 0).
 ThreadCount thread_count(const std::optional<std::string>& option, bool quiet);
-
-// "threads" (used) and "threads_requested" (--threads) of a summary.json.
-void put_threads(nlohmann::ordered_json& summary, ThreadCount threads);
 
 // Refuses a run whose estimated peak memory (`total` bytes, `transit` of them for the agents in
 // transit) exceeds what the machine has available (core/system_memory.hpp), unless --force:

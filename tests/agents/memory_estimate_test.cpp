@@ -19,10 +19,11 @@ namespace {
 double measured_transit_bytes(const Scenario& s) {
   Engine rng = stream(1, 0);
   agents_detail::RunSetup run = agents_detail::set_up_run(s, s.agents, AgentMethod::kExact);
-  return with_exact_engine(s, run.initial, run.policy.lambda(), rng, [&](auto& sim) {
-    run_on_grid(sim, s, s.agents, run.policy, SimulationOptions{});
-    return static_cast<double>(sim.transit_bytes());
-  });
+  return with_exact_engine(s, run.initial, agents_detail::initial_lambdas(run.rates), rng,
+                           [&](auto& sim) {
+                             run_on_grid(sim, s, s.agents, run.rates, SimulationOptions{});
+                             return static_cast<double>(sim.transit_bytes());
+                           });
 }
 
 TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
@@ -47,7 +48,7 @@ TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
   EXPECT_NEAR(simulation_memory(s, s.agents).transit, 1.25 * 0.02 * 1e12 * per_agent, 1e9);
   s.agents.method = AgentMethod::kTauLeap;  // buckets only, whatever N
   EXPECT_EQ(simulation_memory(s, s.agents).transit,
-            TransitBuckets::slots_needed(s.delays, s.agents.tau) * sizeof(double));
+            TransitBuckets::slots_needed(s.populations[0].delays, s.agents.tau) * sizeof(double));
 }
 
 TEST(MemoryEstimate, ABatchStoresEveryReplicateAndRunsThreadsAtOnce) {

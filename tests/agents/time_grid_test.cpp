@@ -37,7 +37,7 @@ TEST(CommonClock, AControlTickAtAnOutputTimeComesFirstWhateverTheRounding) {
   Scenario s = testing::paper_fig1(1000, 3.0);
   s.time.output_step = 0.3;
   s.agents.control_step = 0.1;
-  s.rate = RateTableSpec{{{0.0, 1.0}, {0.9, 0.5}}};
+  s.populations[0].rate = RateTableSpec{{{0.0, 1.0}, {0.9, 0.5}}};
   for (const AgentMethod method : {AgentMethod::kExact, AgentMethod::kTauLeap}) {
     s.agents.method = method;
     s.agents.tau = 0.05;

@@ -29,8 +29,8 @@ Scenario read_with(const std::vector<Override>& overrides,
 TEST(KindOverride, ProtocolKindDropsTheOldKindsKeysWithANote) {
   std::vector<std::string> notes;
   const Scenario s = read_with({{"protocol.kind", "logit"}}, &notes);
-  EXPECT_EQ(s.protocol.kind(), "logit");
-  EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.1);  // logit's default eta
+  EXPECT_EQ(s.populations[0].protocol.kind(), "logit");
+  EXPECT_DOUBLE_EQ(s.populations[0].protocol.scale(), 0.1);  // logit's default eta
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0],
             "protocol.kind = \"logit\" drops the file's protocol.rho (s.toml:7), which logit "
@@ -40,8 +40,8 @@ TEST(KindOverride, ProtocolKindDropsTheOldKindsKeysWithANote) {
 TEST(KindOverride, AKeyBothKindsUseStays) {
   std::vector<std::string> notes;
   const Scenario s = read_with({{"protocol.kind", "bnn"}}, &notes);
-  EXPECT_EQ(s.protocol.kind(), "bnn");
-  EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.2);  // bnn reads rho too
+  EXPECT_EQ(s.populations[0].protocol.kind(), "bnn");
+  EXPECT_DOUBLE_EQ(s.populations[0].protocol.scale(), 0.2);  // bnn reads rho too
   EXPECT_TRUE(notes.empty());
 }
 
@@ -52,8 +52,8 @@ TEST(KindOverride, DelaysRateAndGame) {
                                 {"game.kind", "matrix"},
                                 {"game.A", "[[0, 1, -1], [-1, 0, 1], [1, -1, 0]]"}},
                                &notes);
-  EXPECT_EQ(s.delays.max(), 0.0);
-  EXPECT_DOUBLE_EQ(initial_lambda(s.rate), 0.5);  // fixed keeps lambda, drops gamma
+  EXPECT_EQ(s.populations[0].delays.max(), 0.0);
+  EXPECT_DOUBLE_EQ(initial_lambda(s.populations[0].rate), 0.5);  // fixed keeps lambda, drops gamma
   EXPECT_EQ(s.game.kind(), "matrix");
   ASSERT_EQ(notes.size(), 3u);
   EXPECT_NE(notes[0].find("delays.scale (s.toml:9)"), std::string::npos) << notes[0];
@@ -86,8 +86,8 @@ TEST(KindOverride, UnsetRemovesKeysAndSections) {
   ScenarioDocument document = ScenarioDocument::from_text(kFile, "s.toml");
   document.unset({"protocol.rho", "rate"});
   const Scenario s = document.scenario();
-  EXPECT_DOUBLE_EQ(s.protocol.scale(), 0.25);     // smith's default rho
-  EXPECT_DOUBLE_EQ(initial_lambda(s.rate), 1.0);  // the default fixed rate
+  EXPECT_DOUBLE_EQ(s.populations[0].protocol.scale(), 0.25);     // smith's default rho
+  EXPECT_DOUBLE_EQ(initial_lambda(s.populations[0].rate), 1.0);  // the default fixed rate
   try {
     document.unset({"protocol.eta"});
     FAIL() << "unset of a key the scenario does not have";

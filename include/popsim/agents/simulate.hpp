@@ -55,11 +55,12 @@ struct AgentRun {
 
 struct SimulationResult {
   Trajectory path;                         // shares of N: x (in game), y_to (in transit to i)
-  std::vector<RateUpdate> lambda_updates;  // starting with [0, lambda_0]
-  std::uint64_t events = 0;                // switches + arrivals (tau-leap: agents moved)
-  std::uint64_t leaps = 0;                 // tau-leap: leaps taken; 0 for the event simulators
-  double wall_s = 0.0;                     // of the simulation loop alone
-  bool interrupted = false;                // stopped by SimulationOptions::stop; path is partial
+  std::vector<RateUpdate> lambda_updates;  // of the first population, from [0, lambda_0]
+  std::vector<std::vector<RateUpdate>> rate_updates;  // of every population
+  std::uint64_t events = 0;  // switches + arrivals (tau-leap: agents moved)
+  std::uint64_t leaps = 0;   // tau-leap: leaps taken; 0 for the event simulators
+  double wall_s = 0.0;       // of the simulation loop alone
+  bool interrupted = false;  // stopped by SimulationOptions::stop; path is partial
 };
 
 struct SimulationOptions {
@@ -102,5 +103,13 @@ void check_agent_inputs(const Problem& problem, const AgentSpec& agents);
 // equal shares differ by at most one agent, the earlier strategy getting it: N = 7 of
 // (0.7, 0.1, 0.1, 0.1) gives (5, 1, 1, 0).
 CountVector initial_counts(const Vector& x0, Count population);
+
+// The agents of each population, N_p = m_p N rounded so that they sum to N (largest remainder,
+// ties to the lower index); with one population, N.
+std::vector<Count> population_sizes(const Problem& problem, Count population);
+
+// The flat initial counts of all agents: population p's N_p agents by initial_counts of its
+// initial shares, block after block.
+CountVector initial_population_counts(const Problem& problem, Count population);
 
 }  // namespace popsim

@@ -48,8 +48,9 @@ struct PointMetrics {
 
 PointMetrics point_metrics(const std::vector<OnePathMetrics>& paths);
 
-// Every replicate's path of `store`, its distances to `equilibria`.
-PointMetrics ensemble_point_metrics(const ReplicateStore& store,
+// Every replicate's path of `store`, its distances to `equilibria` (as dist_ne measures them
+// for the problem's populations).
+PointMetrics ensemble_point_metrics(const Problem& problem, const ReplicateStore& store,
                                     const std::vector<Vector>& equilibria,
                                     const SweepMetricOptions& options);
 

@@ -33,6 +33,19 @@ double largest_rate(const RateSpec& rate) {
       rate);
 }
 
+// The largest share of all agents in transit at once: population p's agents are in transit at
+// most lambda_p d_max,p of the time (at most all of them), lambda_p its largest rate.
+double transit_share_bound(const Problem& problem) {
+  double share = 0.0;
+  for (const Population& p : problem.populations) {
+    const double rate =
+        problem.shared_rate ? p.kappa * largest_rate(*problem.shared_rate) : largest_rate(p.rate);
+    const double d_max = p.delays.max();
+    if (d_max > 0.0) share += p.mass * std::min(1.0, rate * d_max);
+  }
+  return std::min(1.0, share);
+}
+
 }  // namespace
 
 SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agents) {
@@ -40,14 +53,16 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
   const Index n = problem.strategies();
   memory.rows =
       static_cast<Index>(TimeGrid(problem.time.output_step, problem.time.horizon).points());
-  memory.path = static_cast<double>(memory.rows) * static_cast<double>(2 * n + 2) * sizeof(double);
+  // Per row: t, x and y of every strategy, and each population's lambda.
+  memory.path = static_cast<double>(memory.rows) *
+                static_cast<double>(2 * n + 1 + problem.population_count()) * sizeof(double);
   if (agents.method == AgentMethod::kTauLeap) {
-    memory.transit = TransitBuckets::slots_needed(problem.delays, agents.tau) * sizeof(double);
+    memory.transit =
+        TransitBuckets::slots_needed(flat_delays(problem), agents.tau) * sizeof(double);
     return memory;
   }
-  const double d_max = problem.delays.max();
-  if (!(d_max > 0.0)) return memory;
-  const double share = std::min(1.0, largest_rate(problem.rate) * d_max);
+  const double share = transit_share_bound(problem);
+  if (!(share > 0.0)) return memory;
   const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
   const double pairs = static_cast<double>(n * (n - 1));
   memory.transit =

@@ -25,10 +25,9 @@ double compensated_sum(const std::vector<double>& values) {
 
 // Quantities of one row for every replicate: out[r * Q + q].
 void row_quantities(const ReplicateStore& store, Index row, const QuantityContext& context,
-                    std::vector<double>& out) {
+                    std::size_t q, std::vector<double>& out) {
   const Index n = store.strategies();
-  const auto q = static_cast<std::size_t>(2 * n + 4);
-  Trajectory slice(n);
+  Trajectory slice(n, store.populations());
   slice.reserve(store.replicates());
   Vector x(n), y(n);
   for (int r = 0; r < store.replicates(); ++r) store.append_row_to(r, row, slice, x, y);
@@ -84,7 +83,7 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
                                        int threads) {
   EnsembleStatistics result;
   result.times = store.times();
-  result.quantities = trajectory_quantities(store.strategies());
+  result.quantities = trajectory_quantities(context, store.strategies());
   result.replicates = store.replicates();
   const std::size_t q = result.quantities.size();
   const auto replicates = static_cast<std::size_t>(store.replicates());
@@ -93,7 +92,7 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
                   [&](std::size_t begin, std::size_t end) {
                     std::vector<double> all, column(replicates);
                     for (std::size_t row = begin; row != end; ++row) {
-                      row_quantities(store, static_cast<Index>(row), context, all);
+                      row_quantities(store, static_cast<Index>(row), context, q, all);
                       for (std::size_t k = 0; k < q; ++k) {
                         for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
                         result.cells[row * q + k] = summarize(column);

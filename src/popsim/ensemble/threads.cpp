@@ -1,5 +1,6 @@
 #include <oneapi/tbb/info.h>
 
+#include <algorithm>
 #include <string>
 
 #include "popsim/core/error.hpp"
@@ -23,6 +24,11 @@ void check_threads(int threads, const char* option) {
     throw InputError(
         InputLocation{"command line", 0, option},
         "the number of threads must be between 1 and 1024, got " + std::to_string(threads));
+}
+
+ThreadCount threads_for(int requested, const char* option) {
+  check_threads(requested, option);
+  return {requested, std::min(requested, default_threads())};
 }
 
 }  // namespace popsim

@@ -24,6 +24,11 @@ nlohmann::ordered_json rate_updates_json(const std::vector<RateUpdate>& updates)
   return list;
 }
 
+void put_threads(nlohmann::ordered_json& summary, ThreadCount threads) {
+  summary["threads"] = threads.used;
+  summary["threads_requested"] = threads.requested;
+}
+
 nlohmann::ordered_json json_number(double value) {
   return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
@@ -32,7 +37,7 @@ nlohmann::ordered_json final_row_json(const Trajectory& path, const QuantityCont
   nlohmann::ordered_json row = nlohmann::ordered_json::object();
   if (path.rows() == 0) return row;
   const Index last = path.rows() - 1;
-  const auto names = trajectory_quantities(path.strategies());
+  const auto names = trajectory_quantities(context, path.strategies());
   std::vector<double> values(names.size());
   trajectory_quantities_row(path, last, context, values.data());
   row["t"] = path.time(last);

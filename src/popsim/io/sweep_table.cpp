@@ -94,7 +94,7 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
 }
 
 FinalQuantities final_quantities(const Trajectory& path, const QuantityContext& context) {
-  FinalQuantities final{trajectory_quantities(path.strategies()), {}};
+  FinalQuantities final{trajectory_quantities(context, path.strategies()), {}};
   final.values.resize(final.names.size(), kNaN);
   if (path.rows() > 0)
     trajectory_quantities_row(path, path.rows() - 1, context, final.values.data());

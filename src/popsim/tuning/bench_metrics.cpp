@@ -4,18 +4,19 @@
 
 namespace popsim {
 
-BenchPath meanfield_bench_path(const Trajectory& path, const std::vector<Vector>& equilibria) {
+BenchPath meanfield_bench_path(const Problem& problem, const Trajectory& path,
+                               const std::vector<Vector>& equilibria) {
   BenchPath out;
   for (Index r = 0; r < path.rows(); ++r) {
     out.t.push_back(path.time(r));
-    out.distance.push_back(distance_to_nearest(path.x(r), equilibria));
+    out.distance.push_back(distance_to_nearest(measured_state(problem, path.x(r)), equilibria));
     out.transit.push_back(path.y(r).sum());
     out.lambda.push_back(path.lambda(r));
   }
   return out;
 }
 
-BenchPath store_bench_path(const ReplicateStore& store, int rep,
+BenchPath store_bench_path(const Problem& problem, const ReplicateStore& store, int rep,
                            const std::vector<Vector>& equilibria) {
   BenchPath out;
   const Index n = store.strategies();
@@ -31,7 +32,7 @@ BenchPath store_bench_path(const ReplicateStore& store, int rep,
       lambda += store.lambda(r, row);
     }
     out.t.push_back(store.time(row));
-    out.distance.push_back(distance_to_nearest(x / count, equilibria));
+    out.distance.push_back(distance_to_nearest(measured_state(problem, x / count), equilibria));
     out.transit.push_back(transit / count);
     out.lambda.push_back(lambda / count);
   }

@@ -1,6 +1,5 @@
 #include <map>
 
-#include "popsim/analysis/nash.hpp"
 #include "popsim/analysis/quantities.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -20,8 +19,8 @@ void run_meanfields(const BenchSpec& spec, const Equilibria& equilibria, int thr
   for (std::size_t k = 0; k < spec.cases.size(); ++k) {
     if (solved[k].failure) std::rethrow_exception(solved[k].failure);
     BenchOutcome& out = results.outcomes[k];
-    out.meanfield_path =
-        meanfield_bench_path(solved[k].result.path, equilibria.at(spec.cases[k].game));
+    out.meanfield_path = meanfield_bench_path(spec.cases[k].problem, solved[k].result.path,
+                                              equilibria.at(spec.cases[k].game));
     out.meanfield = path_metrics(out.meanfield_path, spec.thresholds);
     out.mean_wall_s = solved[k].wall_s;
   }
@@ -36,14 +35,15 @@ void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads
   results.events = run.events;
   for (std::size_t k = 0; k < spec.cases.size(); ++k) {
     const ReplicateStore& store = run.stores[k];
+    const Problem& problem = spec.cases[k].problem;
     const std::vector<Vector>& eq = equilibria.at(spec.cases[k].game);
     BenchOutcome& out = results.outcomes[k];
     out.has_agents = true;
-    out.agents_path = store_bench_path(store, -1, eq);
+    out.agents_path = store_bench_path(problem, store, -1, eq);
     out.agents = path_metrics(out.agents_path, spec.thresholds);
     for (int r = 0; r < store.replicates(); ++r)
       out.replicates_reached +=
-          path_metrics(store_bench_path(store, r, eq), spec.thresholds).reached;
+          path_metrics(store_bench_path(problem, store, r, eq), spec.thresholds).reached;
   }
 }
 
@@ -52,7 +52,7 @@ void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads
 BenchResults run_bench(const BenchSpec& spec, int threads, Progress* progress) {
   Equilibria equilibria;
   for (const BenchCase& c : spec.cases)
-    if (equilibria.count(c.game) == 0) equilibria[c.game] = nash_equilibria(c.problem.game);
+    if (equilibria.count(c.game) == 0) equilibria[c.game] = problem_equilibria(c.problem);
   BenchResults results;
   results.outcomes.resize(spec.cases.size());
   run_meanfields(spec, equilibria, threads, results);

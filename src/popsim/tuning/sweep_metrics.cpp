@@ -60,12 +60,12 @@ PointMetrics point_metrics(const std::vector<OnePathMetrics>& paths) {
   return out;
 }
 
-PointMetrics ensemble_point_metrics(const ReplicateStore& store,
+PointMetrics ensemble_point_metrics(const Problem& problem, const ReplicateStore& store,
                                     const std::vector<Vector>& equilibria,
                                     const SweepMetricOptions& options) {
   std::vector<OnePathMetrics> paths;
   for (int r = 0; r < store.replicates(); ++r)
-    paths.push_back(one_path_metrics(store_bench_path(store, r, equilibria), options));
+    paths.push_back(one_path_metrics(store_bench_path(problem, store, r, equilibria), options));
   return point_metrics(paths);
 }
 

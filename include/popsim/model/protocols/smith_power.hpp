@@ -16,13 +16,17 @@
 
 namespace popsim {
 
-struct SmithPower : RevisionScale {
+struct SmithPower {
   static constexpr std::string_view kName = "smith-power";
   // t -> [t]_+^k is convex and increasing for k >= 1, so Smith's argument holds: the largest
   // row sum sits at a vertex of X_ext for linear and congestion games.
   static constexpr bool kWorstAtVertices = true;
   static constexpr bool kAlwaysAdmissible = false;
 
+  static constexpr const char* kScaleKey = RevisionScale::kScaleKey;
+
+  // Own members rather than RevisionScale's, so that SmithPower{rho, k} initialises both.
+  double rho = 0.25;
   double k = 2.0;
 
   template <class Self, class Fields>
@@ -30,6 +34,7 @@ struct SmithPower : RevisionScale {
     RevisionScale::describe(self, f);
     f.at_least("k", self.k, 1.0);
   }
+  double scale() const { return rho; }
 
   // [gap]_+^k; squares are multiplied out (pow's cost, the same correctly rounded value).
   static double gain(double gap, double k) {
@@ -67,7 +72,8 @@ struct SmithPower : RevisionScale {
     static constexpr bool kUsesShares = false;
     Kernel(const SmithPower& protocol, Index /*n*/) : rho_(protocol.rho), k_(protocol.k) {}
     double scale() const { return rho_; }
-    void compute(Index n, const Vector& /*x*/, const Vector& p, double* w) const {
+    template <class X, class P>
+    void compute(Index n, const X& /*x*/, const P& p, double* w) const {
       for (Index i = 0; i < n; ++i) w[i] = 0.0;
       for (Index i = 0; i < n; ++i) {
         for (Index j = i + 1; j < n; ++j) {
@@ -77,7 +83,8 @@ struct SmithPower : RevisionScale {
         }
       }
     }
-    Index destination(Index n, Index i, double u, const Vector& /*x*/, const Vector& p) const {
+    template <class X, class P>
+    Index destination(Index n, Index i, double u, const X& /*x*/, const P& p) const {
       const double pi = p[i];
       return kernel_detail::scan_destination(n, i, u, [&](Index j) { return gain(p[j] - pi, k_); });
     }
