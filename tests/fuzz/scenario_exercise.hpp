@@ -64,33 +64,58 @@ inline bool finite_nonnegative(const Matrix& m) {
   return m.allFinite() && (m.array() >= 0.0).all();
 }
 
-// The loader's promises about an accepted scenario.
+// The loader's promises about an accepted scenario, for every population.
 inline void check_loader_promises(const Scenario& s) {
   const Index n = s.strategies();
   expect(n >= 2, "accepted a game with fewer than 2 strategies");
-  expect(s.populations[0].x0.size() == n && finite_nonnegative(s.populations[0].x0),
-         "x0 is not a finite state of the game");
-  expect(std::abs(s.populations[0].x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
-  expect(s.populations[0].delays.d.rows() == n && s.populations[0].delays.d.cols() == n,
-         "delays do not match the game");
-  expect(finite_nonnegative(s.populations[0].delays.d), "delays are not finite and >= 0");
-  expect(s.populations[0].delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
-  expect(
-      std::isfinite(s.populations[0].protocol.scale()) && s.populations[0].protocol.scale() > 0.0,
-      "bad protocol scale");
+  double masses = 0.0;
+  for (int q = 0; q < s.population_count(); ++q) {
+    const Population& p = s.populations[static_cast<std::size_t>(q)];
+    const Index size = s.size_of(q);
+    masses += p.mass;
+    expect(std::isfinite(p.mass) && p.mass > 0.0, "a population of mass <= 0");
+    expect(p.x0.size() == size && finite_nonnegative(p.x0), "x0 is not a finite state of the game");
+    expect(std::abs(p.x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
+    expect(p.delays.d.rows() == size && p.delays.d.cols() == size, "delays do not match the game");
+    expect(finite_nonnegative(p.delays.d), "delays are not finite and >= 0");
+    expect(p.delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
+    expect(std::isfinite(p.protocol.scale()) && p.protocol.scale() > 0.0, "bad protocol scale");
+    const RateSpec& rate = s.shared_rate ? *s.shared_rate : p.rate;
+    expect(std::isfinite(initial_lambda(rate)) && initial_lambda(rate) > 0.0, "bad lambda");
+    expect(std::isfinite(p.kappa) && p.kappa > 0.0, "bad kappa");
+  }
+  expect(std::abs(masses - 1.0) <= 1e-9, "the masses do not sum to 1");
   expect(std::isfinite(s.time.horizon) && s.time.horizon > 0.0, "bad horizon");
   expect(s.time.output_step > 0.0 && s.time.horizon / s.time.output_step <= 1e6, "bad rows");
   expect(s.meanfield.step > 0.0 && s.meanfield.step <= s.time.output_step, "bad meanfield.step");
-  expect(std::isfinite(initial_lambda(s.populations[0].rate)) &&
-             initial_lambda(s.populations[0].rate) > 0.0,
-         "bad lambda");
   expect(s.agents.N >= 1 && s.agents.control_step > 0.0, "bad agents");
   expect(s.agents.method != AgentMethod::kTauLeap || s.agents.tau > 0.0, "bad tau");
   expect(s.ensemble.replicates >= 1 && s.validate.replicates >= 2, "bad replicates");
   expect(!s.name.empty() && s.name.find('/') == std::string::npos, "bad name");
 }
 
-inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
+// Each equilibrium is a state of what dist_ne measures: of the game (one population, or
+// classes sharing it) on the simplex, or of the block game with population p's block summing
+// to its mass.
+inline void check_equilibrium(const Vector& x, const Scenario& s) {
+  const bool flat = s.population_count() > 1 && s.coupling == Coupling::kBlocks;
+  expect(x.allFinite() && x.size() == (flat ? s.strategies() : s.game.size()),
+         "a Nash equilibrium of the wrong size or not finite");
+  if (!flat) {
+    expect(std::abs(x.sum() - 1.0) <= 1e-9, "a Nash equilibrium is not on the simplex");
+    return;
+  }
+  const Layout layout = s.layout();
+  for (int q = 0; q < s.population_count(); ++q) {
+    const Block& b = layout.block(q);
+    expect(std::abs(x.segment(b.offset, b.size).sum() -
+                    s.populations[static_cast<std::size_t>(q)].mass) <= 1e-9,
+           "a Nash equilibrium's block does not sum to its population's mass");
+  }
+}
+
+inline void check_analysis(const ProblemAnalysis& analysis, const Scenario& s) {
+  const GameAnalysis& a = analysis.game;
   expect(a.n == s.strategies(), "analysis of the wrong size");
   expect(std::isfinite(a.B) && a.B >= 0.0, "B is not a finite number >= 0");
   expect(std::isfinite(a.contractivity.eigenvalue), "contractivity eigenvalue is not finite");
@@ -99,27 +124,51 @@ inline void check_analysis(const GameAnalysis& a, const Scenario& s) {
   // M may overflow for a huge rho on a game whose payoffs never differ, unless Algorithm 1 is
   // to use it (the loader checks that case).
   expect(a.M >= 0.0 && std::isfinite(a.d_max), "M is NaN or negative, or d_max is not finite");
-  const auto* paper = std::get_if<Algorithm1Spec>(&s.populations[0].rate);
-  expect(std::isfinite(a.M) || paper == nullptr || paper->M.has_value(),
-         "Algorithm 1's M overflows");
-  for (const Vector& x : a.nash_equilibria)
-    expect(x.size() == a.n && x.allFinite() && std::abs(x.sum() - 1.0) <= 1e-9,
-           "a Nash equilibrium is not on the simplex");
+  for (const Population& p : s.populations) {
+    const auto* paper = std::get_if<Algorithm1Spec>(s.shared_rate ? &*s.shared_rate : &p.rate);
+    expect(std::isfinite(a.M) || paper == nullptr || paper->M.has_value(),
+           "Algorithm 1's M overflows");
+  }
+  for (const Vector& x : a.nash_equilibria) check_equilibrium(x, s);
 }
 
 // What the loader's admissibility promises at a few states of X_ext: finite payoffs and switch
-// probabilities in [0, 1] whose rows sum to at most 1 (up to rounding).
+// probabilities in [0, 1] whose rows sum to at most 1 (up to rounding), for every population
+// on its own block (its shares normalised by its mass, as the engines do).
 inline void check_switch_probabilities(const Scenario& s) {
   const Index n = s.strategies();
-  const Vector barycenter = Vector::Constant(n, 1.0 / static_cast<double>(n));
-  for (const Vector& x :
-       {Vector(s.populations[0].x0), Vector(0.5 * s.populations[0].x0), barycenter}) {
-    const Vector p = s.game.payoff(x);
-    expect(p.allFinite(), "the payoffs are not finite on X_ext");
-    const Matrix P = s.populations[0].protocol.switch_probabilities(x, p);
-    expect(P.allFinite() && (P.array() >= 0.0).all(), "switch probabilities not finite or < 0");
-    expect(P.rowwise().sum().maxCoeff() <= 1.0 + 1e-9, "switch probabilities sum to more than 1");
+  const Game game = flat_game(s);
+  const Layout layout = s.layout();
+  Vector barycenter(n);
+  for (int q = 0; q < s.population_count(); ++q) {
+    const Block& b = layout.block(q);
+    barycenter.segment(b.offset, b.size)
+        .setConstant(s.populations[static_cast<std::size_t>(q)].mass / static_cast<double>(b.size));
   }
+  const Vector x0 = flat_initial_state(s);
+  for (const Vector& x : {x0, Vector(0.5 * x0), barycenter}) {
+    const Vector p = game.payoff(x);
+    expect(p.allFinite(), "the payoffs are not finite on X_ext");
+    for (int q = 0; q < s.population_count(); ++q) {
+      const Block& b = layout.block(q);
+      const Population& own = s.populations[static_cast<std::size_t>(q)];
+      const Matrix P = own.protocol.switch_probabilities(x.segment(b.offset, b.size) / own.mass,
+                                                         p.segment(b.offset, b.size));
+      expect(P.allFinite() && (P.array() >= 0.0).all(), "switch probabilities not finite or < 0");
+      expect(P.rowwise().sum().maxCoeff() <= 1.0 + 1e-9, "switch probabilities sum to more than 1");
+    }
+  }
+}
+
+// A rate spec cut down as tiny() says.
+inline void tiny_rate(RateSpec& rate) {
+  std::visit(
+      [](auto& spec) {
+        if constexpr (requires { spec.lambda; }) spec.lambda = std::min(spec.lambda, 10.0);
+        if constexpr (requires { spec.lambda_min; })
+          spec.lambda_min = std::min(spec.lambda_min, spec.lambda / 2.0);
+      },
+      rate);
 }
 
 // The scenario cut down to a run of milliseconds: horizon <= 1, at most 100 output rows and
@@ -131,17 +180,15 @@ inline Scenario tiny(Scenario s) {
   s.time.output_step = std::clamp(s.time.output_step, horizon / 100.0, horizon);
   s.meanfield.step = std::clamp(s.meanfield.step, horizon / 1000.0, s.time.output_step);
   const double step = s.meanfield.step;
-  s.populations[0].delays.d = s.populations[0].delays.d.unaryExpr(
-      [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
-  s.agents.N = std::min<Count>(s.agents.N, 50);
+  for (Population& p : s.populations) {
+    p.delays.d = p.delays.d.unaryExpr(
+        [&](double d) { return d > 0.0 ? std::clamp(d, step, 2.0 * horizon) : 0.0; });
+    tiny_rate(p.rate);
+    p.kappa = std::min(p.kappa, 1.0);
+  }
+  if (s.shared_rate) tiny_rate(*s.shared_rate);
+  s.agents.N = std::max<Count>(std::min<Count>(s.agents.N, 50), s.population_count());
   s.agents.control_step = std::max(s.agents.control_step, horizon / 100.0);
-  std::visit(
-      [](auto& spec) {
-        if constexpr (requires { spec.lambda; }) spec.lambda = std::min(spec.lambda, 10.0);
-        if constexpr (requires { spec.lambda_min; })
-          spec.lambda_min = std::min(spec.lambda_min, spec.lambda / 2.0);
-      },
-      s.populations[0].rate);
   if (s.agents.method == AgentMethod::kTauLeap) {  // leaps must divide the output and control steps
     s.agents.control_step = s.time.output_step;
     s.agents.tau = s.time.output_step / 10.0;
@@ -198,9 +245,7 @@ inline bool exercise(std::string_view input) {
   check_loader_promises(scenario);
   check_switch_probabilities(scenario);
   if (scenario.strategies() > kMaxExercisedStrategies) return true;
-  check_analysis(
-      analyze(scenario.game, scenario.populations[0].protocol, scenario.populations[0].delays),
-      scenario);
+  check_analysis(analyze(scenario), scenario);
   check_runs(scenario);
   return true;
 }
