@@ -7,9 +7,11 @@ target_link_libraries(scenario_fuzz PRIVATE popsim::popsim fmt::fmt popsim_warni
 
 set(POPSIM_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz_scenario ctest fuzzes")
 # Seeds, read only: the paper's scenarios, variants of every kind, the malformed scenarios of
-# tests/bad_inputs and the inputs of past findings (regressions/).
+# tests/bad_inputs, the inputs of past findings (regressions/) and the corpus of the one-hour
+# campaign (campaign/, README.md).
 set(seeds ${PROJECT_SOURCE_DIR}/tools/scenarios/paper ${CMAKE_CURRENT_SOURCE_DIR}/corpus
-          ${PROJECT_SOURCE_DIR}/tests/bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+          ${PROJECT_SOURCE_DIR}/tests/bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions
+          ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
 add_test(NAME fuzz_scenario
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:scenario_fuzz>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict ${POPSIM_FUZZ_SECONDS}

@@ -54,6 +54,26 @@ TEST(FuzzRegressions, EveryPastFindingIsHandled) {
   replay(kFuzzFolder / "regressions");
 }
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POPSIM_UNDER_ASAN 1
+#endif
+#endif
+#ifdef __SANITIZE_ADDRESS__
+#define POPSIM_UNDER_ASAN 1
+#endif
+
+// The corpus of the one-CPU-hour campaign (README.md there): inputs that each reach code no
+// other input reached, replayed on the code as it is now.
+TEST(FuzzRegressions, CampaignCorpusIsHandled) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "replayed by fuzz_replay_seeds in the sanitizer build (about a minute there)";
+#endif
+  const auto inputs = files_in(kFuzzFolder / "campaign");
+  ASSERT_GT(inputs.size(), 900u);
+  EXPECT_GT(replay(kFuzzFolder / "campaign"), 0);
+}
+
 TEST(FuzzRegressions, ValidSeedsAreAccepted) {
   const auto seeds = files_in(kFuzzFolder / "corpus");
   ASSERT_FALSE(seeds.empty());
