@@ -86,6 +86,11 @@ else()
   popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
                PRIVATE fmt::fmt EXCLUDE "/distributed_mpi\\.cpp$")
 endif()
+# TSan cannot see oneTBB's synchronization: its builds run the parallel loops on std::threads
+# (include/popsim/ensemble/thread_pool.hpp).
+if(POPSIM_SANITIZE MATCHES "thread")
+  target_compile_definitions(popsim_ensemble PRIVATE POPSIM_STD_THREADS)
+endif()
 popsim_layer(validate PUBLIC popsim::ensemble popsim::meanfield PRIVATE fmt::fmt)
 popsim_layer(tuning PUBLIC popsim::validate PRIVATE fmt::fmt)
 popsim_layer(scenario PUBLIC popsim::tuning PRIVATE fmt::fmt PkgConfig::TOMLPP)
@@ -142,4 +147,7 @@ if(POPSIM_MPI AND POPSIM_TESTS)
   add_test(NAME mpi_ensemble COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_ensemble.sh
                                      $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_ensemble PROPERTIES TIMEOUT 600)
+  add_test(NAME mpi_run COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_run.sh
+                                $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_run PROPERTIES TIMEOUT 600)
 endif()

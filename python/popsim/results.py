@@ -4,6 +4,7 @@ buffers (no copies), the command's summary.json as a dict, the command's output 
 from __future__ import annotations
 
 import json
+import math
 from functools import cached_property
 from typing import Any, Iterator, NamedTuple, Optional
 
@@ -220,11 +221,17 @@ class EnsembleResult(_Summarized):
         return f"<popsim.EnsembleResult: {self.replicates} replicates, {len(self.t)} rows{kept}>"
 
 
+# The metrics of a sweep point, in the order of sweep.csv's columns.
+_SWEEP_METRICS = ("transit_average", "t_reach", "tail_amplitude", "final_lambda")
+
+
 class ValidationResult(_Summarized):
     """popsim.validate(): the agents against the mean field, one entry per N (increasing): N,
     replicates, sup_error_mean, sup_error_ci95, mean_path_error (the columns of
     validation.csv); sup_errors (len(N) x R), every replicate's sup error; slope (of log error
-    against log N), slope_range, errors_decrease and passed (the command's exit status 0)."""
+    against log N), slope_ci (its 95% interval), slope_range, errors_decrease; verdict, "pass",
+    "fail" or "inconclusive" (the command's exit status 0, 1 or 4), and passed (verdict is
+    "pass")."""
 
     N: np.ndarray
     replicates: np.ndarray
@@ -246,6 +253,14 @@ class ValidationResult(_Summarized):
     def slope_range(self) -> tuple:
         return tuple(self.summary["slope_range"])
 
+    @property
+    def slope_ci(self) -> tuple:
+        return tuple(self.summary["slope_ci"])
+
+    @property
+    def verdict(self) -> str:
+        return self.summary["verdict"]
+
     def to_pandas(self):
         """A DataFrame with the columns of validation.csv, one row per N."""
         return _pandas().DataFrame({
@@ -263,7 +278,7 @@ class ValidationResult(_Summarized):
 
     def __repr__(self) -> str:
         return (f"<popsim.ValidationResult: N = {list(self.N)}, slope {self.slope:.3f}, "
-                f"{'pass' if self.passed else 'FAIL'}>")
+                f"{self.verdict}>")
 
 
 class SweepResult:
@@ -291,7 +306,8 @@ class SweepResult:
 
     def to_pandas(self):
         """A DataFrame with the columns of sweep.csv: the swept keys, folder, replicates, then
-        <quantity>_final_mean and <quantity>_final_sd at the last output time."""
+        <quantity>_final_mean and <quantity>_final_sd at the last output time, reached and the
+        sweep metrics' <metric>_mean, _sd and _ci95 (docs/outputs.md, "Sweep metrics")."""
         rows = []
         for point, folder, e in zip(self.points, self.folders, self.ensembles):
             row = {key: point[key] for key in self.keys}
@@ -299,6 +315,12 @@ class SweepResult:
             for k, q in enumerate(e.quantities):
                 row[f"{q}_final_mean"] = e.mean[-1, k]
                 row[f"{q}_final_sd"] = e.sd[-1, k]
+            metrics = e.summary["metrics"]
+            row["reached"] = metrics["reached"]
+            for name in _SWEEP_METRICS:
+                for statistic in ("mean", "sd", "ci95"):
+                    value = metrics[name][statistic]
+                    row[f"{name}_{statistic}"] = math.nan if value is None else value
             rows.append(row)
         return _pandas().DataFrame(rows)
 

@@ -20,10 +20,12 @@
 #include "popsim/core/error.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/ensemble/statistics.hpp"
 #include "popsim/io/command_summaries.hpp"
 #include "popsim/io/ensemble_csv.hpp"
 #include "popsim/io/summary.hpp"
+#include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/sweep_table.hpp"
 #include "popsim/scenario/plan.hpp"
 
@@ -32,13 +34,15 @@ namespace {
 
 struct EnsembleOptions : CommandOptions {
   std::vector<std::string> sweeps;
+  SweepMetricFlags metric_flags;
 };
 
 // The plan of the batch and the threads it runs on.
 struct Plan {
   Scenario base;
   EnsemblePlan batch;
-  int threads = 1;
+  ThreadCount threads;
+  SweepMetricOptions metrics;
 };
 
 Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
@@ -49,8 +53,10 @@ Plan make_plan(const EnsembleOptions& options, const GlobalOptions& global) {
   plan.base = document.scenario(Uses::kAgents | Uses::kEnsemble, limits);
   std::vector<SweepAxis> axes;
   for (const std::string& sweep : options.sweeps) axes.push_back(parse_sweep(sweep));
-  plan.batch = plan_ensembles(document, axes, options.replicates, limits);
-  plan.threads = options.thread_count();
+  plan.batch = plan_ensembles(document, axes, options.replicate_count(), limits);
+  print_notes(plan.batch.notes, global);
+  plan.threads = thread_count(options.threads, global.quiet);
+  plan.metrics = sweep_metric_options(options.metric_flags, !axes.empty());
   return plan;
 }
 
@@ -67,20 +73,21 @@ nlohmann::ordered_json checkpoint_plan(const Plan& plan) {
 }
 
 nlohmann::ordered_json point_summary(const Plan& plan, std::size_t k, double wall_s,
-                                     const AgentEnsembles& run) {
+                                     const AgentEnsembles& run, const PointMetrics& metrics) {
   const PlannedEnsemble& e = plan.batch.ensembles[k];
   nlohmann::ordered_json summary =
       ensemble_summary_json(e.scenario, e.replicates, plan.threads, run.stores[k].bytes(), wall_s);
-  nlohmann::ordered_json sweep = nlohmann::ordered_json::object();
-  for (const Override& o : e.point.overrides) sweep[o.key] = o.value;
-  if (!plan.batch.axes.empty()) summary["sweep"] = sweep;
+  if (!plan.batch.axes.empty()) {
+    summary["sweep"] = sweep_point_json(e.point);
+    summary["metrics"] = ensemble_metrics_json(metrics, plan.metrics);
+  }
   return summary;
 }
 
 nlohmann::ordered_json sweep_summary(const Plan& plan, double wall_s, const AgentEnsembles& run) {
   nlohmann::ordered_json summary = summary_header("ensemble", plan.base, wall_s);
   summary["replicates"] = plan.batch.replicates();
-  summary["threads"] = plan.threads;
+  put_threads(summary, plan.threads);
   summary["seed"] = plan.base.agents.seed;
   summary["events"] = run.events;
   summary["points"] = nlohmann::ordered_json::array();
@@ -93,19 +100,28 @@ void write_outputs(const Plan& plan, const std::filesystem::path& folder, const 
   const std::vector<PlannedEnsemble>& ensembles = plan.batch.ensembles;
   std::vector<EnsembleStatistics> statistics;
   std::vector<SweepPoint> points;
+  std::vector<PointMetrics> metrics;
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const Scenario& scenario = ensembles[k].scenario;
     points.push_back(ensembles[k].point);
     const PathQuantities quantities(scenario);
-    statistics.push_back(ensemble_statistics(run.stores[k], quantities.context(), plan.threads));
+    statistics.push_back(
+        ensemble_statistics(run.stores[k], quantities.context(), plan.threads.used));
+    if (!plan.batch.axes.empty())
+      metrics.push_back(
+          ensemble_point_metrics(scenario, run.stores[k], quantities.equilibria(), plan.metrics));
   }
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     const auto point_folder = folder / ensembles[k].point.folder;
-    write_file_atomically(point_folder / "ensemble.csv", ensemble_csv(statistics[k]));
-    write_json_atomically(point_folder / "summary.json", point_summary(plan, k, wall_s, run));
+    write_file_atomically(point_folder / "ensemble.csv",
+                          ensemble_csv(statistics[k], ensembles[k].point.overrides));
+    write_json_atomically(
+        point_folder / "summary.json",
+        point_summary(plan, k, wall_s, run, metrics.empty() ? PointMetrics{} : metrics[k]));
   }
   if (!plan.batch.axes.empty()) {
-    write_file_atomically(folder / "sweep.csv", sweep_csv(plan.batch.axes, points, statistics));
+    write_file_atomically(folder / "sweep.csv",
+                          sweep_csv(plan.batch.axes, points, statistics, metrics));
     write_json_atomically(folder / "summary.json", sweep_summary(plan, wall_s, run));
   }
 }
@@ -115,10 +131,13 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
   const Plan plan = make_plan(options, global);
   const std::vector<AgentRun> runs = plan.batch.runs();
   check_agent_ensembles(runs);  // every input error before the checkpoint exists
+  const BatchMemory memory = batch_memory(runs, plan.batch.replicates(), plan.threads.used);
+  guard_memory("this ensemble", plan.base, memory.total(), memory.transit,
+               plan.base.origin.locate("agents.N"), global);
   const auto folder = output_folder(options.out, plan.base, "ensemble");
   BatchCheckpoint checkpoint(folder, "ensemble", checkpoint_plan(plan), options, global);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(runs, plan.batch.replicates(), plan.threads, global.quiet);
+      checkpoint.run(runs, plan.batch.replicates(), plan.threads.used, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   const double wall_s =
@@ -132,7 +151,7 @@ int run_ensemble_command(const EnsembleOptions& options, const GlobalOptions& gl
         "ensemble: {} replicates{} on {} thread{}{}, {} events in {:.3f} s; wrote {}\n", total,
         plan.batch.axes.empty() ? ""
                                 : fmt::format(" over {} sweep points", plan.batch.ensembles.size()),
-        plan.threads, plan.threads == 1 ? "" : "s",
+        plan.threads.used, plan.threads.used == 1 ? "" : "s",
         process_count() > 1 ? fmt::format(" x {} ranks", process_count()) : "", run->events, wall_s,
         folder.string());
   return kSuccess;
@@ -151,6 +170,7 @@ const RegisterCommand registration{Command{
                       "cartesian product)")
           ->type_name("KEY=V1,V2,...")
           ->allow_extra_args(false);  // one KEY=... per --sweep; commas are ours to split
+      add_sweep_metric_options(sub, options->metric_flags);
       return [options, &global] { return run_ensemble_command(*options, global); };
     }}};
 

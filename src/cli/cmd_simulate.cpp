@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "popsim/agents/memory_estimate.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/analysis/quantities.hpp"
 #include "popsim/core/atomic_file.hpp"
@@ -25,10 +26,26 @@
 namespace popsim::cli {
 namespace {
 
+double per_second(std::uint64_t count, double wall_s) {
+  return wall_s > 0.0 ? static_cast<double>(count) / wall_s : 0.0;
+}
+
+// What the run did, for the line popsim prints.
+std::string work_done(const Scenario& scenario, const SimulationResult& result) {
+  if (scenario.agents.method == AgentMethod::kTauLeap)
+    return fmt::format("{} leaps in {:.3f} s ({:.3g} leaps/s), {} agents moved", result.leaps,
+                       result.wall_s, per_second(result.leaps, result.wall_s), result.events);
+  return fmt::format("{} events in {:.3f} s ({:.3g} events/s)", result.events, result.wall_s,
+                     per_second(result.events, result.wall_s));
+}
+
 int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario =
       load_for_command(options.scenario, global, Uses::kAgents, options.seed_override());
+  const SimulationMemory memory = simulation_memory(scenario, scenario.agents);
+  guard_memory("this simulation", scenario, memory.total(), memory.transit,
+               scenario.origin.locate("agents.N"), global);
 
   Engine engine = stream(scenario.agents.seed, 0);
   // main's SIGINT/SIGTERM handler sets the stop request the simulator polls; Interrupted makes
@@ -45,9 +62,7 @@ int run_simulate(const CommandOptions& options, const GlobalOptions& global) {
   write_json_atomically(folder / "summary.json",
                         simulate_summary_json(scenario, result, context, wall_s));
   if (!global.quiet)
-    fmt::print("simulate: N = {}, {} events in {:.3f} s ({:.3g} events/s); wrote {}\n",
-               scenario.agents.N, result.events, result.wall_s,
-               result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0,
+    fmt::print("simulate: N = {}, {}; wrote {}\n", scenario.agents.N, work_done(scenario, result),
                folder.string());
   return kSuccess;
 }

@@ -2,10 +2,12 @@
 //                 [--seed S] [--resume] [--method exact|tau-leap]
 // The agent simulation against the mean field: for each N, R replicates, the sup over the
 // output grid of ||x_N(t) - x_mf(t)||_2, its mean and 95% interval, the error of the mean path,
-// and the slope of log error against log N. Exit status 1 unless the slope lies in
-// [-0.65, -0.35] and the errors decrease with N (the mean field's N^(-1/2) law).
+// and the slope of log error against log N with its 95% interval, judged against the mean
+// field's N^(-1/2) law (judge_validation): exit status 0 pass, 1 fail, 4 inconclusive (more
+// replicates).
 #include <fmt/format.h>
 
+#include <cctype>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "popsim/core/atomic_file.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/io/command_summaries.hpp"
 #include "popsim/io/summary.hpp"
 #include "popsim/io/validation_csv.hpp"
@@ -28,7 +31,7 @@ namespace popsim::cli {
 namespace {
 
 struct ValidateOptions : CommandOptions {
-  std::vector<Count> sizes;
+  std::vector<std::string> sizes;     // --N, read by whole_option
   std::optional<std::string> method;  // overrides agents.method
 };
 
@@ -38,9 +41,13 @@ void print_table(const std::vector<ValidationRow>& rows, const ValidationVerdict
   for (const ValidationRow& row : rows)
     fmt::print("{:>10} {:>10} {:>15.6g} {:>15.6g} {:>16.6g}\n", row.N, row.replicates,
                row.sup_error_mean, row.sup_error_ci95, row.mean_path_error);
-  fmt::print("slope of log error vs log N: {:.4f} (pass: [{}, {}]); errors decrease: {}; {}\n",
-             verdict.slope, SlopeRange{}.low, SlopeRange{}.high,
-             verdict.errors_decrease ? "yes" : "no", verdict.pass ? "PASS" : "FAIL");
+  fmt::print(
+      "slope of log error vs log N: {:.4f}, 95% interval [{:.4f}, {:.4f}] (the law: [{}, {}])\n",
+      verdict.slope, verdict.slope_ci_low, verdict.slope_ci_high, SlopeRange{}.low,
+      SlopeRange{}.high);
+  std::string outcome(outcome_name(verdict.outcome));
+  for (char& c : outcome) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  fmt::print("{}: {}\n", outcome, verdict.reason);
 }
 
 // What to run: the scenario once per size (through the loader, so that agents.N gets its
@@ -50,7 +57,7 @@ struct ValidatePlan {
   std::vector<Count> sizes;
   std::vector<Scenario> scenarios;
   int replicates = 0;
-  int threads = 1;
+  ThreadCount threads;
 };
 
 ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& global) {
@@ -60,12 +67,17 @@ ValidatePlan make_plan(const ValidateOptions& options, const GlobalOptions& glob
   const ScenarioDocument document = document_for_command(options.scenario, global, extra);
   const ScenarioLimits limits = limits_for(global);
   plan.base = document.scenario(Uses::kMeanfield | Uses::kAgents | Uses::kValidation, limits);
-  plan.sizes =
-      validation_sizes(options.sizes.empty() ? plan.base.validate.N : options.sizes, "--N");
-  plan.replicates = options.replicates.value_or(plan.base.validate.replicates);
+  std::vector<Count> sizes = plan.base.validate.N;
+  if (!options.sizes.empty()) {
+    sizes.clear();
+    for (const std::string& size : options.sizes)
+      sizes.push_back(whole_option(size, "--N", 1, 1'000'000'000'000));
+  }
+  plan.sizes = validation_sizes(sizes, "--N");
+  plan.replicates = options.replicate_count().value_or(plan.base.validate.replicates);
   check_validation_replicates(plan.replicates,
                               options.replicates ? "--replicates" : "validate.replicates");
-  plan.threads = options.thread_count();
+  plan.threads = thread_count(options.threads, global.quiet);
   plan.scenarios = plan_validation(document, plan.sizes, limits);
   return plan;
 }
@@ -84,15 +96,20 @@ nlohmann::ordered_json plan_ensembles(const ValidatePlan& plan) {
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const ValidatePlan plan = make_plan(options, global);
-  const Trajectory meanfield = solve_meanfield(plan.base, plan.base.meanfield).path;
   std::vector<AgentRun> runs;
   for (const Scenario& scenario : plan.scenarios) runs.push_back(scenario.agent_run());
   check_agent_ensembles(runs);  // every input error before the checkpoint exists
+  const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
+  const BatchMemory memory = batch_memory(runs, replicates, plan.threads.used);
+  guard_memory("this validation", plan.base, memory.total(), memory.transit,
+               options.sizes.empty() ? plan.base.origin.locate("validate.N")
+                                     : InputLocation{"command line", 0, "--N"},
+               global);
+  const Trajectory meanfield = solve_meanfield(plan.base, plan.base.meanfield).path;
   const auto folder = output_folder(options.out, plan.base, "validate");
   BatchCheckpoint checkpoint(folder, "validate", plan_ensembles(plan), options, global);
-  const std::vector<int> replicates(plan.sizes.size(), plan.replicates);
   const std::optional<AgentEnsembles> run =
-      checkpoint.run(runs, replicates, plan.threads, global.quiet);
+      checkpoint.run(runs, replicates, plan.threads.used, global.quiet);
   if (!run) return kInterrupted;
   if (!is_output_rank()) return kSuccess;  // rank 0 writes everything
   std::vector<ValidationRow> rows;
@@ -115,16 +132,25 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   checkpoint.remove();
   if (!global.quiet) {
     print_table(rows, verdict);
-    fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads,
-               plan.threads == 1 ? "" : "s", folder.string());
+    fmt::print("validate: {:.3f} s on {} thread{}; wrote {}\n", wall_s, plan.threads.used,
+               plan.threads.used == 1 ? "" : "s", folder.string());
   }
-  return verdict.pass ? kSuccess : kValidationFailed;
+  switch (verdict.outcome) {
+    case VerdictOutcome::kPass:
+      return kSuccess;
+    case VerdictOutcome::kInconclusive:
+      return kValidationInconclusive;
+    default:
+      return kValidationFailed;
+  }
 }
 
 const RegisterCommand registration{Command{
     "validate", 50, [](CLI::App& app, const GlobalOptions& global) -> CommandRunner {
       auto* sub = app.add_subcommand(
-          "validate", "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not)");
+          "validate",
+          "agents against the mean field: sup error ~ N^(-1/2)? (exit 1 if not, 4 if the "
+          "replicates cannot tell)");
       auto options = std::make_shared<ValidateOptions>();
       add_command_options(sub, *options, "validate", OptionSet::batch,
                           "replicates per N (default: the scenario's validate.replicates)");

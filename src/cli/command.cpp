@@ -1,16 +1,22 @@
 #include "command.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
+#include <set>
 
 #include "popsim/core/error.hpp"
 #include "popsim/core/file_bytes.hpp"
 #include "popsim/core/interrupt.hpp"
+#include "popsim/core/system_memory.hpp"
 #include "popsim/core/version.hpp"
 #include "popsim/ensemble/distributed.hpp"
+#include "popsim/scenario/number_text.hpp"
 
 extern char** environ;
 
@@ -38,8 +44,17 @@ ScenarioDocument document_for_command(const std::string& path, const GlobalOptio
   std::vector<Override> overrides = parse_overrides(global.sets);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   ScenarioDocument document = ScenarioDocument::from_file(path);
+  document.unset(global.unsets);
   document.set(overrides);
+  print_notes(document.notes(), global);
   return document;
+}
+
+void print_notes(const std::vector<std::string>& notes, const GlobalOptions& global) {
+  static std::set<std::string> printed;
+  if (global.quiet || !is_output_rank()) return;
+  for (const std::string& note : notes)
+    if (printed.insert(note).second) fmt::print(stderr, "popsim: note: {}\n", note);
 }
 
 ScenarioLimits limits_for(const GlobalOptions& global) {
@@ -86,15 +101,115 @@ std::filesystem::path output_folder(const std::optional<std::string>& out, const
   return std::filesystem::path("out") / scenario.name / command;
 }
 
-std::vector<Override> CommandOptions::seed_override() const {
-  if (seed_option == nullptr || seed_option->count() == 0) return {};
-  return {{"agents.seed", std::to_string(seed)}};
+long long whole_option(const std::string& text, const std::string& option, long long low,
+                       long long high) {
+  const std::optional<long long> value = parse_whole_number(text);
+  if (!value || *value < low || *value > high) {
+    const std::string range = high == std::numeric_limits<long long>::max()
+                                  ? fmt::format(">= {}", low)
+                                  : fmt::format("in {}..{}", low, high);
+    throw InputError(InputLocation{"command line", 0, option},
+                     fmt::format("expected a whole number {} (written as in a scenario file: "
+                                 "1000, 1_000 or 1e3), got '{}'",
+                                 range, text));
+  }
+  return *value;
 }
 
-int CommandOptions::thread_count() const {
-  const int count = threads.value_or(default_threads());
-  check_threads(count, "--threads");
+ThreadCount thread_count(const std::optional<std::string>& option, bool quiet) {
+  const int cores = default_threads();
+  const ThreadCount count = threads_for(
+      option ? static_cast<int>(whole_option(*option, "--threads", 1, 1024)) : cores, "--threads");
+  static bool noted = false;  // `popsim run` asks once per part
+  if (count.used < count.requested && !noted && !quiet && is_output_rank()) {
+    noted = true;
+    fmt::print(stderr,
+               "popsim: note: --threads {} asks for more threads than the {} core{} this process "
+               "may use; running {} (the results do not depend on it)\n",
+               count.requested, cores, cores == 1 ? "" : "s", count.used);
+  }
   return count;
+}
+
+void guard_memory(const std::string& command, const Scenario& scenario, double total,
+                  double transit, const InputLocation& where, const GlobalOptions& global) {
+  if (global.force) return;
+  const std::optional<std::uint64_t> available = available_memory_bytes();
+  if (!available || total <= static_cast<double>(*available)) return;
+  std::vector<std::string> remedies;
+  if (scenario.agents.method == AgentMethod::kExact)
+    remedies.emplace_back("agents.method = \"tau-leap\" (its memory does not grow with N)");
+  remedies.emplace_back(transit >= 0.5 * total ? "fewer agents"
+                                               : "fewer replicates or a larger time.output_step");
+  remedies.emplace_back("--force to run anyway");
+  throw InputError(
+      where, fmt::format("{} would need an estimated {} ({} of it for the agents in "
+                         "transit), more than the {} available; use {}",
+                         command, byte_text(total), byte_text(transit),
+                         byte_text(static_cast<double>(*available)), fmt::join(remedies, ", or ")));
+}
+
+void add_sweep_metric_options(CLI::App* sub, SweepMetricFlags& flags) {
+  sub->add_option("--tail", flags.tail,
+                  "sweeps: the late-time window of tail_amplitude, as a fraction of the horizon "
+                  "(default 0.25)")
+      ->type_name("F");
+  sub->add_option("--near", flags.near,
+                  "sweeps: the equilibrium neighbourhood of t_reach, distance and share in "
+                  "transit (default 0.01,0.001, as tune-bench)")
+      ->type_name("D,T");
+}
+
+SweepMetricOptions sweep_metric_options(const SweepMetricFlags& flags, bool sweeping) {
+  const auto fail = [](const char* option, const std::string& what) {
+    throw InputError(InputLocation{"command line", 0, option}, what);
+  };
+  if (!sweeping && (flags.tail || flags.near))
+    fail(flags.tail ? "--tail" : "--near", "applies to sweeps only (give --sweep KEY=V1,V2,...)");
+  SweepMetricOptions options;
+  if (flags.tail) {
+    const std::optional<double> tail = parse_real_number(*flags.tail);
+    if (!tail || !(*tail > 0.0 && *tail <= 1.0))
+      fail("--tail", fmt::format("expected a number in (0, 1], the fraction of the horizon at its "
+                                 "end (written as in a scenario file: 0.25 or 2.5e-1), got '{}'",
+                                 *flags.tail));
+    options.tail = *tail;
+  }
+  if (flags.near) {
+    const std::size_t comma = flags.near->find(',');
+    const std::optional<double> distance =
+        comma == std::string::npos ? std::nullopt : parse_real_number(flags.near->substr(0, comma));
+    const std::optional<double> transit = comma == std::string::npos
+                                              ? std::nullopt
+                                              : parse_real_number(flags.near->substr(comma + 1));
+    if (!distance || !transit || !(*distance > 0.0 && *transit > 0.0))
+      fail("--near", fmt::format("expected D,T, two numbers > 0: the distance to the nearest "
+                                 "equilibrium and the share in transit (e.g. 0.01,0.001), got '{}'",
+                                 *flags.near));
+    options.near = {*distance, *transit};
+  }
+  return options;
+}
+
+CLI::Validator non_empty_folder() {
+  return CLI::Validator(
+      [](const std::string& folder) -> std::string {
+        return folder.empty() ? "an empty output folder would write into the current folder; "
+                                "name one (e.g. --out results)"
+                              : "";
+      },
+      "DIR");
+}
+
+std::vector<Override> CommandOptions::seed_override() const {
+  if (!seed) return {};
+  constexpr long long kLargest = std::numeric_limits<long long>::max();
+  return {{"agents.seed", std::to_string(whole_option(*seed, "--seed", 0, kLargest))}};
+}
+
+std::optional<int> CommandOptions::replicate_count(int low) const {
+  if (!replicates) return std::nullopt;
+  return static_cast<int>(whole_option(*replicates, "--replicates", low, 10'000'000));
 }
 
 void add_command_options(CLI::App* sub, CommandOptions& options, const std::string& command,
@@ -102,17 +217,17 @@ void add_command_options(CLI::App* sub, CommandOptions& options, const std::stri
   const bool batch = set == OptionSet::batch;
   sub->add_option("SCENARIO", options.scenario, "scenario file (TOML)")->required();
   sub->add_option("--out", options.out, "output folder (default out/<name>/" + command + ")")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->check(non_empty_folder());
   if (batch) {
     sub->add_option("--replicates", options.replicates, replicates_help)->type_name("R");
     sub->add_option("--threads", options.threads,
                     "worker threads (per MPI rank; default: all cores)")
         ->type_name("K");
   }
-  options.seed_option =
-      sub->add_option("--seed", options.seed,
-                      std::string(batch ? "master" : "random") + " seed (overrides agents.seed)")
-          ->type_name("S");
+  sub->add_option("--seed", options.seed,
+                  std::string(batch ? "master" : "random") + " seed (overrides agents.seed)")
+      ->type_name("S");
   if (batch)
     sub->add_flag("--resume", options.resume,
                   "continue an interrupted run from DIR/.checkpoint (the same command and "
@@ -135,6 +250,7 @@ BatchCheckpoint::BatchCheckpoint(const std::filesystem::path& folder, const std:
   plan["version"] = version();
   plan["scenario_file_fnv1a"] = file_hash(options.scenario);
   plan["set"] = global.sets;
+  if (!global.unsets.empty()) plan["unset"] = global.unsets;  // absent before --unset existed
   plan["ensembles"] = std::move(ensembles);
   log_ = std::make_unique<CheckpointLog>(folder, plan, options.resume);
   if (log_->resumed_records() > 0 && !global.quiet)

@@ -16,6 +16,7 @@
 #include "popsim/scenario/check.hpp"
 #include "popsim/scenario/document.hpp"
 #include "popsim/scenario/scenario.hpp"
+#include "popsim/tuning/sweep_metrics.hpp"
 
 namespace popsim::cli {
 
@@ -23,13 +24,16 @@ namespace popsim::cli {
 inline constexpr int kSuccess = 0;
 inline constexpr int kValidationFailed = 1;
 inline constexpr int kBadInput = 2;
+inline constexpr int kInternalError = 3;
+inline constexpr int kValidationInconclusive = 4;  // too few replicates to decide
 inline constexpr int kInterrupted = 130;
 
 // Options every command takes.
 struct GlobalOptions {
-  std::vector<std::string> sets;  // --set KEY=VALUE, repeatable
+  std::vector<std::string> sets;    // --set KEY=VALUE, repeatable
+  std::vector<std::string> unsets;  // --unset KEY, repeatable; applied before the --set values
   bool quiet = false;
-  bool force = false;  // --force: lift the limits of ScenarioLimits (absurdly many rows)
+  bool force = false;  // --force: lift the limits of ScenarioLimits and the memory guard
 };
 
 using CommandRunner = std::function<int()>;
@@ -56,7 +60,12 @@ struct RegisterCommand {
 // throws InputError naming the option when one has no '='.
 std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
 
-// The scenario file as a document with the --set overrides applied, then `extra` (which wins).
+// Prints each note once per process ("popsim: note: ..." on stderr), not with --quiet and not on
+// MPI ranks other than 0: `popsim run` loads the scenario once per part.
+void print_notes(const std::vector<std::string>& notes, const GlobalOptions& global);
+
+// The scenario file as a document with the --unset keys removed, the --set overrides applied,
+// then `extra` (which wins); the notes of kind changes are printed.
 ScenarioDocument document_for_command(const std::string& path, const GlobalOptions& global,
                                       const std::vector<Override>& extra = {});
 // The limits of the scenario checks (--force lifts them).
@@ -79,21 +88,51 @@ std::string plotting_script(const std::string& name, const char* override_variab
 std::filesystem::path output_folder(const std::optional<std::string>& out, const Scenario& scenario,
                                     const std::string& command);
 
+// A whole number given to `option` (read as a scenario file reads numbers: 1000, 1_000, 1e3),
+// within [low, high]; throws InputError naming the option and the range otherwise.
+long long whole_option(const std::string& text, const std::string& option, long long low,
+                       long long high);
+
+// --threads (default: every core), checked; more than there are cores are cut down to the cores,
+// with a note on stderr once per process (not with `quiet`, nor on MPI ranks other than 0).
+ThreadCount thread_count(const std::optional<std::string>& option, bool quiet);
+
+// Refuses a run whose estimated peak memory (`total` bytes, `transit` of them for the agents in
+// transit) exceeds what the machine has available (core/system_memory.hpp), unless --force:
+// InputError at `where` (the key that sets the size), saying the estimate and what would shrink
+// it, agents.method = "tau-leap" first for an exact run.
+void guard_memory(const std::string& command, const Scenario& scenario, double total,
+                  double transit, const InputLocation& where, const GlobalOptions& global);
+
+// --tail F and --near D,T of the sweeps (ensemble, meanfield), as typed: the options of the
+// sweep metrics (tuning/sweep_metrics.hpp).
+struct SweepMetricFlags {
+  std::optional<std::string> tail;
+  std::optional<std::string> near;
+};
+void add_sweep_metric_options(CLI::App* sub, SweepMetricFlags& flags);
+// Read as a scenario file reads numbers and checked: tail in (0, 1], near two numbers > 0;
+// either without --sweep is a usage error.
+SweepMetricOptions sweep_metric_options(const SweepMetricFlags& flags, bool sweeping);
+
+// CLI11 validator for --out: an empty folder would write into the current one.
+CLI::Validator non_empty_folder();
+
 // The options of the commands that simulate agents: SCENARIO, --out and --seed (simulate), plus
-// --replicates, --threads and --resume for the batch commands (ensemble, validate).
+// --replicates, --threads and --resume for the batch commands (ensemble, validate). Numbers are
+// kept as typed and read by whole_option, so that they take the forms scenario files take.
 struct CommandOptions {
   std::string scenario;
   std::optional<std::string> out;
-  std::uint64_t seed = 0;
-  CLI::Option* seed_option = nullptr;
-  std::optional<int> replicates;
-  std::optional<int> threads;
+  std::optional<std::string> seed;
+  std::optional<std::string> replicates;
+  std::optional<std::string> threads;
   bool resume = false;
 
   // {agents.seed = S} when --seed was given, else nothing: the override --seed stands for.
   std::vector<Override> seed_override() const;
-  // --threads, or all cores; checked.
-  int thread_count() const;
+  // --replicates, checked (at least `low`), when given.
+  std::optional<int> replicate_count(int low = 1) const;
 };
 
 enum class OptionSet { single_run, batch };

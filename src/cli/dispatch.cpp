@@ -15,6 +15,22 @@
 #include "popsim/core/version.hpp"
 
 namespace popsim::cli {
+namespace {
+
+// CLI11's own errors in popsim's words: the prefix of every popsim error, then the usage line of
+// the command being parsed and where its options are listed.
+void print_usage_error(const CLI::App& app, const CLI::ParseError& error, const std::string& word) {
+  const CLI::App* command = nullptr;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == word) command = sub;
+  const std::string name = command != nullptr ? "popsim " + word : "popsim";
+  std::string usage = CLI::Formatter().make_usage(command != nullptr ? command : &app, name);
+  if (!usage.empty() && usage.back() == '\n') usage.pop_back();
+  fmt::print(stderr, "popsim: error: {}\n{}\n  ({} --help lists the options)\n", error.what(),
+             usage, name);
+}
+
+}  // namespace
 
 int run_popsim(int argc, const char* const* argv) {
   CLI::App app{
@@ -25,15 +41,19 @@ int run_popsim(int argc, const char* const* argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --set, --quiet may follow the command name
   GlobalOptions global;
-  app.add_option("--set", global.sets, "override a scenario key, KEY=VALUE (repeatable)")
+  app.add_option("--set", global.sets,
+                 "override a scenario key, KEY=VALUE (repeatable); changing a kind drops the "
+                 "file's keys that only the old kind uses")
       ->type_name("KEY=VALUE");
+  app.add_option("--unset", global.unsets, "remove a key or section of the scenario (repeatable)")
+      ->type_name("KEY");
   app.add_flag("--quiet", global.quiet, "print nothing but errors");
   app.add_flag("--force", global.force,
                "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "
-               "10^6)");
+               "10^6), and runs whose estimated memory exceeds what is available");
   app.footer(
-      "Exit status: 0 success; 1 a validation did not pass; 2 bad input or usage; 130 "
-      "interrupted.");
+      "Exit status: 0 success; 1 a validation failed; 2 bad input or usage; 3 internal error; 4 a "
+      "validation was inconclusive (more replicates); 130 interrupted.");
 
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(),
@@ -62,7 +82,7 @@ int run_popsim(int argc, const char* const* argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    print_usage_error(app, e, argc > 1 ? argv[1] : "");
     return kBadInput;
   }
 
@@ -80,7 +100,7 @@ int run_popsim(int argc, const char* const* argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "popsim: internal error: {}\n", e.what());
-    return 3;
+    return kInternalError;
   }
   return kBadInput;
 }

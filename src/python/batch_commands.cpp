@@ -17,6 +17,7 @@
 #include "popsim/ensemble/ensemble.hpp"
 #include "popsim/io/bench_summary.hpp"
 #include "popsim/io/command_summaries.hpp"
+#include "popsim/io/sweep_summary.hpp"
 #include "popsim/io/sweep_table.hpp"
 #include "popsim/io/validation_csv.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -64,10 +65,9 @@ long total_of(const std::vector<int>& replicates) {
   return total;
 }
 
-int thread_count(std::optional<int> threads) {
-  const int count = threads.value_or(default_threads());
-  check_threads(count, "threads");
-  return count;
+// As the program's --threads: asked for (default every core) and run (at most every core).
+ThreadCount thread_count(std::optional<int> threads) {
+  return threads_for(threads.value_or(default_threads()), "threads");
 }
 
 // The plan's ensembles, run on one pool: one EnsembleData per ensemble, each with the
@@ -77,15 +77,16 @@ struct PlanRun {
   std::uint64_t events = 0;
 };
 
-PlanRun run_plan(const EnsemblePlan& plan, int threads, bool keep_paths, ProgressReport& progress,
-                 Clock::time_point start) {
+PlanRun run_plan(const EnsemblePlan& plan, ThreadCount threads, bool keep_paths,
+                 ProgressReport& progress, Clock::time_point start) {
   progress.set_total(total_of(plan.replicates()));
   AgentEnsembles run =
-      run_agent_ensembles(plan.runs(), plan.replicates(), threads, progress.options());
+      run_agent_ensembles(plan.runs(), plan.replicates(), threads.used, progress.options());
   PlanRun out{{}, run.events};
   for (std::size_t k = 0; k < plan.ensembles.size(); ++k)
     out.ensembles.push_back(std::make_shared<EnsembleData>(
-        plan.ensembles[k].scenario, std::move(run.stores[k]), keep_paths, threads));
+        plan.ensembles[k].scenario, std::move(run.stores[k]), keep_paths, threads.used,
+        plan.ensembles[k].point.overrides));
   const double wall_s = seconds_since(start);
   for (std::size_t k = 0; k < out.ensembles.size(); ++k) {
     EnsembleData& data = *out.ensembles[k];
@@ -93,8 +94,8 @@ PlanRun run_plan(const EnsemblePlan& plan, int threads, bool keep_paths, Progres
     nlohmann::ordered_json summary =
         ensemble_summary_json(e.scenario, e.replicates, threads, data.store_bytes, wall_s);
     if (!plan.axes.empty()) {  // as the point's summary.json of popsim ensemble --sweep
-      summary["sweep"] = nlohmann::ordered_json::object();
-      for (const Override& o : e.point.overrides) summary["sweep"][o.key] = o.value;
+      summary["sweep"] = sweep_point_json(e.point);
+      summary["metrics"] = ensemble_metrics_json(data.metrics, SweepMetricOptions{});
     }
     data.summary = summary.dump();
   }
@@ -135,9 +136,13 @@ std::unique_ptr<SweepData> sweep(
         data->ensembles = std::move(run.ensembles);
         data->events = run.events;
         std::vector<EnsembleStatistics> statistics;
+        std::vector<PointMetrics> metrics;
         for (const PlannedEnsemble& e : plan.ensembles) data->points.push_back(e.point);
-        for (const auto& e : data->ensembles) statistics.push_back(e->statistics);
-        data->table = sweep_csv(data->axes, data->points, statistics);
+        for (const auto& e : data->ensembles) {
+          statistics.push_back(e->statistics);
+          metrics.push_back(e->metrics);
+        }
+        data->table = sweep_csv(data->axes, data->points, statistics, metrics);
       },
       progress.tick());
   return data;
@@ -160,14 +165,15 @@ std::unique_ptr<ValidationData> validate(const ScenarioHandle& handle,
         const std::vector<Count> N = validation_sizes(sizes.value_or(base.validate.N), "N");
         const int count = replicates.value_or(base.validate.replicates);
         check_validation_replicates(count, replicates ? "replicates" : "validate.replicates");
-        const int workers = thread_count(threads);
+        const ThreadCount workers = thread_count(threads);
         const std::vector<Scenario> scenarios = seeded.plan_validation(N);
         const Trajectory meanfield = solve_meanfield(base).path;
         std::vector<AgentRun> runs;
         for (const Scenario& scenario : scenarios) runs.push_back(scenario.agent_run());
         const std::vector<int> counts(N.size(), count);
         progress.set_total(total_of(counts));
-        const AgentEnsembles run = run_agent_ensembles(runs, counts, workers, progress.options());
+        const AgentEnsembles run =
+            run_agent_ensembles(runs, counts, workers.used, progress.options());
         for (std::size_t k = 0; k < N.size(); ++k)
           data->rows.push_back(validation_row(N[k], run.stores[k], meanfield));
         data->verdict = judge_validation(data->rows);
@@ -189,8 +195,8 @@ std::unique_ptr<BenchData> tune_bench(const std::string& path, std::optional<int
   run_interruptible([&] {
     const auto start = Clock::now();
     data->spec = load_bench(path);
-    const int workers = thread_count(threads);
-    data->results = run_bench(data->spec, workers, nullptr);
+    const ThreadCount workers = thread_count(threads);
+    data->results = run_bench(data->spec, workers.used, nullptr);
     data->summary =
         bench_summary_json(data->spec, data->results, workers, seconds_since(start)).dump();
   });

@@ -41,11 +41,14 @@ PathData::PathData(PathQuantities source, const Problem& problem, Trajectory tra
 }
 
 EnsembleData::EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths,
-                           int threads)
+                           int threads, std::vector<Override> point_values)
     : quantities(scenario),
       populations(scenario),
       statistics(ensemble_statistics(replicates, quantities.context(), threads)),
-      store_bytes(replicates.bytes()) {
+      store_bytes(replicates.bytes()),
+      point(std::move(point_values)) {
+  if (!point.empty())
+    metrics = ensemble_point_metrics(scenario, replicates, quantities.equilibria(), {});
   if (keep_paths) store.emplace(std::move(replicates));
 }
 
@@ -195,7 +198,7 @@ void bind_ensemble(py::module_& m) {
       .def_readonly("store_bytes", &EnsembleData::store_bytes)
       .def_readonly("events", &EnsembleData::events)
       .def_readonly("summary_json", &EnsembleData::summary)
-      .def("csv", [](Self d) { return ensemble_csv(d.statistics); });
+      .def("csv", [](Self d) { return ensemble_csv(d.statistics, d.point); });
 }
 
 void bind_validation(py::module_& m) {

@@ -17,6 +17,7 @@
 #include "popsim/scenario/scenario.hpp"
 #include "popsim/scenario/sweep.hpp"
 #include "popsim/tuning/bench_run.hpp"
+#include "popsim/tuning/sweep_metrics.hpp"
 #include "popsim/validate/meanfield_check.hpp"
 
 namespace popsim::python {
@@ -45,8 +46,10 @@ struct PathData {
 
 // One ensemble: the statistics, and every replicate's path when asked.
 struct EnsembleData {
-  // The statistics of `replicates` on `threads` threads; the store is kept when keep_paths.
-  EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths, int threads);
+  // The statistics of `replicates` on `threads` threads; the store is kept when keep_paths. A
+  // sweep point (`point` its values) also gets the sweep metrics, as popsim ensemble --sweep.
+  EnsembleData(const Scenario& scenario, ReplicateStore replicates, bool keep_paths, int threads,
+               std::vector<Override> point = {});
 
   PathQuantities quantities;
   PopulationNames populations;
@@ -54,6 +57,8 @@ struct EnsembleData {
   std::size_t store_bytes = 0;  // what the replicates' paths took, kept or not (summary.json)
   std::optional<ReplicateStore> store;
   std::optional<std::uint64_t> events;  // agent events; unknown for a point of a sweep
+  std::vector<Override> point;          // the sweep point's values; empty outside a sweep
+  PointMetrics metrics;                 // of a sweep point (tuning/sweep_metrics.hpp)
   std::string summary;
 };
 

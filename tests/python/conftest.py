@@ -27,6 +27,10 @@ def popsim_binary() -> str:
     return path
 
 
+# popsim validate's exit status for each verdict (README, "Exit status").
+VERDICT_STATUS = {"pass": 0, "fail": 1, "inconclusive": 4}
+
+
 def sets(overrides: dict) -> list:
     """The --set options of the command line for `overrides`."""
     words = []

@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 import popsim
-from conftest import FIG1, ROOT, SMALL, sets
+from conftest import FIG1, ROOT, SMALL, VERDICT_STATUS, sets
 
 TINY_BENCH = ROOT / "tools" / "scenarios" / "tuning" / "tiny_bench.toml"
 
@@ -131,7 +131,8 @@ def test_validate_equals_popsim_validate(cli, tmp_path):
     done = cli("validate", FIG1, *sets(SMALL), "--N", "300,3000", "--replicates", 4, "--out",
                tmp_path, check=False)
     result = popsim.validate(small(), N=sizes, replicates=4, threads=2)
-    assert done.returncode == (0 if result.passed else 1), done.stderr
+    assert done.returncode == VERDICT_STATUS[result.verdict], done.stderr
+    assert result.passed == (result.verdict == "pass")
     assert result.to_csv() == (tmp_path / "validation.csv").read_text()
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert without_wall_clock(result.summary) == without_wall_clock(summary)

@@ -6,7 +6,7 @@ import json
 import numpy as np
 
 import popsim
-from conftest import ROOT, sets
+from conftest import ROOT, VERDICT_STATUS, sets
 
 POPULATIONS = ROOT / "tools" / "scenarios" / "populations"
 CHEAP = {"agents.N": 2000, "time.horizon": 8.0}
@@ -45,7 +45,8 @@ def test_simulate_and_validate_two_populations(cli, tmp_path):
     done = cli("validate", path, *sets(CHEAP), "--N", "200,2000", "--replicates", 3, "--out",
                tmp_path / "v", check=False)
     validation = popsim.validate(scenario, N=[200, 2000], replicates=3, threads=2)
-    assert done.returncode == (0 if validation.passed else 1), done.stderr
+    assert done.returncode == VERDICT_STATUS[validation.verdict], done.stderr
+    assert validation.passed == (validation.verdict == "pass")
     assert validation.populations_csv() == \
         (tmp_path / "v" / "validation_populations.csv").read_text()
     summary = json.loads((tmp_path / "v" / "summary.json").read_text())

@@ -1,11 +1,11 @@
 // The quantities reported at every output time of a path. One population: x_1..x_n, y_1..y_n,
-// then the derived y (the share in transit), lambda, storage (Smith's S-bar, NaN for other
-// protocols) and dist_ne (the distance to the nearest Nash equilibrium, NaN when none is known).
-// Several populations, named p: x.<p>.<i> and y.<p>.<i> block by block, y.<p> (each population's
-// share of all agents in transit), y, lambda.<p>, storage (the sum of the populations' S-bar when
-// all use Smith's protocol) and dist_ne (for classes sharing one game, of the aggregate state
-// sum_p x^p to the game's equilibria; otherwise of the whole state to the multi-population
-// game's equilibria).
+// then the derived y (the share in transit), lambda, storage (Smith's S-bar with storage_rho,
+// the quantity the step-down policy watches) and dist_ne (the distance to the nearest Nash
+// equilibrium, NaN when none is known). Several populations, named p: x.<p>.<i> and y.<p>.<i>
+// block by block, y.<p> (each population's share of all agents in transit), y, lambda.<p>,
+// storage (the sum of the populations' S-bar, each with its protocol's storage_rho) and dist_ne
+// (for classes sharing one game, of the aggregate state sum_p x^p to the game's equilibria;
+// otherwise of the whole state to the multi-population game's equilibria).
 #pragma once
 
 #include <string>
@@ -25,6 +25,12 @@ struct QuantityContext {
   const std::vector<Vector>& nash_equilibria;  // in the state dist_ne measures
   const Problem* problem = nullptr;            // set for several populations
 };
+
+// The rho of the storage function S-bar(x, p) = 1/2 sum_ij x_i rho [p_j - p_i]_+^2 that the
+// outputs report and step-down watches: the protocol's for smith, 1 for the other protocols.
+// S-bar is zero exactly where every strategy in use is a best response, so it measures
+// disequilibrium whatever the protocol.
+double storage_rho(const Protocol& protocol);
 
 // The context of a problem's paths, holding what it refers to: the flat game and the equilibria
 // (computed here).

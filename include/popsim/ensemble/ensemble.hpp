@@ -37,6 +37,16 @@ int default_threads();
 void check_replicates(int replicates, const char* option);
 void check_threads(int threads, const char* option);
 
+// Threads as asked for and as run: oneTBB never runs more threads than the cores this process
+// may use, so more are not promised (summary.json records both).
+struct ThreadCount {
+  int requested = 1;
+  int used = 1;
+};
+// `requested` threads (checked as check_threads does, naming `option`) as run: at most
+// default_threads().
+ThreadCount threads_for(int requested, const char* option);
+
 // One ensemble of a batch: how many replicates, and the master seed of their streams.
 struct EnsembleRequest {
   int replicates = 1;

@@ -3,11 +3,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "popsim/ensemble/ensemble.hpp"
 #include "popsim/tuning/bench_run.hpp"
 
 namespace popsim {
 
 nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResults& results,
-                                          int threads, double wall_s);
+                                          ThreadCount threads, double wall_s);
 
 }  // namespace popsim

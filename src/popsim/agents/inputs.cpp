@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
+#include <vector>
 
+#include "popsim/agents/detail/time_grid.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/core/error.hpp"
@@ -43,6 +46,15 @@ void check_agents(const Problem& problem, const AgentSpec& agents, Violations& o
                      fmt::format("gives {:.3g} control points to time.horizon; fewer than 10^8 "
                                  "are allowed",
                                  points)});
+    else if (problem.time.output_step > 0.0 &&
+             !common_clock(problem.time.output_step, agents.control_step))
+      out.push_back(
+          {"agents.control_step",
+           fmt::format("and time.output_step ({} and {}) must be whole multiples of one step: "
+                       "their ratio must be a fraction with a denominator of at most 10^4, so "
+                       "that the simulator can tell when an output row and a control tick "
+                       "coincide (e.g. 0.1 and 0.3)",
+                       agents.control_step, problem.time.output_step)});
   }
   if (problem.time.output_step > 0.0 &&
       !(problem.time.horizon / problem.time.output_step < kMaxGridPoints))
@@ -61,17 +73,33 @@ void check_agent_inputs(const Problem& problem, const AgentSpec& agents) {
 
 CountVector initial_counts(const Vector& x0, Count population) {
   const Index n = x0.size();
-  CountVector counts(n);
   const double total = static_cast<double>(population);
-  double cumulative = 0.0;
+  const double mass = x0.sum();
+  CountVector counts(n);
+  std::vector<double> remainder(static_cast<std::size_t>(n));
   Count assigned = 0;
   for (Index i = 0; i < n; ++i) {
-    cumulative += x0[i];
-    const Count up_to = i + 1 == n
-                            ? population
-                            : static_cast<Count>(std::llround(total * std::min(cumulative, 1.0)));
-    counts[i] = std::max<Count>(up_to - assigned, 0);
+    const double exact = total * (x0[i] / mass);
+    counts[i] = std::max<Count>(static_cast<Count>(std::floor(exact)), 0);
+    remainder[static_cast<std::size_t>(i)] = exact - static_cast<double>(counts[i]);
     assigned += counts[i];
+  }
+  // Largest remainders first; equal remainders in index order (stable_sort), so that equal
+  // shares get equal treatment whatever their place.
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return remainder[static_cast<std::size_t>(a)] > remainder[static_cast<std::size_t>(b)];
+  });
+  // Rounding in total * x_i can leave the floors a few agents off N either way; the same order
+  // settles that too (from the back when agents must be taken away).
+  for (std::size_t k = 0; assigned < population; ++k, ++assigned) ++counts[order[k % order.size()]];
+  for (std::size_t k = order.size(); assigned > population;) {
+    k = (k == 0 ? order.size() : k) - 1;
+    if (counts[order[k]] > 0) {
+      --counts[order[k]];
+      --assigned;
+    }
   }
   return counts;
 }

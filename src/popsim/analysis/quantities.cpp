@@ -21,23 +21,19 @@ void single_population_row(const Trajectory& path, Index r, const QuantityContex
   for (Index i = 0; i < n; ++i) out[n + i] = y[i];
   out[2 * n] = y.sum();
   out[2 * n + 1] = path.lambda(r);
-  out[2 * n + 2] = kNaN;
-  if (const auto* smith = std::get_if<Smith>(&context.protocol.model()))
-    out[2 * n + 2] = smith_storage(x, context.game.payoff(x), smith->rho);
+  out[2 * n + 2] = smith_storage(x, context.game.payoff(x), storage_rho(context.protocol));
   out[2 * n + 3] = distance_to_nearest(x, context.nash_equilibria);
 }
 
-// The summed storage of the populations, NaN unless every one uses Smith's protocol.
+// The summed storage of the populations, each with its protocol's storage_rho.
 double total_storage(const Problem& problem, const Game& game, const Vector& x) {
   const Layout layout = problem.layout();
   const Vector p = game.payoff(x);
   double total = 0.0;
   for (int q = 0; q < layout.populations(); ++q) {
-    const auto* smith =
-        std::get_if<Smith>(&problem.populations[static_cast<std::size_t>(q)].protocol.model());
-    if (smith == nullptr) return kNaN;
     const Block& b = layout.block(q);
-    total += smith_storage(x.segment(b.offset, b.size), p.segment(b.offset, b.size), smith->rho);
+    total += smith_storage(x.segment(b.offset, b.size), p.segment(b.offset, b.size),
+                           storage_rho(problem.populations[static_cast<std::size_t>(q)].protocol));
   }
   return total;
 }
@@ -74,6 +70,11 @@ std::vector<std::string> trajectory_quantities(Index strategies) {
   for (Index i = 1; i <= strategies; ++i) names.push_back(fmt::format("y{}", i));
   for (const char* name : {"y", "lambda", "storage", "dist_ne"}) names.emplace_back(name);
   return names;
+}
+
+double storage_rho(const Protocol& protocol) {
+  const auto* smith = std::get_if<Smith>(&protocol.model());
+  return smith != nullptr ? smith->rho : 1.0;
 }
 
 std::vector<std::string> trajectory_quantities(const QuantityContext& context, Index strategies) {

@@ -1,12 +1,10 @@
 #include "popsim/ensemble/statistics.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "popsim/ensemble/thread_pool.hpp"
 
 namespace popsim {
 namespace {
@@ -76,7 +74,7 @@ Summary summarize(std::vector<double>& values) {
   const double mean = compensated_sum(values) / count;
   double squares = 0.0;
   for (double v : values) squares += (v - mean) * (v - mean);
-  const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : 0.0;
+  const double sd = values.size() > 1 ? std::sqrt(squares / (count - 1.0)) : kNaN;
   const std::vector<double> q = quantiles_by_selection(values, {0.05, 0.5, 0.95});
   return {mean, sd, q[0], q[1], q[2]};
 }
@@ -90,20 +88,17 @@ EnsembleStatistics ensemble_statistics(const ReplicateStore& store, const Quanti
   const std::size_t q = result.quantities.size();
   const auto replicates = static_cast<std::size_t>(store.replicates());
   result.cells.resize(static_cast<std::size_t>(store.rows()) * q);
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<Index>(0, store.rows()),
-                      [&](const tbb::blocked_range<Index>& rows) {
-                        std::vector<double> all, column(replicates);
-                        for (Index row = rows.begin(); row != rows.end(); ++row) {
-                          row_quantities(store, row, context, q, all);
-                          for (std::size_t k = 0; k < q; ++k) {
-                            for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
-                            result.cells[static_cast<std::size_t>(row) * q + k] = summarize(column);
-                          }
-                        }
-                      });
-  });
+  parallel_ranges(static_cast<std::size_t>(store.rows()), threads,
+                  [&](std::size_t begin, std::size_t end) {
+                    std::vector<double> all, column(replicates);
+                    for (std::size_t row = begin; row != end; ++row) {
+                      row_quantities(store, static_cast<Index>(row), context, q, all);
+                      for (std::size_t k = 0; k < q; ++k) {
+                        for (std::size_t r = 0; r < replicates; ++r) column[r] = all[r * q + k];
+                        result.cells[row * q + k] = summarize(column);
+                      }
+                    }
+                  });
   return result;
 }
 

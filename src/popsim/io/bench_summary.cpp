@@ -19,14 +19,14 @@ nlohmann::ordered_json metrics_json(const PathMetrics& m) {
 }  // namespace
 
 nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResults& results,
-                                          int threads, double wall_s) {
+                                          ThreadCount threads, double wall_s) {
   nlohmann::ordered_json json;
   json["command"] = "tune-bench";
   json["bench"] = spec.source;
   json["name"] = spec.name;
   json["version"] = version();
   json["wall_s"] = wall_s;
-  json["threads"] = threads;
+  json["threads"] = threads.used;
   json["thresholds"] = {{"distance", spec.thresholds.distance},
                         {"transit", spec.thresholds.transit}};
   json["agents"] = {{"enabled", spec.agents.enabled},
@@ -55,6 +55,7 @@ nlohmann::ordered_json bench_summary_json(const BenchSpec& spec, const BenchResu
     rows.push_back(row);
   }
   json["results"] = rows;
+  json["threads_requested"] = threads.requested;
   return json;
 }
 

@@ -18,6 +18,10 @@ void add_rate_updates(const Problem& problem,
   json["rate_updates"] = all;
 }
 
+double per_second(std::uint64_t count, double wall_s) {
+  return wall_s > 0.0 ? static_cast<double>(count) / wall_s : 0.0;
+}
+
 }  // namespace
 
 nlohmann::ordered_json meanfield_summary_json(const Scenario& scenario,
@@ -45,18 +49,25 @@ nlohmann::ordered_json simulate_summary_json(const Scenario& scenario,
   summary["N"] = scenario.agents.N;
   summary["method"] = method_name(scenario.agents.method);
   summary["events"] = result.events;
-  summary["events_per_s"] =
-      result.wall_s > 0.0 ? static_cast<double>(result.events) / result.wall_s : 0.0;
+  summary["events_per_s"] = per_second(result.events, result.wall_s);
+  if (scenario.agents.method == AgentMethod::kTauLeap) {
+    // A leap moves many agents at once: agents per second says nothing about the simulator's
+    // speed, leaps per second does.
+    summary["agents_moved"] = result.events;
+    summary["leaps"] = result.leaps;
+    summary["leaps_per_s"] = per_second(result.leaps, result.wall_s);
+  }
   add_rate_updates(scenario, result.rate_updates, result.lambda_updates, summary);
   summary["final"] = final_row_json(result.path, context);
   return summary;
 }
 
-nlohmann::ordered_json ensemble_summary_json(const Scenario& scenario, int replicates, int threads,
-                                             std::size_t store_bytes, double wall_s) {
+nlohmann::ordered_json ensemble_summary_json(const Scenario& scenario, int replicates,
+                                             ThreadCount threads, std::size_t store_bytes,
+                                             double wall_s) {
   nlohmann::ordered_json summary = summary_header("ensemble", scenario, wall_s);
   summary["replicates"] = replicates;
-  summary["threads"] = threads;
+  put_threads(summary, threads);
   summary["seed"] = scenario.agents.seed;
   summary["N"] = scenario.agents.N;
   summary["store_bytes"] = store_bytes;
@@ -65,8 +76,8 @@ nlohmann::ordered_json ensemble_summary_json(const Scenario& scenario, int repli
 
 nlohmann::ordered_json validation_summary_json(const Scenario& scenario,
                                                const std::vector<ValidationRow>& rows,
-                                               const ValidationVerdict& verdict, int threads,
-                                               double wall_s) {
+                                               const ValidationVerdict& verdict,
+                                               ThreadCount threads, double wall_s) {
   nlohmann::ordered_json summary = summary_header("validate", scenario, wall_s);
   nlohmann::ordered_json sizes = nlohmann::ordered_json::array(), means = sizes, cis = sizes,
                          mean_paths = sizes;
@@ -81,11 +92,15 @@ nlohmann::ordered_json validation_summary_json(const Scenario& scenario,
   summary["sup_error_ci95"] = cis;
   summary["mean_path_error"] = mean_paths;
   summary["slope"] = verdict.slope;
+  summary["slope_ci"] = {verdict.slope_ci_low, verdict.slope_ci_high};
   summary["slope_range"] = {SlopeRange{}.low, SlopeRange{}.high};
   summary["errors_decrease"] = verdict.errors_decrease;
+  summary["errors_decrease_beyond_noise"] = verdict.decrease_beyond_noise;
+  summary["verdict"] = outcome_name(verdict.outcome);
+  summary["reason"] = verdict.reason;
   summary["pass"] = verdict.pass;
   summary["replicates"] = rows.front().replicates;
-  summary["threads"] = threads;
+  put_threads(summary, threads);
   summary["seed"] = scenario.agents.seed;
   summary["method"] = method_name(scenario.agents.method);
   return summary;

@@ -9,9 +9,9 @@
 
 #include <filesystem>
 
+#include "input_file.hpp"
 #include "overrides.hpp"
 #include "popsim/core/error.hpp"
-#include "popsim/core/file_bytes.hpp"
 #include "popsim/core/registry.hpp"
 #include "rate_reader.hpp"
 #include "toml_fields.hpp"
@@ -23,7 +23,9 @@ namespace popsim {
 struct ScenarioDocument::Content {
   toml::table table;
   std::string source;
-  std::set<std::string> overridden;
+  // The lines of the file as parsed: copies of `table` lose them (toml++ copies no positions).
+  std::shared_ptr<const detail::KeyLines> lines;
+  detail::OverrideLog log;  // the keys given with --set, and the notes of kind changes
 };
 
 namespace {
@@ -288,12 +290,12 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
 }
 
 Scenario read_scenario(const toml::table& table, const std::string& path,
-                       const std::set<std::string>& overridden) {
+                       const std::set<std::string>& overridden, const detail::KeyLines* lines) {
   Scenario sc;
   sc.source = path;
   sc.origin.file = path;
   sc.origin.overridden = overridden;
-  const detail::TomlSource source{path, overridden, &sc.origin};
+  const detail::TomlSource source{path, overridden, &sc.origin, lines};
   TomlSection root(&table, "", source);
   sc.name = root.string("name", std::filesystem::path(path).stem().string());
   std::optional<std::string> coupling;
@@ -323,8 +325,11 @@ ScenarioDocument::ScenarioDocument(std::shared_ptr<const Content> content)
 ScenarioDocument ScenarioDocument::from_text(const std::string& text, const std::string& source) {
   auto content = std::make_shared<Content>();
   content->source = source;
+  content->log.file = source;
   try {
     content->table = toml::parse(text, source);
+    content->lines = std::make_shared<const detail::KeyLines>(detail::key_lines(content->table));
+    content->log.lines = content->lines.get();
   } catch (const toml::parse_error& e) {
     throw InputError(InputLocation{source, static_cast<long>(e.source().begin.line), ""},
                      fmt::format("not valid TOML: {}", e.description()));
@@ -333,29 +338,34 @@ ScenarioDocument ScenarioDocument::from_text(const std::string& text, const std:
 }
 
 ScenarioDocument ScenarioDocument::from_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(InputLocation{path, 0, ""}, "no such scenario file");
-  const std::optional<std::string> text = read_file_bytes(path);
-  if (!text) throw InputError(InputLocation{path, 0, ""}, "cannot read the scenario file");
-  return from_text(*text, path);
+  return from_text(detail::read_input_file(path, "scenario"), path);
 }
 
 void ScenarioDocument::set(const Override& override) {
-  auto changed = std::make_shared<Content>(*content_);
-  detail::apply_overrides(changed->table, {override}, changed->overridden);
-  content_ = std::move(changed);
+  set(std::vector<Override>{override});
 }
 
 void ScenarioDocument::set(const std::vector<Override>& overrides) {
   if (overrides.empty()) return;
   auto changed = std::make_shared<Content>(*content_);
-  detail::apply_overrides(changed->table, overrides, changed->overridden);
+  detail::apply_overrides(changed->table, overrides, changed->log);
   content_ = std::move(changed);
 }
 
+void ScenarioDocument::unset(const std::vector<std::string>& keys) {
+  if (keys.empty()) return;
+  auto changed = std::make_shared<Content>(*content_);
+  detail::apply_unsets(changed->table, keys);
+  content_ = std::move(changed);
+}
+
+const std::vector<std::string>& ScenarioDocument::notes() const {
+  return content_->log.notes;
+}
+
 Scenario ScenarioDocument::read() const {
-  return read_scenario(content_->table, content_->source, content_->overridden);
+  return read_scenario(content_->table, content_->source, content_->log.overridden,
+                       content_->lines.get());
 }
 
 Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) const {
