@@ -29,11 +29,14 @@ const auto vec = testing::values;
 double aggregate_distance(const Trajectory& one, const Trajectory& two) {
   EXPECT_EQ(one.rows(), two.rows());
   double sup = 0.0;
+  // Element by element: g++ 12 at -O3 sees Eigen's two-double packets on these 3-vectors as
+  // reads past their end (a false -Warray-bounds, fatal under CI's -Werror).
   for (Index r = 0; r < one.rows(); ++r) {
-    const Vector x = two.x(r).head(3) + two.x(r).tail(3);
-    const Vector y = two.y(r).head(3) + two.y(r).tail(3);
-    sup = std::max({sup, (x - one.x(r)).cwiseAbs().maxCoeff(), (y - one.y(r)).cwiseAbs().maxCoeff(),
-                    std::abs(two.lambda(r, 0) - one.lambda(r)),
+    const Vector x1 = one.x(r), y1 = one.y(r), x2 = two.x(r), y2 = two.y(r);
+    for (Index i = 0; i < 3; ++i)
+      sup =
+          std::max({sup, std::abs(x2[i] + x2[i + 3] - x1[i]), std::abs(y2[i] + y2[i + 3] - y1[i])});
+    sup = std::max({sup, std::abs(two.lambda(r, 0) - one.lambda(r)),
                     std::abs(two.lambda(r, 1) - one.lambda(r))});
   }
   return sup;
