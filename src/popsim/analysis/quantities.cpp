@@ -97,7 +97,7 @@ std::vector<std::string> trajectory_quantities(const QuantityContext& context, I
 }
 
 double distance_to_nearest(const Vector& x, const std::vector<Vector>& equilibria) {
-  double best = std::numeric_limits<double>::quiet_NaN();
+  double best = kNaN;
   for (const Vector& z : equilibria) {
     const double d = (x - z).norm();
     if (!(d >= best)) best = d;  // also replaces the initial NaN
