@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "../paper_scenarios.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -12,53 +14,53 @@
 
 namespace popsim::testing {
 
+// A one-population scenario built in code: its game, protocol, delays and start, on the output
+// grid `output_step`.
+inline Scenario in_code(std::string name, Game game, Protocol protocol, Matrix delays, Vector x0,
+                        double horizon, double output_step) {
+  Scenario s;
+  s.name = std::move(name);
+  s.source = "test";
+  s.game = std::move(game);
+  s.populations[0].protocol = std::move(protocol);
+  s.populations[0].delays = Delays{std::move(delays), {}};
+  s.populations[0].x0 = std::move(x0);
+  s.time.horizon = horizon;
+  s.time.output_step = output_step;
+  return s;
+}
+
 // A 4-strategy matrix game with delays that are not multiples of any step; the same numbers as
 // tools/scenarios/examples/four_strategy_nongrid.toml. rho = 0.15 is admissible: the largest
 // row sum of [p_j - p_i]_+ over the vertices of X_ext is 5.5 (column 3), and 0.15 * 5.5 < 1.
 inline Scenario four_strategy_nongrid(double horizon = 100.0) {
-  Scenario s;
-  s.name = "four_strategy_nongrid";
-  s.source = "test";
   Matrix A(4, 4);
   A << 0.0, -1.0, 0.5, 2.0,  //
       2.0, 0.0, -1.0, 0.3,   //
       0.2, 2.0, 0.0, -1.0,   //
       -1.0, 0.4, 2.0, 0.0;
-  s.game = Game::matrix(A, Vector::Zero(4));
-  s.populations[0].protocol = Protocol{Smith{0.15}};
   Matrix d(4, 4);
   d << 0.0, 0.737, 1.291, 0.4531,   //
       0.8123, 0.0, 0.6667, 1.05,    //
       1.3333, 0.5257, 0.0, 0.9091,  //
       0.3819, 1.1414, 0.7071, 0.0;
-  s.populations[0].delays = Delays{d, {}};
-  s.populations[0].x0 = Vector(4);
-  s.populations[0].x0 << 0.4, 0.3, 0.2, 0.1;
-  s.time.horizon = horizon;
-  s.time.output_step = 0.1;
-  return s;
+  return in_code("four_strategy_nongrid", Game::matrix(A, Vector::Zero(4)), Protocol{Smith{0.15}},
+                 d, (Vector(4) << 0.4, 0.3, 0.2, 0.1).finished(), horizon, 0.1);
 }
 
 // A 4-site congestion game with travel times off every step grid; site 3 is empty at the
 // equilibrium, so the flows into it stop and their running sums end at rounding level (they
 // reached -2.2e-21 before shares in transit were clamped at output).
 inline Scenario four_sites(const Protocol& protocol, double horizon = 200.0) {
-  Scenario s;
-  s.name = "four_sites";
-  s.source = "test";
-  s.game = Game::congestion((Vector(4) << 1.0, 1.5, 2.0, 0.5).finished(),
-                            (Vector(4) << 2.0, 1.0, 3.0, 4.0).finished(), 1.0);
-  s.populations[0].protocol = protocol;
   Matrix d(4, 4);
   d << 0.0, 0.7, 1.3, 2.1,  //
       0.7, 0.0, 0.9, 1.7,   //
       1.3, 0.9, 0.0, 0.45,  //
       2.1, 1.7, 0.45, 0.0;
-  s.populations[0].delays = Delays{d, {}};
-  s.populations[0].x0 = (Vector(4) << 0.7, 0.1, 0.1, 0.1).finished();
-  s.time.horizon = horizon;
-  s.time.output_step = 0.5;
-  return s;
+  return in_code("four_sites",
+                 Game::congestion((Vector(4) << 1.0, 1.5, 2.0, 0.5).finished(),
+                                  (Vector(4) << 2.0, 1.0, 3.0, 4.0).finished(), 1.0),
+                 protocol, d, (Vector(4) << 0.7, 0.1, 0.1, 0.1).finished(), horizon, 0.5);
 }
 
 inline MeanfieldResult solve_with_step(const Scenario& s, double step) {

@@ -52,6 +52,38 @@ std::size_t sample_budget(Index n) {
   return static_cast<std::size_t>(std::clamp(1e8 / cube, 3.0, 5000.0));
 }
 
+// The tangent space is {0}: the quadratic form vanishes identically.
+Contractivity trivially_contractive() {
+  Contractivity result;
+  result.contractive = result.exact = true;
+  result.sample_size = 1;
+  return result;
+}
+
+// The largest tangent eigenvalue over the states where DF can differ: one evaluation when DF
+// is constant (exact), otherwise the maximum over the states that `sample()` returns (called only
+// then). Rounding in the eigenvalue is relative to the size of DF (a zero-sum game with payoffs of
+// order 10^6 must still come out contractive).
+template <class Sample>
+Contractivity tangent_contractivity(const Game& game, const Matrix& Q, Sample&& sample) {
+  Contractivity result;
+  if (jacobian_is_constant(game)) {
+    result.eigenvalue = largest_tangent_eigenvalue(game.jacobian(Vector::Zero(game.size())), Q);
+    result.exact = true;
+    result.sample_size = 1;
+  } else {
+    const std::vector<Vector> states = sample();
+    result.eigenvalue = -std::numeric_limits<double>::infinity();
+    for (const Vector& x : states)
+      result.eigenvalue =
+          std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
+    result.sample_size = static_cast<Index>(states.size());
+  }
+  result.contractive =
+      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
+  return result;
+}
+
 }  // namespace
 
 Contractivity contractivity(const Game& game, const Layout& layout,
@@ -67,63 +99,22 @@ Contractivity contractivity(const Game& game, const Layout& layout,
     Q.block(b.offset, column, b.size, b.size - 1) = tangent_basis(b.size);
     column += static_cast<int>(b.size - 1);
   }
-  Contractivity result;
-  if (columns == 0) {
-    result.contractive = result.exact = true;
-    result.sample_size = 1;
-    return result;
-  }
-  if (jacobian_is_constant(game)) {
-    result.eigenvalue = largest_tangent_eigenvalue(game.jacobian(Vector::Zero(n)), Q);
-    result.exact = true;
-    result.sample_size = 1;
-  } else {
+  if (columns == 0) return trivially_contractive();
+  return tangent_contractivity(game, Q, [&] {
     std::vector<std::vector<Vector>> factors;
     for (int q = 0; q < layout.populations(); ++q)
       factors.push_back(detail::extended_state_sample(layout.block(q).size, 16));
-    const auto sample = detail::product_states(factors, masses, sample_budget(n));
-    result.eigenvalue = -std::numeric_limits<double>::infinity();
-    for (const Vector& x : sample)
-      result.eigenvalue =
-          std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
-    result.sample_size = static_cast<Index>(sample.size());
-  }
-  result.contractive =
-      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
-  return result;
+    return detail::product_states(factors, masses, sample_budget(n));
+  });
 }
 
 Contractivity contractivity(const Game& game) {
   const Index n = game.size();
-  Contractivity result;
-  if (n <= 1) {
-    // The tangent space is {0}: the quadratic form vanishes identically.
-    result.contractive = true;
-    result.exact = true;
-    result.sample_size = 1;
-    return result;
-  }
-  const Matrix Q = tangent_basis(n);
-  if (jacobian_is_constant(game)) {
-    // One evaluation is exact.
-    result.eigenvalue = largest_tangent_eigenvalue(game.jacobian(Vector::Zero(n)), Q);
-    result.exact = true;
-    result.sample_size = 1;
-  } else {
-    // Nonlinear maps: the maximum over the lattice sample of X_ext (sampling.hpp),
-    // which always contains 0, the vertices (budget permitting) and the barycenter.
-    const auto sample = detail::extended_state_sample(n, sample_budget(n));
-    result.eigenvalue = -std::numeric_limits<double>::infinity();
-    for (const Vector& x : sample)
-      result.eigenvalue =
-          std::max(result.eigenvalue, largest_tangent_eigenvalue(game.jacobian(x), Q));
-    result.sample_size = static_cast<Index>(sample.size());
-  }
-  // Rounding in the eigenvalue is relative to the size of DF (a zero-sum game with payoffs of
-  // order 10^6 must still come out contractive).
-  result.contractive =
-      result.eigenvalue <= kContractiveTolerance * std::max(1.0, jacobian_bound(game));
-  return result;
+  if (n <= 1) return trivially_contractive();
+  // Nonlinear maps: the maximum over the lattice sample of X_ext (sampling.hpp), which always
+  // contains 0, the vertices (budget permitting) and the barycenter.
+  return tangent_contractivity(game, tangent_basis(n),
+                               [&] { return detail::extended_state_sample(n, sample_budget(n)); });
 }
 
 }  // namespace popsim
