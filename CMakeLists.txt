@@ -13,8 +13,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(POPSIM_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(POPSIM_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(POPSIM_WERROR "Treat warnings as errors (on when CI=true)" OFF)
+# In the cache, so that a later reconfiguration of the same build folder without CI=true (a
+# CMakeLists.txt edit, `cmake --build` re-running cmake) keeps -Werror instead of dropping it.
 if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
-  set(POPSIM_WERROR ON)
+  set(POPSIM_WERROR ON CACHE BOOL "Treat warnings as errors (on when CI=true)" FORCE)
 endif()
 # Reliability builds (CMakePresets.json: asan, fuzz). Sanitizers apply to every target.
 set(POPSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
