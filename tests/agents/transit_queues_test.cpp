@@ -71,7 +71,7 @@ TEST(ArrivalQueue, MemoryFollowsThePeakOccupancy) {
 }
 
 TEST(TransitQueues, OneQueuePerPairWithPositiveDelay) {
-  Delays delays{Matrix::Zero(3, 3), {}};
+  Delays delays = Delays::matrix(Matrix::Zero(3, 3));
   delays.d(0, 1) = 1.0;
   delays.d(2, 0) = 0.5;
   const TransitQueues queues(delays);

@@ -31,7 +31,7 @@ inline Scenario four_strategy_nongrid(double horizon = 100.0) {
       0.8123, 0.0, 0.6667, 1.05,    //
       1.3333, 0.5257, 0.0, 0.9091,  //
       0.3819, 1.1414, 0.7071, 0.0;
-  s.populations[0].delays = Delays{d, {}};
+  s.populations[0].delays = Delays::matrix(d);
   s.populations[0].x0 = Vector(4);
   s.populations[0].x0 << 0.4, 0.3, 0.2, 0.1;
   s.time.horizon = horizon;
@@ -54,7 +54,7 @@ inline Scenario four_sites(const Protocol& protocol, double horizon = 200.0) {
       0.7, 0.0, 0.9, 1.7,   //
       1.3, 0.9, 0.0, 0.45,  //
       2.1, 1.7, 0.45, 0.0;
-  s.populations[0].delays = Delays{d, {}};
+  s.populations[0].delays = Delays::matrix(d);
   s.populations[0].x0 = (Vector(4) << 0.7, 0.1, 0.1, 0.1).finished();
   s.time.horizon = horizon;
   s.time.output_step = 0.5;

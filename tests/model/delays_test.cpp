@@ -43,7 +43,7 @@ TEST(Delays, IntoTotalsSumsOverOrigins) {
   // Asymmetric: 1 -> 2 takes 1, 2 -> 1 takes 3. d_1 = d(2, 1) = 3 (into 1), d_2 = d(1, 2) = 1.
   Matrix d(2, 2);
   d << 0, 1, 3, 0;
-  EXPECT_EQ((Delays{d, {}}).into_totals(), Eigen::Vector2d(3, 1));
+  EXPECT_EQ((Delays::matrix(d)).into_totals(), Eigen::Vector2d(3, 1));
 }
 
 TEST(Delays, OneStrategyAndEmpty) {

@@ -107,9 +107,12 @@ GovernedConstants shared_constants(const Problem& problem) {
     return {problem.strategies(), shared_protocol(problem), flat_delays(problem),
             jacobian_bound(flat_game(problem))};
   const Index n = problem.game.size();
-  Delays longest{Matrix::Zero(n, n), {}};
+  Delays longest = Delays::matrix(Matrix::Zero(n, n));
+  // Each pair's reach (its delay, or the quantile standing in for a random one).
   for (const Population& population : problem.populations)
-    longest.d = longest.d.cwiseMax(population.delays.d);
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i)
+        longest.d(j, i) = std::max(longest.d(j, i), population.delays.reach(j, i));
   return {n, shared_protocol(problem), std::move(longest), jacobian_bound(problem.game)};
 }
 

@@ -44,6 +44,33 @@ Json populations_json(const ProblemAnalysis& analysis) {
 
 }  // namespace
 
+namespace {
+
+// A warning per population whose transit times are unbounded: what stands in for d_max.
+std::vector<std::string> transit_notes(const Scenario& scenario) {
+  std::vector<std::string> notes;
+  for (int p = 0; p < scenario.population_count(); ++p) {
+    const Delays& delays = scenario.populations[static_cast<std::size_t>(p)].delays;
+    std::string unbounded;
+    for (Index j = 0; j < delays.size(); ++j)
+      for (Index i = 0; i < delays.size(); ++i) {
+        const TransitLaw& law = delays.law_of(j, i);
+        if (i != j && delays.allowed(j, i) && delays.d(j, i) > 0.0 && !law.bounded() &&
+            unbounded.find(law.describe()) == std::string::npos)
+          unbounded += (unbounded.empty() ? "" : ", ") + law.describe();
+      }
+    if (unbounded.empty()) continue;
+    notes.push_back(fmt::format(
+        "{}delays: the transit times ({}) are unbounded; d_max, Algorithm 1's M and the rate "
+        "policies' periods use each law's {} quantile (d_max = {})",
+        population_prefix(scenario, p), unbounded, Delays::kReachQuantile,
+        format_number(delays.max())));
+  }
+  return notes;
+}
+
+}  // namespace
+
 std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnalysis& a) {
   std::vector<std::string> notes;
   const Protocol& protocol = scenario.populations.front().protocol;
@@ -84,6 +111,7 @@ std::vector<std::string> analysis_notes(const Scenario& scenario, const GameAnal
     notes.emplace_back(
         "the scenario overrides rate.M or rate.B; algorithm1 here shows the "
         "paper's formula");
+  for (std::string& note : transit_notes(scenario)) notes.push_back(std::move(note));
   return notes;
 }
 

@@ -85,6 +85,24 @@ void check_delays(const Delays& delays, Index n, const std::string& prefix, Viol
       else if (i == j && d(j, i) != 0.0)
         out.push_back({key, "the diagonal must be 0 (staying takes no time)"});
     }
+  if (!delays.forbidden.empty() && delays.forbidden.size() != static_cast<std::size_t>(n * n))
+    out.push_back(
+        {prefix + "delays.forbidden", fmt::format("the mask must have {} x {} entries", n, n)});
+  check_transit_law(delays.law, prefix + "delays.", out);
+  for (std::size_t k = 0; k < delays.pair_laws.size(); ++k) {
+    const PairLaw& pair = delays.pair_laws[k];
+    const std::string key = fmt::format("{}delays.pair[{}].", prefix, k + 1);
+    if (pair.from < 0 || pair.from >= n || pair.to < 0 || pair.to >= n || pair.from == pair.to)
+      out.push_back({key + "from", fmt::format("a pair needs two different strategies in 0..{}, "
+                                               "got {} -> {}",
+                                               n - 1, pair.from, pair.to)});
+    for (std::size_t m = 0; m < k; ++m)
+      if (delays.pair_laws[m].from == pair.from && delays.pair_laws[m].to == pair.to)
+        out.push_back({key + "from", fmt::format("the pair {} -> {} is already given as "
+                                                 "delays.pair[{}]",
+                                                 pair.from, pair.to, m + 1)});
+    check_transit_law(pair.law, key, out);
+  }
 }
 
 void check_initial(const Vector& x, Index n, const std::string& prefix, Violations& out) {
@@ -242,15 +260,20 @@ Delays flat_delays(const Problem& problem) {
   if (problem.populations.size() == 1) return problem.populations.front().delays;
   const Layout layout = problem.layout();
   const Index n = layout.strategies();
-  Delays flat{Matrix::Zero(n, n), std::vector<char>(static_cast<std::size_t>(n * n), 1)};
+  Delays flat = Delays::matrix(Matrix::Zero(n, n));
+  flat.forbidden.assign(static_cast<std::size_t>(n * n), 1);
   for (int p = 0; p < layout.populations(); ++p) {
     const Block& b = layout.block(p);
     const Delays& own = problem.populations[static_cast<std::size_t>(p)].delays;
     flat.d.block(b.offset, b.offset, b.size, b.size) = own.d;
     for (Index j = 0; j < b.size; ++j)
-      for (Index i = 0; i < b.size; ++i)
+      for (Index i = 0; i < b.size; ++i) {
         flat.forbidden[static_cast<std::size_t>((b.offset + j) * n + b.offset + i)] =
             own.allowed(j, i) ? 0 : 1;
+        // Each population's laws become overrides of the flat pairs (the flat default: fixed).
+        if (i != j && !own.law_of(j, i).is_fixed())
+          flat.pair_laws.push_back({b.offset + j, b.offset + i, own.law_of(j, i)});
+      }
   }
   return flat;
 }

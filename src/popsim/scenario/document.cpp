@@ -17,6 +17,7 @@
 #include "toml_fields.hpp"
 #include "toml_section.hpp"
 #include "toml_writer.hpp"
+#include "transit_reader.hpp"
 
 namespace popsim {
 
@@ -103,34 +104,36 @@ Protocol read_protocol(TomlSection s) {
 }
 
 // The kinds other than "matrix" give the delay matrix through one key; check_scenario's key
-// path <prefix>delays.d is reported against that key (an alias).
+// path <prefix>delays.d is reported against that key (an alias). The transit-time keys (laws,
+// overrides, forbidden moves) go with every kind.
 Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin, const std::string& prefix) {
   const std::string kind = s.string("kind", "abs_diff");
   const auto alias = [&](const char* key) {
     origin.aliases[prefix + "delays.d"] = s.prefix() + "." + std::string(key);
   };
+  const auto finish = [&](Delays delays, const std::string& keys) {
+    detail::read_transit(s, n, delays);
+    s.reject_unread(keys + ", " + detail::kTransitKeys);
+    return delays;
+  };
   if (kind == "abs_diff") {
     const double scale = s.non_negative("scale", 1.0);
-    s.reject_unread("kind, scale");
     alias("scale");
-    return Delays::abs_diff(n, scale);
+    return finish(Delays::abs_diff(n, scale), "kind, scale");
   }
   if (kind == "uniform") {
     const double value = s.non_negative("value", 1.0);
-    s.reject_unread("kind, value");
     alias("value");
-    return Delays::uniform(n, value);
+    return finish(Delays::uniform(n, value), "kind, value");
   }
   if (kind == "none") {
-    s.reject_unread("kind");
     alias("kind");
-    return Delays::none(n);
+    return finish(Delays::none(n), "kind");
   }
   if (kind == "matrix") {
     const auto d = s.matrix("d");
     if (!d) s.fail("d", "is required for kind = \"matrix\": d[j][i] = transit time j -> i");
-    s.reject_unread("kind, d");
-    return Delays{*d, {}};
+    return finish(Delays::matrix(*d), "kind, d");
   }
   s.fail("kind",
          fmt::format("unknown delays '{}' (allowed: abs_diff, uniform, none, matrix)", kind));

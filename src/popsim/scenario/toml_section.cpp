@@ -233,6 +233,22 @@ TomlSection TomlSection::section(const std::string& key) {
   return TomlSection(node != nullptr ? node->as_table() : nullptr, dotted(key), source_);
 }
 
+std::vector<TomlSection> TomlSection::tables(const std::string& key) {
+  const toml::node* node = lookup(key);
+  std::vector<TomlSection> out;
+  if (node == nullptr) return out;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || !array->is_array_of_tables())
+    fail(key, "expected an array of tables ([[" + dotted(key) + "]], or [{ ... }, { ... }])");
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const std::string name = dotted(key) + "[" + std::to_string(k + 1) + "]";
+    if (source_.origin != nullptr)
+      source_.origin->lines[name] = source_.line_of(name, &(*array)[k]);
+    out.emplace_back((*array)[k].as_table(), name, source_);
+  }
+  return out;
+}
+
 void TomlSection::reject_unread(const std::string& allowed_hint) const {
   if (table_ == nullptr) return;
   for (const auto& [key, node] : *table_) {

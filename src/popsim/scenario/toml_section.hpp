@@ -76,6 +76,11 @@ class TomlSection {
 
   // Sub-table, e.g. [game] inside the root.
   TomlSection section(const std::string& key);
+  // The tables of an array of tables ([[delays.pair]], or pair = [{...}, ...]), each with the
+  // prefix key[k] (1-based); none when the key is absent.
+  std::vector<TomlSection> tables(const std::string& key);
+  // The file the section was read from ("" for a text without one).
+  const std::string& file() const { return source_.file; }
 
   // Throws for the first key of the table that was never read.
   void reject_unread(const std::string& allowed_hint) const;
