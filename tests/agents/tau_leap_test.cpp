@@ -130,6 +130,36 @@ TEST(TransitBuckets, NonGridDelaySplitsBetweenNeighbouringSlots) {
   EXPECT_NEAR(static_cast<double>(released[3]), 0.5 * static_cast<double>(kDeparted), 2500.0);
 }
 
+// A uniform transit time on [0.2, 0.6] (mean 0.4, spread 0.5) with tau = 0.1: a departure of
+// step 0 arrives in step floor(U + T / tau), U uniform on [0, 1); the released shares against
+// that probability computed here by a fine midpoint rule over U, within 5 binomial sd.
+TEST(TransitBuckets, RandomDelaySplitsOverTheDiscretisedLaw) {
+  Delays delays = Delays::uniform(2, 0.4);
+  delays.law = TransitLaw::uniform(0.5);
+  TransitBuckets buckets(delays, 0.1);
+  Engine rng = stream(4, 0);
+  const int pair = buckets.pair_of(0, 1);
+  constexpr Count kDeparted = 1'000'000;
+  buckets.depart(pair, kDeparted, rng);
+  Count released_total = 0;
+  for (int m = 0; m < 10; ++m) {
+    double p = 0.0;
+    constexpr int kGrid = 20000;
+    for (int g = 0; g < kGrid; ++g) {
+      const double u = (g + 0.5) / kGrid;  // T / tau in [m - u, m + 1 - u), T / tau on [2, 6]
+      const double lo = std::clamp(m - u, 2.0, 6.0), hi = std::clamp(m + 1 - u, 2.0, 6.0);
+      p += (hi - lo) / 4.0 / kGrid;
+    }
+    const Count released = buckets.release(pair);
+    released_total += released;
+    const double sd = std::sqrt(kDeparted * p * (1.0 - p));
+    EXPECT_NEAR(static_cast<double>(released), kDeparted * p, 5.0 * sd + 1.0) << "step " << m;
+    buckets.next_step();
+  }
+  EXPECT_EQ(released_total, kDeparted);  // everybody arrives, by step 7 at the latest
+  EXPECT_EQ(buckets.total(), 0);
+}
+
 TEST(TauLeapBinomial, ExactIntegersWithTheRightMomentsAtTenToTheTwelveTrials) {
   Engine rng = stream(7, 0);
   constexpr Count kTrials = 1'000'000'000'000;

@@ -7,12 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "../paper_scenarios.hpp"
 #include "popsim/agents/simulate.hpp"
+#include "popsim/ensemble/ensemble.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/run.hpp"
+#include "popsim/validate/meanfield_check.hpp"
 
 namespace popsim {
 namespace {
@@ -50,6 +54,31 @@ TEST(AgentsMeanField, AWrongRevisionScaleIsFarOff) {
   s.populations[0].protocol = Protocol{Smith{0.3}};
   Engine rng = stream(1, 0);
   EXPECT_GT(sup_distance(simulate_exact(s, s.agents, rng).path, meanfield.path), 0.05);
+}
+
+// With random transit times (lognormal, cv 0.5) the exact simulator's heap of arrivals follows
+// the quadrature mean field at rate N^(-1/2): the least-squares slope of log(mean sup error)
+// on log N over N = 500, 2000, 8000 (24 replicates each) lies within 0.15 of -1/2, as the
+// populations' test (the slope's sampling error is a few hundredths; a wrong law gives an error
+// that stops shrinking, slope near 0).
+TEST(AgentsMeanField, LognormalTransitTimesConvergeAtRateOneOverRootN) {
+  Scenario s = testing::paper_fig1(1000, 10.0);
+  s.populations[0].delays.law = TransitLaw::lognormal(0.5);
+  const MeanfieldResult meanfield = solve_meanfield(s);
+  std::vector<double> log_n, log_error;
+  for (Count N : {500, 2000, 8000}) {
+    AgentSpec agents = s.agents;
+    agents.N = N;
+    const ReplicateStore store = run_ensemble(
+        24, 2, 7, [&](Engine& engine, int) { return simulate_exact(s, agents, engine).path; });
+    double mean = 0.0;
+    for (int r = 0; r < 24; ++r) mean += sup_error(store, r, meanfield.path) / 24.0;
+    log_n.push_back(std::log(static_cast<double>(N)));
+    log_error.push_back(std::log(mean));
+  }
+  const double slope = least_squares_slope(log_n, log_error);
+  ::testing::Test::RecordProperty("slope", std::to_string(slope));
+  EXPECT_NEAR(slope, -0.5, 0.15);
 }
 
 }  // namespace

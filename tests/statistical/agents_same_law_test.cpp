@@ -85,5 +85,22 @@ TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
+// Random transit times: the exact simulator's heap of arrival times against the reference,
+// where every agent draws its own delay.
+TEST(AgentsSameLaw, Fig1WithUniformTransitTimes) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = "uniform-delays";
+  s.populations[0].delays.law = TransitLaw::uniform(0.8);
+  expect_same_law(s, {5, 15, 30, 60}, 3000);
+}
+
+TEST(AgentsSameLaw, Fig3WithLognormalTransitTimes) {
+  Scenario s = testing::paper_fig3(60, 10.0);
+  s.name = "lognormal-delays";
+  s.populations[0].delays.law = TransitLaw::lognormal(1.0);
+  s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::erlang(3)});
+  expect_same_law(s, {20, 60, 100}, 3000);
+}
+
 }  // namespace
 }  // namespace popsim

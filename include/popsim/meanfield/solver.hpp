@@ -38,6 +38,9 @@ struct MeanfieldOptions {
   double output_step = 0.1;  // samples at t = m * output_step, m = 0, 1, ..., <= horizon
   bool locate_kinks = true;  // land steps on sign changes of the protocol's brackets
   int breakpoint_order = 3;  // derivative order up to which discontinuities are tracked (1-4)
+  // Exponential and Erlang transit times as chains of stages (exact: an ODE); false treats
+  // them by quadrature like the other random laws (for comparison).
+  bool chain_trick = true;
 };
 
 // One sample on the output grid. y_to(i) is the share in transit to i.

@@ -82,13 +82,15 @@ AgentEvent ReferenceEngine::revise(std::uint32_t agent) {
     if (u < switch_probabilities_(from, j)) to = j;
     u -= switch_probabilities_(from, j);
   }
-  if (to < 0) {
+  // A forbidden move has probability 0: the agent stays (no renormalisation of the others).
+  if (to < 0 || !delays_.allowed(from, to)) {
     schedule_revision(agent);
     return AgentEvent::kNullRevision;
   }
   --counts_[from];
   a.strategy = static_cast<std::int32_t>(to);
-  const double delay = delays_.d(from, to);
+  // Each agent draws its own transit time (a fixed law draws nothing: d_ji).
+  const double delay = delays_.law_of(from, to).sample(delays_.d(from, to), *rng_);
   if (delay > 0.0) {
     a.in_transit = true;
     ++in_transit_;

@@ -27,6 +27,51 @@ std::uint64_t ring_length(const StepsOfDelay& s) {
   return s.whole + (s.fraction > 0.0 ? 2 : 1);
 }
 
+constexpr double kTail = 1e-9;  // an unbounded law is cut at its 1 - kTail quantile
+
+// Steps a random law's ring needs: offsets up to the cut's step, plus one.
+double random_length(const TransitLaw& law, double mean, double tau) {
+  return std::ceil(law.quantile(mean, law.bounded() ? 1.0 : 1.0 - kTail) / tau) + 2.0;
+}
+
+// tau times the average of the law's distribution function over [a, a + tau]: exact for
+// samples (E[(t - T)^+] differences), 8-point Gauss-Legendre otherwise (F is continuous there).
+double integrated_cdf(const TransitLaw& law, double mean, double a, double tau) {
+  if (law.family == TransitFamily::kEmpirical && !law.empirical->histogram()) {
+    double sum = 0.0;
+    for (double p : law.empirical->points) {
+      const double t = mean * p;
+      sum += std::max(a + tau - t, 0.0) - std::max(a - t, 0.0);
+    }
+    return sum / static_cast<double>(law.empirical->points.size());
+  }
+  static constexpr double kNodes[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                       0.9602898564975363};
+  static constexpr double kWeights[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                         0.1012285362903763};
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k)
+    for (double side : {-1.0, 1.0})
+      sum += kWeights[k] * law.cdf(mean, a + 0.5 * tau * (1.0 + side * kNodes[k]));
+  return 0.5 * tau * sum;
+}
+
+// p_m = A_m - A_{m-1} over `length` offsets; the last takes the rest, so they sum to 1.
+std::vector<double> random_split(const TransitLaw& law, double mean, double tau,
+                                 std::uint64_t length) {
+  std::vector<double> split;
+  double previous = 0.0, total = 0.0;
+  for (std::uint64_t m = 0; m + 1 < length; ++m) {
+    const double average =
+        std::min(1.0, integrated_cdf(law, mean, static_cast<double>(m) * tau, tau) / tau);
+    split.push_back(std::max(0.0, average - previous));
+    total += split.back();
+    previous = std::max(previous, average);
+  }
+  split.push_back(std::max(0.0, 1.0 - total));
+  return split;
+}
+
 }  // namespace
 
 double TransitBuckets::slots_needed(const Delays& delays, double tau) {
@@ -34,8 +79,10 @@ double TransitBuckets::slots_needed(const Delays& delays, double tau) {
   for (Index j = 0; j < delays.size(); ++j)
     for (Index i = 0; i < delays.size(); ++i)
       if (i != j && delays.d(j, i) > 0.0) {
-        const double steps = delays.d(j, i) / tau;
-        total += std::isfinite(steps) ? std::floor(steps) + 2.0 : steps;
+        const TransitLaw& law = delays.law_of(j, i);
+        const double steps =
+            law.is_fixed() ? delays.d(j, i) / tau + 2.0 : random_length(law, delays.d(j, i), tau);
+        total += std::isfinite(steps) ? std::floor(steps) : steps;
       }
   return total;
 }
@@ -46,11 +93,19 @@ TransitBuckets::TransitBuckets(const Delays& delays, double tau)
   for (Index j = 0; j < n_; ++j)
     for (Index i = 0; i < n_; ++i) {
       if (i == j || !(delays.d(j, i) > 0.0)) continue;
-      const StepsOfDelay s = steps_of(delays.d(j, i), tau);
-      const std::uint64_t length = ring_length(s);
       pair_of_[static_cast<std::size_t>(j * n_ + i)] = static_cast<int>(rings_.size());
-      rings_.push_back(Ring{i, s.whole, s.fraction, length, offset});
-      offset += length;
+      const TransitLaw& law = delays.law_of(j, i);
+      if (law.is_fixed()) {
+        const StepsOfDelay s = steps_of(delays.d(j, i), tau);
+        const std::uint64_t length = ring_length(s);
+        rings_.push_back(Ring{i, s.whole, s.fraction, {}, length, offset});
+        offset += length;
+      } else {
+        const auto length = static_cast<std::uint64_t>(random_length(law, delays.d(j, i), tau));
+        rings_.push_back(
+            Ring{i, 0, 0.0, random_split(law, delays.d(j, i), tau, length), length, offset});
+        offset += length;
+      }
     }
   slots_.assign(offset, 0);
 }
@@ -58,6 +113,21 @@ TransitBuckets::TransitBuckets(const Delays& delays, double tau)
 void TransitBuckets::depart(int pair, Count count, Engine& engine) {
   if (count == 0) return;
   Ring& ring = rings_[static_cast<std::size_t>(pair)];
+  if (!ring.split.empty()) {
+    // The multinomial over the offsets by conditional binomials, until nobody is left.
+    Count left = count;
+    double mass_left = 1.0;
+    for (std::uint64_t m = 0; m < ring.length && left > 0; ++m) {
+      const double p = ring.split[m];
+      const Count drawn = m + 1 == ring.length ? left : draw_binomial(engine, left, p / mass_left);
+      slots_[ring.offset + (step_ + m) % ring.length] += drawn;
+      left -= drawn;
+      mass_left -= p;
+    }
+    ring.in_transit += count;
+    total_ += count;
+    return;
+  }
   const Count late = ring.fraction > 0.0 ? draw_binomial(engine, count, ring.fraction) : 0;
   slots_[ring.offset + (step_ + ring.whole) % ring.length] += count - late;
   if (late > 0) slots_[ring.offset + (step_ + ring.whole + 1) % ring.length] += late;

@@ -31,7 +31,7 @@ void fit_profile(double f0, double fa, double fb, double f1, double mean, double
 FluxHistory::FluxHistory(const TransitPairs& pairs, double snap_tolerance)
     : pairs_(pairs),
       tolerance_(snap_tolerance),
-      stride_(static_cast<std::size_t>(pairs.delayed() * kStride)) {}
+      stride_(static_cast<std::size_t>(pairs.in_history() * kStride)) {}
 
 void FluxHistory::grow() {
   const std::size_t old_capacity = begin_.size();
@@ -59,7 +59,7 @@ void FluxHistory::append(Time t0, Time t1, const StepFluxes& f) {
   end_[at] = t1;
   const double h = t1 - t0;
   double* out = profiles_.data() + at * stride_;
-  for (Index k = 0; k < pairs_.delayed(); ++k, out += kStride) {
+  for (Index k = 0; k < pairs_.in_history(); ++k, out += kStride) {
     fit_profile(f.rate[k] * f.start[k], f.rate[k] * f.third[k], f.rate[k] * f.two_thirds[k],
                 f.rate[k] * f.end[k], f.mass[k] / h, out);
     out[5] = f.mass[k];
@@ -93,32 +93,29 @@ double FluxHistory::cumulative(Index step, Index pair, double theta) const {
 }
 
 void FluxHistory::rates(Index group, HistoryPoint at, double* out) const {
-  const Index first = pairs_.group_begin(group), last = pairs_.group_end(group);
-  if (at.step < 0) {
-    std::fill(out + first, out + last, 0.0);
-    return;
-  }
+  for (Index k = pairs_.group_begin(group); k < pairs_.group_end(group); ++k) out[k] = rate(k, at);
+}
+
+double FluxHistory::rate(Index pair, HistoryPoint at) const {
+  if (at.step < 0) return 0.0;
   const double t = at.theta;
-  for (Index k = first; k < last; ++k) {
-    const double* c = profile(at.step, k);
-    out[k] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
-  }
+  const double* c = profile(at.step, pair);
+  return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
 }
 
 void FluxHistory::delivered(Index group, HistoryPoint from, HistoryPoint to, double* out) const {
-  const Index first = pairs_.group_begin(group), last = pairs_.group_end(group);
+  for (Index k = pairs_.group_begin(group); k < pairs_.group_end(group); ++k)
+    out[k] = delivered(k, from, to);
+}
+
+double FluxHistory::delivered(Index pair, HistoryPoint from, HistoryPoint to) const {
+  if (to.step < 0) return 0.0;
   if (from.step < 0) from = {0, 0.0};  // steps are only forgotten once every reader is past them
-  for (Index k = first; k < last; ++k) {
-    if (to.step < 0) {
-      out[k] = 0.0;
-    } else if (from.step == to.step) {
-      out[k] = cumulative(to.step, k, to.theta) - cumulative(from.step, k, from.theta);
-    } else {
-      double mass = profile(from.step, k)[5] - cumulative(from.step, k, from.theta);
-      for (Index q = from.step + 1; q < to.step; ++q) mass += profile(q, k)[5];
-      out[k] = mass + cumulative(to.step, k, to.theta);
-    }
-  }
+  if (from.step == to.step)
+    return cumulative(to.step, pair, to.theta) - cumulative(from.step, pair, from.theta);
+  double mass = profile(from.step, pair)[5] - cumulative(from.step, pair, from.theta);
+  for (Index q = from.step + 1; q < to.step; ++q) mass += profile(q, pair)[5];
+  return mass + cumulative(to.step, pair, to.theta);
 }
 
 void FluxHistory::forget_before(Index step) {

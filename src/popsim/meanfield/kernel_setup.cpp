@@ -52,7 +52,7 @@ std::vector<double> delay_sums(const std::vector<double>& delays, int min_terms,
 
 KernelSetup::KernelSetup(std::vector<SwitchingFunction> switches_, const Delays& delays,
                          Layout layout_, const MeanfieldOptions& options)
-    : pairs(delays),
+    : pairs(delays, TransitPlan{options.step, options.chain_trick}),
       layout(std::move(layout_)),
       tol(tolerances(options, delays.max())),
       switches(std::move(switches_)) {
@@ -72,7 +72,7 @@ KernelSetup::KernelSetup(std::vector<SwitchingFunction> switches_, const Delays&
     std::vector<double> offsets = generic;
     if (order >= 2)
       for (Index k : affected_pairs(f, pairs))
-        if (pairs[k].delay > 0.0)
+        if (pairs[k].group >= 0)  // random delays smooth the echoes out
           for (double s : further) offsets.push_back(pairs[k].delay + s);
     sort_unique(offsets);
     kink_offsets.push_back(std::move(offsets));

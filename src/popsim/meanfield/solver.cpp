@@ -9,6 +9,7 @@
 #include "popsim/core/parameters.hpp"
 #include "popsim/meanfield/detail/kernel.hpp"
 #include "popsim/meanfield/detail/switching.hpp"
+#include "popsim/meanfield/detail/transit_quadrature.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/model/block_protocols.hpp"
 
@@ -35,8 +36,27 @@ Vector clamped_at_rounding_level(Vector y) {
 // The limits on the work a step implies. Steps never exceed the smallest positive delay, which
 // then bounds them; its violations are keyed delays.d (the scenario reader names the key that
 // set the delays).
+// The longest time a random law's quadrature reaches back (its cut), 0 when all are fixed.
+double longest_cut(const Delays& delays) {
+  double cut = 0.0;
+  for (Index j = 0; j < delays.size(); ++j)
+    for (Index i = 0; i < delays.size(); ++i)
+      if (i != j && delays.allowed(j, i) && delays.d(j, i) > 0.0 && !delays.law_of(j, i).is_fixed())
+        cut = std::max(cut, meanfield_detail::transit_cut(delays.law_of(j, i), delays.d(j, i)));
+  return cut;
+}
+
 void check_steps(double requested, const Delays& delays, double horizon, Violations& out) {
-  const double step = std::min(requested, TransitPairs(delays).min_delay());
+  // Before the quadrature is built: its nodes are about cut / step per pair.
+  if (const double cut = longest_cut(delays); cut / requested > kMaxHistorySteps) {
+    out.push_back({"delays.law", fmt::format("a transit-time law reaches {:.3g} (its 1 - 1e-9 "
+                                             "quantile), {:.3g} mean-field steps of {}: at most "
+                                             "10^7 are allowed (lengthen meanfield.step)",
+                                             cut, cut / requested, requested)});
+    return;
+  }
+  const TransitPairs pairs(delays, TransitPlan{requested, true});
+  const double step = std::min(requested, pairs.max_step());
   const double steps = horizon / step;
   const std::size_t before = out.size();
   if (step < requested) {
@@ -60,13 +80,13 @@ void check_steps(double requested, const Delays& delays, double horizon, Violati
          fmt::format("gives {:.3g} steps to time.horizon; at most 10^9 are allowed", steps)});
   }
   if (out.size() > before) return;
-  const double spanned = delays.max() / step;
+  const double spanned = pairs.longest_lag() / step;
   if (spanned > kMaxHistorySteps)
     out.push_back({"delays.d", fmt::format("the longest delay {} spans {:.3g} mean-field steps of "
                                            "{}: the solver would keep that many steps of history, "
                                            "at most 10^7 are allowed (shorten the delays or "
                                            "lengthen meanfield.step)",
-                                           delays.max(), spanned, step)});
+                                           pairs.longest_lag(), spanned, step)});
 }
 
 // The arguments of integrate_meanfield, checked as cheaply as they can be: the guard for callers

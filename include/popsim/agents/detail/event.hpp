@@ -7,7 +7,7 @@ enum class AgentEvent {
   kNone,          // nothing happened up to the time limit; the clock now stands there
   kSwitch,        // an agent left its strategy (into transit, or straight to the new one)
   kArrival,       // an agent in transit joined its new strategy
-  kNullRevision,  // a revision opportunity without a switch (reference simulator only)
+  kNullRevision,  // a revision without a switch (the reference simulator; a forbidden move)
 };
 
 // Switches and arrivals are the events reported in summary.json; null revisions are not.

@@ -26,6 +26,7 @@
 #include "popsim/agents/detail/block_rates.hpp"
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
+#include "popsim/agents/detail/random_transit.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/analysis/rate_control.hpp"
@@ -37,8 +38,9 @@
 
 namespace popsim {
 
-// Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n.
-template <class Payoffs, class Rates, int Size = -1>
+// Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n. Transit:
+// TransitQueues (FIFOs per pair) for fixed delays, RandomTransit (a heap) for random ones.
+template <class Payoffs, class Rates, int Size = -1, class Transit = TransitQueues>
 class ExactEngine {
  public:
   using Counts = Eigen::Matrix<Count, Size, 1>;
@@ -47,7 +49,7 @@ class ExactEngine {
               double lambda, Engine& rng)
       : payoffs_(std::move(payoffs)),
         rates_(std::move(rates)),
-        queues_(delays),
+        queues_(delays, rng),
         rng_(&rng),
         counts_(initial),
         n_(initial.size()),
@@ -73,8 +75,7 @@ class ExactEngine {
     if (residual_ < hazard) {
       t_ = std::min(t_ + residual_ / rate, until);  // min: rounding must not pass `until`
       residual_ = exponential1(*rng_);
-      switch_one();
-      return AgentEvent::kSwitch;
+      return switch_one() ? AgentEvent::kSwitch : AgentEvent::kNullRevision;
     }
     if (!(until < kInfinity)) return AgentEvent::kNone;  // nothing will ever happen
     residual_ = std::max(0.0, residual_ - hazard);
@@ -164,11 +165,12 @@ class ExactEngine {
     assert(conserved());
   }
 
-  // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both. `from` is
+  // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both; false when
+  // the move is forbidden (its probability is 0: the agent stays, by thinning). `from` is
   // the number of cumulative weights at or below u, counted without branches (conditional
   // moves): which strategy switches is random, so a branch per strategy would be mispredicted
   // about half the time.
-  void switch_one() {
+  bool switch_one() {
     const double u = uniform01(*rng_) * total_weight_;
     Index from = 0;
     double below = 0.0, cumulative = 0.0;  // below: the cumulative weight before `from`
@@ -185,17 +187,19 @@ class ExactEngine {
         std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
     const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
     assert(to != from);  // a positive weight always has a destination other than itself
+    const int queue = queues_.queue_of(from, to);
+    if (queue == Transit::kForbidden) return false;
     last_from_ = from;
     last_to_ = to;
     change_count(from, -1);
-    const int queue = queues_.queue_of(from, to);
-    if (queue == TransitQueues::kNoQueue)
+    if (queue == Transit::kNoQueue)
       change_count(to, +1);
     else
       queues_.depart(queue, t_);
     refresh_rates();
     ++switches_;
     assert(conserved());
+    return true;
   }
 
   // The last strategy with a positive weight, and the cumulative weight before it.
@@ -210,7 +214,7 @@ class ExactEngine {
 
   Payoffs payoffs_;
   Rates rates_;
-  TransitQueues queues_;
+  Transit queues_;
   Engine* rng_;
   Counts counts_;
   Index n_;
@@ -227,6 +231,21 @@ class ExactEngine {
   Index last_from_ = -1;
   Index last_to_ = -1;
 };
+
+// Builds the engine with the transit store its delays need (random ones: the heap) and calls
+// f(engine).
+template <class P, class R, int Size = -1, class F>
+decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays,
+                                const CountVector& initial, double lambda, Engine& rng, F&& f) {
+  if (!delays.all_fixed()) {
+    ExactEngine<P, R, Size, RandomTransit> engine(std::move(payoffs), std::move(rates), delays,
+                                                  initial, lambda, rng);
+    return f(engine);
+  }
+  ExactEngine<P, R, Size> engine(std::move(payoffs), std::move(rates), delays, initial, lambda,
+                                 rng);
+  return f(engine);
+}
 
 // Several populations: UniformBlockRates when they all use one kind of protocol (fixed sizes
 // for two populations of three strategies, the common classes case), else BlockRates.
@@ -255,22 +274,19 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
                 layout.block(q).size);
           if (two_by_three) {
             using R = UniformBlockRates<Kernel, 3>;
-            ExactEngine<P, R, 6> engine(payoffs, R(layout, std::move(kernels), lambda), delays,
-                                        initial, 1.0, rng);
-            return f(engine);
+            return run_exact_engine<P, R, 6>(payoffs, R(layout, std::move(kernels), lambda), delays,
+                                             initial, 1.0, rng, f);
           }
           using R = UniformBlockRates<Kernel>;
-          ExactEngine<P, R> engine(payoffs, R(layout, std::move(kernels), lambda), delays, initial,
-                                   1.0, rng);
-          return f(engine);
+          return run_exact_engine<P, R>(payoffs, R(layout, std::move(kernels), lambda), delays,
+                                        initial, 1.0, rng, f);
         }
         std::vector<AnyKernel> kernels;
         for (int q = 0; q < layout.populations(); ++q)
           kernels.emplace_back(problem.populations[static_cast<std::size_t>(q)].protocol,
                                layout.block(q).size);
-        ExactEngine<P, BlockRates> engine(payoffs, BlockRates(layout, std::move(kernels), lambda),
-                                          delays, initial, 1.0, rng);
-        return f(engine);
+        return run_exact_engine<P, BlockRates>(
+            payoffs, BlockRates(layout, std::move(kernels), lambda), delays, initial, 1.0, rng, f);
       },
       game.model(), problem.populations.front().protocol.model());
 }
@@ -292,12 +308,9 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
         auto rates = make_rate_kernel(protocol, game.size());
         using P = decltype(payoffs);
         using R = decltype(rates);
-        if (game.size() == 3) {
-          ExactEngine<P, R, 3> engine(payoffs, rates, delays, initial, lambda.front(), rng);
-          return f(engine);
-        }
-        ExactEngine<P, R> engine(payoffs, rates, delays, initial, lambda.front(), rng);
-        return f(engine);
+        if (game.size() == 3)
+          return run_exact_engine<P, R, 3>(payoffs, rates, delays, initial, lambda.front(), rng, f);
+        return run_exact_engine<P, R>(payoffs, rates, delays, initial, lambda.front(), rng, f);
       },
       game.model(), problem.populations.front().protocol.model());
 }

@@ -15,6 +15,14 @@
 // the mean field's y_ji(t) = integral_{t - d}^{t} phi_ji. With m = 0 (0 < d < tau) the share
 // 1 - f rejoins at the end of its own step. A pair needs m + 1 slots (f = 0) or m + 2 (f > 0):
 // offsets 0 .. m + 1 from the current step, so memory is O(n^2 d_max / tau) counts.
+//
+// Random transit times T (a law that is not fixed) generalise the split: a departure of step k
+// arrives in step k + m when m <= U + T / tau < m + 1, U uniform on [0, 1) (its place in the
+// step), which has probability p_m = A_m - A_{m-1}, A_m the average of T's distribution function
+// over [m tau, (m + 1) tau] (A_{-1} = 0). Each pair's departures of a step are split over the
+// offsets by a multinomial of these p_m (conditional binomials); for a fixed delay it is the
+// two-slot split above. An unbounded law is cut at its 1 - 1e-9 quantile, the mass beyond
+// arriving in the last slot, so every agent arrives (counts stay exact).
 #pragma once
 
 #include <cassert>
@@ -67,8 +75,9 @@ class TransitBuckets {
  private:
   struct Ring {
     Index to;
-    std::uint64_t whole;  // m: whole steps of the delay
-    double fraction;      // f: the share of a step's departures that waits m + 1 steps
+    std::uint64_t whole;        // m: whole steps of the delay
+    double fraction;            // f: the share of a step's departures that waits m + 1 steps
+    std::vector<double> split;  // random law: p_m of waiting m steps, m = 0 .. length - 1
     std::uint64_t length;
     std::size_t offset;  // of slot 0 in slots_
     Count in_transit = 0;

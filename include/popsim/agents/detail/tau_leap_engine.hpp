@@ -37,6 +37,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -78,7 +79,13 @@ class TauLeapEngine {
         layout_(std::move(layout)),
         lambda_(lambda),
         tau_(tau),
-        scheme_(scheme) {}
+        scheme_(scheme) {
+    // The forbidden moves within a population (the protocols already give 0 across them).
+    for (Index j = 0; j < n_; ++j)
+      for (Index i = 0; i < n_; ++i)
+        if (i != j && !delays.allowed(j, i) && layout_.population_of(j) == layout_.population_of(i))
+          forbidden_.emplace_back(j, i);
+  }
 
   AgentEvent advance(Time limit) {
     // Limits are k tau up to rounding; the cap keeps a far-away limit from overflowing.
@@ -184,6 +191,7 @@ class TauLeapEngine {
   void evaluate_rates() {
     game_.payoff(x_, p_);
     protocol_.switch_probabilities(x_, p_, rho_);
+    for (const auto& [j, i] : forbidden_) rho_(j, i) = 0.0;  // the agent stays instead
     if (!p_.allFinite() || !rho_.allFinite() ||
         !std::all_of(lambda_.begin(), lambda_.end(), [](double l) { return std::isfinite(l); }))
       throw RuntimeFailure("agent simulation (tau-leap): the switch rates are not finite at t = " +
@@ -227,6 +235,7 @@ class TauLeapEngine {
   Count population_;
   Vector x_, p_;  // the state the rates are evaluated at, and its payoffs
   Matrix rho_;    // rho_(j, i): switch probability j -> i at p_
+  std::vector<std::pair<Index, Index>> forbidden_;  // moves j -> i whose rho_ is set to 0
   Layout layout_;
   std::vector<double> lambda_;  // per population
   std::vector<double> half_ =

@@ -11,6 +11,7 @@
 
 #include "popsim/agents/detail/arrival_queue.hpp"
 #include "popsim/agents/detail/earliest_front.hpp"
+#include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
 
@@ -20,9 +21,14 @@ class TransitQueues {
  public:
   // One queue per ordered pair (j, i), j != i, with d(j, i) > 0.
   explicit TransitQueues(const Delays& delays);
+  // The interface of RandomTransit's (fixed delays draw nothing).
+  TransitQueues(const Delays& delays, Engine& /*rng*/) : TransitQueues(delays) {}
 
   static constexpr int kNoQueue = -1;
-  // The queue of switches j -> i, or kNoQueue when d(j, i) == 0 (the agent joins at once).
+  // A forbidden move (no road from j to i): the protocol's switch is not made, the agent stays.
+  static constexpr int kForbidden = -2;
+  // The queue of switches j -> i, kNoQueue when d(j, i) == 0 (the agent joins at once), or
+  // kForbidden.
   int queue_of(Index from, Index to) const { return queue_of_[from * n_ + to]; }
   Index from(int queue) const { return from_[queue]; }
   Index to(int queue) const { return to_[queue]; }

@@ -28,7 +28,8 @@ struct HistoryPoint {
   double theta = 0.0;
 };
 
-// The fluxes of one step for every delayed pair (arrays of length pairs.delayed()), pair k's
+// The fluxes of one step for every pair in the history (arrays of at least
+// pairs.in_history() entries: the fixed and the quadrature pairs), pair k's
 // multiplied by rate[k] (the revision rate in force during the step for the population it
 // belongs to).
 struct StepFluxes {
@@ -53,6 +54,9 @@ class FluxHistory {
   void rates(Index group, HistoryPoint at, double* out) const;
   // Mass of group g's pairs that departed between `from` and `to`; writes out[k] likewise.
   void delivered(Index group, HistoryPoint from, HistoryPoint to, double* out) const;
+  // The same for one pair (a quadrature pair's node).
+  double rate(Index pair, HistoryPoint at) const;
+  double delivered(Index pair, HistoryPoint from, HistoryPoint to) const;
   // Lets the steps before `step` go (every reader has passed them).
   void forget_before(Index step);
 

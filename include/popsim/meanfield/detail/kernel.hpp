@@ -67,6 +67,11 @@ class Kernel {
 
   Time step_from(Time t0, Time planned, Index& kink);
   void read_arrival_rates(Time t0, Time mid, Time t1);
+  // The chains' arrival rates (k/d) z_k at chain state z, into r; and dz/dt at evaluation e.
+  void chain_arrivals(const Vector& z, Vector& r) const;
+  void chain_slope(const Vector& z, const FluxEvaluation& e, Vector& dz) const;
+  // The chains' Runge-Kutta stages, alongside attempt's: the stage state for stage s (1-4).
+  void chain_stage(int s, double h, const FluxEvaluation& e);
   void attempt(Time t0, Time t1);
   void stage(const Vector& slope, double fraction, double h, FluxEvaluation& e, Time t);
   Crossing earliest_crossing(Time t0, Time t1);
@@ -113,6 +118,9 @@ class Kernel {
   double band_ = 0.0;
   std::vector<int> sign_;  // per function, the last sign outside the band
   std::vector<HistoryPoint> cursor_, target_;
+  std::vector<HistoryPoint> reader_cursor_, reader_target_;  // per quadrature node
+  Vector z_, z_stage_, z_new_, kz1_, kz2_, kz3_, kz4_;       // the chains' stages
+  Vector r3_, r_end_;  // with chains: stage 3's and the step end's arrival rates
   std::vector<Time> last_kink_;
 };
 

@@ -29,8 +29,8 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
       sink_(sink),
       history_(setup.pairs, setup.tol.snap),
       // Steps never exceed the smallest delay: every arrival then reads a completed step.
-      planner_(std::min(options.step, setup.pairs.min_delay()), options.output_step,
-               options.horizon, setup.tol.merge),
+      planner_(std::min(options.step, setup.pairs.max_step()), options.output_step, options.horizon,
+               setup.tol.merge),
       x_(x0) {
   for (int q = 0; q < rates.populations(); ++q) lambda_.push_back(rates.lambda(q));
   transit_.resize(lambda_.size());
@@ -47,6 +47,14 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
   last_kink_.assign(setup.switches.size(), -std::numeric_limits<Time>::infinity());
   cursor_.assign(static_cast<std::size_t>(pairs_.groups()), HistoryPoint{});
   target_ = cursor_;
+  reader_cursor_.assign(pairs_.readers().size(), HistoryPoint{});
+  reader_target_ = reader_cursor_;
+  for (Vector* z : {&z_, &z_stage_, &z_new_, &kz1_, &kz2_, &kz3_, &kz4_})
+    z->setZero(pairs_.chain_stages());
+  if (!pairs_.chains().empty()) {
+    r3_.setZero(delayed);
+    r_end_.setZero(delayed);
+  }
 }
 
 template <class GameT, class ProtocolT>
@@ -115,6 +123,43 @@ void Kernel<GameT, ProtocolT>::read_arrival_rates(Time t0, Time mid, Time t1) {
     history_.rates(g, p2, r2_.data());
     history_.rates(g, target_[gi], r4_.data());
   }
+  // Quadrature pairs: the weighted sum over their nodes' lags.
+  for (Index k = pairs_.grouped(); k < pairs_.in_history(); ++k) r1_[k] = r2_[k] = r4_[k] = 0.0;
+  for (std::size_t m = 0; m < pairs_.readers().size(); ++m) {
+    const TransitReader& node = pairs_.readers()[m];
+    const HistoryPoint p1 = history_.locate(t0 - node.lag, Side::right, reader_cursor_[m]);
+    const HistoryPoint p2 = history_.locate(mid - node.lag, Side::right, p1);
+    reader_target_[m] = history_.locate(t1 - node.lag, Side::left, p2);
+    r1_[node.pair] += node.weight * history_.rate(node.pair, p1);
+    r2_[node.pair] += node.weight * history_.rate(node.pair, p2);
+    r4_[node.pair] += node.weight * history_.rate(node.pair, reader_target_[m]);
+  }
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::chain_arrivals(const Vector& z, Vector& r) const {
+  for (const TransitChain& c : pairs_.chains()) r[c.pair] = c.rate * z[c.first + c.stages - 1];
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::chain_slope(const Vector& z, const FluxEvaluation& e,
+                                           Vector& dz) const {
+  for (const TransitChain& c : pairs_.chains()) {
+    dz[c.first] = pair_rate_[c.pair] * e.q[c.pair] - c.rate * z[c.first];
+    for (Index s = c.first + 1; s < c.first + c.stages; ++s) dz[s] = c.rate * (z[s - 1] - z[s]);
+  }
+}
+
+// Stage s of the chains: before the field's stage s (s = 1: z itself; 2, 3: z + h/2 k_{s-1};
+// 4: z + h k_3), sets that stage's arrival rates; after it (e = the stage's evaluation), the
+// stage's slope k_s.
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::chain_stage(int s, double h, const FluxEvaluation& e) {
+  Vector* slope[] = {&kz1_, &kz2_, &kz3_, &kz4_};
+  chain_slope(z_stage_, e, *slope[s - 1]);
+  if (s == 4) return;
+  z_stage_ = z_ + (s == 3 ? h : 0.5 * h) * *slope[s - 1];
+  chain_arrivals(z_stage_, s == 1 ? r2_ : s == 2 ? r3_ : r4_);
 }
 
 // One RK4 step [t0, t1] from the current state, not yet committed: fills x_new_, mass_,
@@ -126,14 +171,29 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   read_arrival_rates(t0, mid, t1);
   const double* r1 = r1_.data();
   const double* r2 = r2_.data();
+  const double* r3 = r2;  // the history gives stages 2 and 3 the same rates; chains do not
   const double* r4 = r4_.data();
+  const bool chains = !pairs_.chains().empty();
+  if (chains) {
+    r3_ = r2_;
+    r3 = r3_.data();
+    z_stage_ = z_;
+    chain_arrivals(z_, r1_);
+  }
   field_.derivative(cur_, pair_rate_, r1, k1_);
+  if (chains) chain_stage(1, h, cur_);
   stage(k1_, 0.5, h, s2_, mid);
   field_.derivative(s2_, pair_rate_, r2, k2_);
+  if (chains) chain_stage(2, h, s2_);
   stage(k2_, 0.5, h, s3_, mid);
-  field_.derivative(s3_, pair_rate_, r2, k3_);
+  field_.derivative(s3_, pair_rate_, r3, k3_);
+  if (chains) chain_stage(3, h, s3_);
   stage(k3_, 1.0, h, s4_, t1);
   field_.derivative(s4_, pair_rate_, r4, k4_);
+  if (chains) {
+    chain_stage(4, h, s4_);
+    z_new_ = z_ + (h / 6.0) * (kz1_ + 2.0 * (kz2_ + kz3_) + kz4_);
+  }
 
   for (Index k = 0; k < pairs_.size(); ++k) {
     const double w = pair_rate_[k] * h / 6.0;
@@ -143,6 +203,16 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
     const auto gi = static_cast<std::size_t>(g);
     history_.delivered(g, cursor_[gi], target_[gi], arrived_.data());
   }
+  for (Index k = pairs_.grouped(); k < pairs_.in_history(); ++k) arrived_[k] = 0.0;
+  for (std::size_t m = 0; m < pairs_.readers().size(); ++m) {
+    const TransitReader& node = pairs_.readers()[m];
+    arrived_[node.pair] +=
+        node.weight * history_.delivered(node.pair, reader_cursor_[m], reader_target_[m]);
+  }
+  // A chain delivers what its last stage's outflow integrates to, by the same quadrature as the
+  // stages' update: the chain's mass changes by exactly departed minus arrived.
+  for (const TransitChain& c : pairs_.chains())
+    arrived_[c.pair] = (h / 6.0) * (r1[c.pair] + 2.0 * (r2[c.pair] + r3[c.pair]) + r4[c.pair]);
   // The update moves exactly the departed and the delivered masses.
   x_new_ = x_;
   const Index delayed = pairs_.delayed();
@@ -153,6 +223,11 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   }
   end_.x = x_new_;
   field_.evaluate(end_, t1);
+  if (chains) {
+    r_end_ = r4_;
+    chain_arrivals(z_new_, r_end_);
+    r4 = r_end_.data();
+  }
   field_.derivative(end_, pair_rate_, r4, k_end_);
   if (!interior_) return;
   // The dense output at theta = 1/3 and 2/3: the history profile's interior nodes, and extra
@@ -285,8 +360,9 @@ double Kernel<GameT, ProtocolT>::crossing_theta(Index m, double lo, double g_lo,
 
 template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
-  if (pairs_.delayed() > 0) store_history(t0, t1);
+  if (pairs_.in_history() > 0) store_history(t0, t1);
   for (std::size_t g = 0; g < cursor_.size(); ++g) cursor_[g] = target_[g];
+  reader_cursor_ = reader_target_;
   // Compensated (Kahan) update: y is a running balance of many small masses, and a transit
   // that has emptied should read 0, not the rounding residue of everything that went through.
   for (Index k = 0; k < pairs_.delayed(); ++k) {
@@ -294,6 +370,14 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
     const double sum = y_[k] + change;
     y_carry_[k] = (sum - y_[k]) - change;
     y_[k] = sum;
+  }
+  // A chain's transit is its stages' mass.
+  if (!pairs_.chains().empty()) {
+    z_ = z_new_;
+    for (const TransitChain& c : pairs_.chains()) {
+      y_[c.pair] = z_.segment(c.first, c.stages).sum();
+      y_carry_[c.pair] = 0.0;
+    }
   }
   x_ = x_new_;
   std::swap(cur_, end_);
@@ -304,6 +388,8 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
   }
   Index oldest = history_.steps();
   for (const HistoryPoint& c : cursor_) oldest = std::min(oldest, std::max<Index>(c.step, 0));
+  for (const HistoryPoint& c : reader_cursor_)
+    oldest = std::min(oldest, std::max<Index>(c.step, 0));
   history_.forget_before(oldest);
   ++stats_.steps;
 }

@@ -1,7 +1,14 @@
 // The switches j -> i (j != i) of a delay matrix that are allowed (moves across populations are
-// not), ordered for the mean-field solver: pairs with a positive delay first, grouped by delay
-// (every group shares one history lookup per stage), then the pairs with zero delay, whose
-// departures arrive at once.
+// not), ordered for the mean-field solver:
+//   [0, grouped())          fixed delays, grouped by delay (a group shares one history lookup
+//                           per stage);
+//   [grouped(), in_history()) random delays by quadrature (transit_quadrature.hpp): the pair's
+//                           departures are kept in the history once and read at every node's
+//                           lag (readers());
+//   [in_history(), delayed()) exponential and Erlang delays by the linear chain trick: the
+//                           transit is k stages of extra state, z_1' = phi - (k/d) z_1,
+//                           z_m' = (k/d)(z_{m-1} - z_m), arrivals (k/d) z_k (chains());
+//   [delayed(), size())     zero delay: the departures arrive at once.
 #pragma once
 
 #include <vector>
@@ -14,27 +21,62 @@ namespace popsim {
 struct TransitPair {
   Index from;
   Index to;
-  double delay;
-  Index group;  // index into the distinct positive delays; -1 for zero delay
+  double delay;  // the mean transit time
+  Index group;   // index into the distinct fixed delays; -1 for the others
+};
+
+// One node of a quadrature pair: its departures at lag `lag`, in the proportion `weight`.
+struct TransitReader {
+  Index pair;
+  double lag;
+  double weight;
+};
+
+// A pair whose transit is `stages` exponential stages of rate `rate` = stages / mean; its
+// stages are z[first .. first + stages) of the solver's chain state.
+struct TransitChain {
+  Index pair;
+  int stages;
+  double rate;
+  Index first;
+};
+
+// How the random laws are discretised: the solver's step (the quadrature's cells scale with
+// it), and whether exponential and Erlang laws use the chain trick (else the quadrature, for
+// comparison).
+struct TransitPlan {
+  double step = 0.0;  // 0: every law must be fixed
+  bool chain_trick = true;
 };
 
 class TransitPairs {
  public:
-  explicit TransitPairs(const Delays& delays);
+  explicit TransitPairs(const Delays& delays, const TransitPlan& plan = {});
 
   Index strategies() const { return n_; }
   Index size() const { return static_cast<Index>(pairs_.size()); }
-  // Pairs [0, delayed()) have a positive delay; the rest arrive instantly.
-  Index delayed() const { return group_begin_.back(); }
+  Index grouped() const { return group_begin_.back(); }
+  Index in_history() const { return in_history_; }
+  // Pairs [0, delayed()) have a transit; the rest arrive instantly.
+  Index delayed() const { return delayed_; }
   Index groups() const { return static_cast<Index>(group_delay_.size()); }
   double group_delay(Index g) const { return group_delay_[static_cast<std::size_t>(g)]; }
   Index group_begin(Index g) const { return group_begin_[static_cast<std::size_t>(g)]; }
   Index group_end(Index g) const { return group_begin_[static_cast<std::size_t>(g) + 1]; }
   const TransitPair& operator[](Index k) const { return pairs_[static_cast<std::size_t>(k)]; }
+  const std::vector<TransitReader>& readers() const { return readers_; }
+  const std::vector<TransitChain>& chains() const { return chains_; }
+  Index chain_stages() const { return chain_stages_; }
   // Index of the pair j -> i; -1 when the move is not allowed.
   Index index(Index from, Index to) const;
-  // The smallest positive delay; +infinity when every delay is zero.
+  // The smallest positive fixed delay; +infinity when there is none.
   double min_delay() const;
+  // The longest step the solver may take: every arrival then reads a completed step (the
+  // shortest fixed delay or quadrature lag), and the chains' stages are resolved (h k / d <= 1,
+  // well inside the Runge-Kutta method's stability interval of 2.78).
+  double max_step() const;
+  // The longest time the history must reach back.
+  double longest_lag() const;
   const std::vector<double>& distinct_delays() const { return group_delay_; }
 
  private:
@@ -42,7 +84,11 @@ class TransitPairs {
   std::vector<TransitPair> pairs_;
   std::vector<double> group_delay_;  // ascending
   std::vector<Index> group_begin_;   // size groups() + 1
-  std::vector<Index> index_;         // n * n, -1 on the diagonal
+  Index in_history_ = 0, delayed_ = 0;
+  std::vector<TransitReader> readers_;
+  std::vector<TransitChain> chains_;
+  Index chain_stages_ = 0;
+  std::vector<Index> index_;  // n * n, -1 on the diagonal
 };
 
 }  // namespace popsim
