@@ -314,6 +314,12 @@ def make_probes(plan: Plan, build: Path) -> list:
     for k in TAU_LEAP_EXPONENTS:
         probes.append(benchmark_probe(f"tauleap/{k}", bench, f"BM_TauLeapFig1/{k}",
                                       plan.min_time, t))
+    for law in RANDOM_LAWS:
+        probes.append(benchmark_probe(f"law-exact/{law}", bench, f"BM_Fig1ExactLaw/{law}",
+                                      None, t))
+    for law in RANDOM_LAWS_MEANFIELD:
+        probes.append(benchmark_probe(f"law-meanfield/{law}", bench,
+                                      f"BM_MeanfieldFig1Law/{law}", plan.min_time, t))
     if has_mpi(build):
         probes += [ensemble_command_probe("mpi/1x2", popsim, 1, 2, t),
                    ensemble_command_probe("mpi/2x1", popsim, 2, 1, t)]
@@ -433,7 +439,36 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
         rows += mpi_rows()
     if python:
         rows += python_rows(plan, bench_time)
-    return rows + tau_leap_rows(bench_time)
+    return rows + tau_leap_rows(bench_time) + random_delay_rows(bench_time)
+
+
+# BM_Fig1ExactLaw/<law>: 0 fixed, 1 exponential, 2 Erlang k = 4, 3 lognormal cv 0.5.
+RANDOM_LAWS = (0, 1, 2, 3)
+RANDOM_LAWS_MEANFIELD = ("0/0", "2/0", "2/2")  # law / k: step 0.01 / 2^k
+LAW_NAMES = {0: "fixed", 1: "exponential", 2: "Erlang k = 4", 3: "lognormal cv 0.5",
+             "0/0": "fixed, step 0.01", "2/0": "Erlang k = 4, step 0.01",
+             "2/2": "Erlang k = 4, step 0.0025"}
+
+
+def random_delay_rows(bench_time) -> list:
+    section = "Random transit times, fig1 (the same means d = |i - j|), measured in one run"
+    rate = {law: (lambda v, law=law: v[f"law-exact/{law}"]["events_per_s"])
+            for law in RANDOM_LAWS}
+    rows = [Row(section, f"exact, N = 10^6, T = 10, {LAW_NAMES[law]}: events/s", "M/s", 1e6,
+                rate[law]) for law in RANDOM_LAWS]
+    for law, floor in ((1, 0.5), (2, 0.5), (3, 0.35)):
+        rows.append(Row(section, f"exact events/s, {LAW_NAMES[law]} over fixed", "x", 1.0,
+                        lambda v, law=law: rate[law](v) / rate[0](v),
+                        Target(">=", floor, f">= {floor}")))
+    for law in RANDOM_LAWS_MEANFIELD:
+        rows.append(Row(section, f"mean field, T = 100, {LAW_NAMES[law]}: time", "ms",
+                        1e-3, lambda v, law=law: bench_time(v[f"law-meanfield/{law}"])))
+        rows.append(Row(section, f"mean field, {LAW_NAMES[law]}: sup error against step 0.00125",
+                        "1", 1.0, lambda v, law=law: v[f"law-meanfield/{law}"]["error"]))
+    rows.append(Row(section, "mean field time at the same accuracy (1e-12), Erlang k = 4 over "
+                    "fixed", "x", 1.0, lambda v: bench_time(v["law-meanfield/2/2"])
+                    / bench_time(v["law-meanfield/0/0"]), Target("<=", 3.0, "<= 3")))
+    return rows
 
 
 TAU_LEAP_EXPONENTS = (6, 8, 9, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
