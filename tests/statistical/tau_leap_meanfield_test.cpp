@@ -109,20 +109,22 @@ TEST(TauLeapMeanField, TenToTheNineAgentsStayWithinOneThousandth) {
 }
 
 // Random transit times: the departures of a leap split over the discretised law (multinomial).
-// N = 10^12 at tau = 0.02 (midpoint) against the quadrature mean field, lognormal delays of cv
-// 0.5 and a uniform pair: within 1e-3, the bound of the fixed-delay case at N = 10^9.
+// N = 10^12 at tau = 0.02 (midpoint) against the quadrature mean field at its default step
+// (its own error, ~2e-5, is small next to the bound), lognormal delays of cv 0.5 and a uniform
+// pair: within 1e-3, the bound of the fixed-delay case at N = 10^9.
 TEST(TauLeapMeanField, RandomTransitTimesFollowTheMeanField) {
   Scenario s = fig1_tau_leap(1'000'000'000'000, 0.02, 0.1);
   s.populations[0].delays.law = TransitLaw::lognormal(0.5);
   s.populations[0].delays.pair_laws.push_back({2, 0, TransitLaw::uniform(0.5)});
+  const Trajectory meanfield = solve_meanfield(s).path;
   Engine rng = stream(3, 0);
-  const double error = sup_error(simulate_tau_leap(s, s.agents, rng).path, fine_meanfield(s));
+  const double error = sup_error(simulate_tau_leap(s, s.agents, rng).path, meanfield);
   ::testing::Test::RecordProperty("sup_error", std::to_string(error));
   EXPECT_LT(error, 1e-3);
   // The laws matter: fixed delays of the same means are farther off than that.
   Scenario fixed = s;
   fixed.populations[0].delays = Delays::abs_diff(3, 1.0);
-  EXPECT_GT(sup_error(solve_meanfield(fixed).path, fine_meanfield(s)), 1e-2);
+  EXPECT_GT(sup_error(solve_meanfield(fixed).path, meanfield), 1e-2);
 }
 
 }  // namespace
