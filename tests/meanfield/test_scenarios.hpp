@@ -23,7 +23,7 @@ inline Scenario in_code(std::string name, Game game, Protocol protocol, Matrix d
   s.source = "test";
   s.game = std::move(game);
   s.populations[0].protocol = std::move(protocol);
-  s.populations[0].delays = Delays{std::move(delays), {}};
+  s.populations[0].delays = Delays::matrix(std::move(delays));
   s.populations[0].x0 = std::move(x0);
   s.time.horizon = horizon;
   s.time.output_step = output_step;
