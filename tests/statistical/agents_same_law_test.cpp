@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../paper_scenarios.hpp"
+#include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "two_sample_ks.hpp"
 
@@ -83,6 +84,58 @@ TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
   s.name = "smith-power";
   s.populations[0].protocol = Protocol{SmithPower{0.08, 2.0}};  // rho_max = 0.1 on the paper's game
   expect_same_law(s, {5, 15, 30, 60}, 3000);
+}
+
+// Many strategies on games whose count changes move few payoffs: the exact simulator takes
+// its incremental rates (GainTreeRates, O(log n) per event), the reference does not.
+Scenario cyclic48(const std::string& name, Protocol protocol) {
+  const Index n = 48;
+  Matrix A = Matrix::Zero(n, n);
+  for (Index i = 0; i < n; ++i) {
+    A(i, (i + 1) % n) = -1.0;
+    A(i, (i + n - 1) % n) = 2.0;
+  }
+  Scenario s = testing::paper_fig1(60, 20.0);
+  s.name = name;
+  s.game = Game::matrix(A, Vector::Zero(n));
+  s.populations[0].protocol = std::move(protocol);
+  s.populations[0].delays = Delays::abs_diff(n, 0.25);
+  s.populations[0].delays.d(3, 4) = 0.0;  // 4 -> 5 joins at once
+  s.populations[0].x0 = Vector::Zero(n);
+  for (Index i = 0; i < n; ++i)
+    s.populations[0].x0[i] = 1.0 + 0.8 * std::sin(1.7 * static_cast<double>(i));
+  s.populations[0].x0 /= s.populations[0].x0.sum();
+  EXPECT_TRUE(exact_detail::moves_few_payoffs(std::get<LinearGame>(s.game.model())));
+  return s;
+}
+
+// rho at the admissible bounds' order: 1 / 48 for Smith (a row sum reaches n at a vertex),
+// 1 / 3 for pairwise (x-weighted gains at most 3).
+TEST(AgentsSameLaw, SmithOn48StrategiesIncremental) {
+  expect_same_law(cyclic48("smith-48", Protocol{Smith{0.02}}), {20, 80, 200}, 3000);
+}
+
+TEST(AgentsSameLaw, PairwiseOn48StrategiesIncremental) {
+  expect_same_law(cyclic48("pairwise-48", Protocol{Pairwise{0.3}}), {20, 80, 200}, 3000);
+}
+
+TEST(AgentsSameLaw, SmithOnA48TaskCongestionGameIncremental) {
+  const Index n = 48;
+  Scenario s = testing::paper_fig1(60, 20.0);
+  s.name = "congestion-48";
+  Vector alpha(n), beta(n);
+  for (Index i = 0; i < n; ++i) {
+    alpha[i] = 0.01 * static_cast<double>(i);
+    beta[i] = 1.0 + 0.2 * static_cast<double>(i % 3);
+  }
+  s.game = Game::congestion(alpha, beta, 2.0);
+  s.populations[0].protocol = Protocol{Smith{0.01}};  // gaps up to 1.87, 47 of them
+  s.populations[0].delays = Delays::abs_diff(n, 0.1);
+  s.populations[0].x0 = Vector::Zero(n);
+  s.populations[0].x0[0] = 0.7;
+  s.populations[0].x0[n - 1] = 0.3;
+  EXPECT_TRUE(exact_detail::moves_few_payoffs(std::get<CongestionGame>(s.game.model())));
+  expect_same_law(s, {20, 80, 200}, 3000);
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 // per switch and none per arrival. Null revisions never need to be simulated.
 //
 // Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) for
-// the next arrival; no allocation once the transit storage has grown to its peak.
+// the next arrival; no allocation once the transit storage has grown to its peak. Rates with
+// kIncremental (GainTreeRates: Smith and pairwise on games whose count changes move few
+// payoffs) instead update a tree per changed payoff and draw the pair from it: O(log n).
 #pragma once
 
 #include <algorithm>
@@ -19,12 +21,14 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "popsim/agents/detail/block_rates.hpp"
 #include "popsim/agents/detail/event.hpp"
+#include "popsim/agents/detail/gain_tree_rates.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
@@ -101,6 +105,7 @@ class ExactEngine {
   void resync() {
     for (Index k = 0; k < n(); ++k) shares_[k] = share_of(k);
     payoffs_.reset(n(), counts_.data());
+    if constexpr (kIncremental) rates_.rebuild(counts_, shares_, payoffs_.p());
     refresh_rates();
     if (!std::isfinite(total_weight_) || !std::isfinite(rates_.scale()))
       throw RuntimeFailure("agent simulation: the switch rates are not finite at t = " +
@@ -126,6 +131,7 @@ class ExactEngine {
 
  private:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  static constexpr bool kIncremental = requires { Rates::kIncremental; };
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
@@ -143,10 +149,25 @@ class ExactEngine {
   void change_count(Index k, int delta) {
     counts_[k] += delta;
     if constexpr (Rates::kUsesShares) shares_[k] = share_of(k);
-    payoffs_.change(n(), k, counts_[k], delta);
+    if constexpr (kIncremental) {
+      payoffs_.change(n(), k, counts_[k], delta,
+                      [this](Index i) { rates_.payoff_changed(i, payoffs_.p()[i]); });
+      rates_.count_changed(k, counts_[k], shares_[k]);
+    } else {
+      payoffs_.change(n(), k, counts_[k], delta);
+    }
   }
 
   void refresh_rates() {
+    if constexpr (kIncremental) {
+      rates_.commit();
+      total_weight_ = rates_.total();
+    } else {
+      recompute_weights();
+    }
+  }
+
+  void recompute_weights() {
     rates_.compute(n(), shares_, payoffs_.p(), r_.data());
     double total = 0.0;
     for (Index i = 0; i < n(); ++i) {
@@ -170,6 +191,19 @@ class ExactEngine {
   // about half the time.
   void switch_one() {
     const double u = uniform01(*rng_) * total_weight_;
+    if constexpr (kIncremental) {
+      const auto [from, to] = rates_.sample(u);
+      move(from, to);
+    } else {
+      double within = 0.0;
+      const Index from = switching_strategy(u, within);
+      move(from, rates_.destination(n(), from, within, shares_, payoffs_.p()));
+    }
+  }
+
+  // The strategy whose cumulative weight u falls in; `within`: u's place in its weight, per
+  // agent (in [0, r_from)).
+  Index switching_strategy(double u, double& within) const {
     Index from = 0;
     double below = 0.0, cumulative = 0.0;  // below: the cumulative weight before `from`
     for (Index i = 0; i + 1 < n(); ++i) {
@@ -181,9 +215,12 @@ class ExactEngine {
     // Zero weights are skipped by construction; only rounding (u at the total) can land past
     // the last positive weight, and then that one is taken.
     if (!(weight_[from] > 0.0)) from = last_positive_weight(below);
-    const double within =
-        std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
-    const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
+    within = std::clamp(u - below, 0.0, weight_[from]) / static_cast<double>(counts_[from]);
+    return from;
+  }
+
+  // An agent of `from` switches to `to`: it joins at once or enters transit.
+  void move(Index from, Index to) {
     assert(to != from);  // a positive weight always has a destination other than itself
     last_from_ = from;
     last_to_ = to;
@@ -275,6 +312,39 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
       game.model(), problem.populations.front().protocol.model());
 }
 
+namespace exact_detail {
+
+// Games and protocols with incremental rates (GainTreeRates).
+template <class Game, class Protocol>
+inline constexpr bool kHasGainTree =
+    (std::is_same_v<Game, LinearGame> ||
+     std::is_same_v<Game, CongestionGame>)&&(std::is_same_v<Protocol, Smith> ||
+                                             std::is_same_v<Protocol, Pairwise>);
+
+// From this many strategies the incremental rates beat recomputing all weights per event
+// (BM_ExactEvent, cyclic RPS: 1.6-2x slower at n = 10, ~1.1x slower at 30, 1.5-2x faster at
+// 100; bench/RESULTS.md).
+inline constexpr Index kGainTreeMinimum = 48;
+
+// Whether to take the incremental rates: many strategies, and a count change moves few
+// payoffs (a quarter of them at most: each costs O(log n) tree updates).
+inline bool moves_few_payoffs(const LinearGame& game) {
+  const Index n = game.size();
+  return n >= kGainTreeMinimum && 4 * SparseLinearPayoffs::max_column_entries(game) <= n;
+}
+inline bool moves_few_payoffs(const CongestionGame& game) {
+  return game.size() >= kGainTreeMinimum;
+}
+
+inline SparseLinearPayoffs incremental_payoffs(const LinearGame& game, Count population) {
+  return {game, population};
+}
+inline CongestionPayoffs incremental_payoffs(const CongestionGame& game, Count population) {
+  return {game, population};
+}
+
+}  // namespace exact_detail
+
 // Builds the engine for the problem's game and protocols (the one std::visit; three strategies
 // of one population, the paper's case, get a fixed-size engine; several populations run their
 // kernels block by block: BlockRates) with the populations' rates `lambda`, and calls
@@ -292,6 +362,16 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
         auto rates = make_rate_kernel(protocol, game.size());
         using P = decltype(payoffs);
         using R = decltype(rates);
+        if constexpr (exact_detail::kHasGainTree<std::decay_t<decltype(g)>,
+                                                 std::decay_t<decltype(protocol)>>) {
+          if (exact_detail::moves_few_payoffs(g)) {
+            auto sparse = exact_detail::incremental_payoffs(g, initial.sum());
+            auto tree = make_gain_tree_rates(protocol, game.size());
+            ExactEngine<decltype(sparse), decltype(tree)> engine(sparse, tree, delays, initial,
+                                                                 lambda.front(), rng);
+            return f(engine);
+          }
+        }
         if (game.size() == 3) {
           ExactEngine<P, R, 3> engine(payoffs, rates, delays, initial, lambda.front(), rng);
           return f(engine);

@@ -5,7 +5,9 @@
 // rounding never accumulates.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "popsim/core/types.hpp"
@@ -56,6 +58,52 @@ class LinearPayoffs : public PayoffsFromCounts<LinearGame> {
   Matrix column_step_;  // A / N: the payoff change when one agent joins strategy k
 };
 
+// A linear game whose columns are mostly zero (a cyclic game, local interaction): a count
+// change moves only the payoffs of its column's nonzero rows, each by the same step as
+// LinearPayoffs, and reports each one to `changed` (for the incremental rates, GainTreeRates).
+class SparseLinearPayoffs : public PayoffsFromCounts<LinearGame> {
+ public:
+  SparseLinearPayoffs(const LinearGame& game, Count population)
+      : PayoffsFromCounts(game, population) {
+    const Matrix step = game.A / population_;
+    start_.push_back(0);
+    for (Index k = 0; k < step.cols(); ++k) {
+      for (Index i = 0; i < step.rows(); ++i) {
+        if (step(i, k) == 0.0) continue;
+        row_.push_back(i);
+        step_.push_back(step(i, k));
+      }
+      start_.push_back(row_.size());
+    }
+  }
+
+  // The most nonzero entries in a column of A: the payoffs one count change moves.
+  static Index max_column_entries(const LinearGame& game) {
+    Index most = 0;
+    for (Index k = 0; k < game.A.cols(); ++k)
+      most = std::max(most, static_cast<Index>((game.A.col(k).array() != 0.0).count()));
+    return most;
+  }
+
+  template <class Changed>
+  void change(Index /*n*/, Index k, Count /*count*/, int delta, Changed&& changed) {
+    const auto column = static_cast<std::size_t>(k);
+    for (std::size_t e = start_[column]; e < start_[column + 1]; ++e) {
+      const Index i = row_[e];
+      if (delta > 0)
+        p_[i] += step_[e];
+      else
+        p_[i] -= step_[e];
+      changed(i);
+    }
+  }
+
+ private:
+  std::vector<std::size_t> start_;  // column k's entries: [start_[k], start_[k + 1])
+  std::vector<Index> row_;
+  std::vector<double> step_;  // A(row, k) / N
+};
+
 // p_i depends on the load of its resource only: O(1) per event with one population (resource
 // i is strategy i), O(strategies sharing the resource) when populations share tasks.
 class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
@@ -74,14 +122,23 @@ class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
     for (Index i = 0; i < n; ++i) resource_count_[game_.resource_of(i)] += counts[i];
   }
 
-  void change(Index /*n*/, Index k, Count count, int delta) {
+  void change(Index n, Index k, Count count, int delta) {
+    change(n, k, count, delta, [](Index) {});
+  }
+  // The same, reporting each payoff that changed to `changed`.
+  template <class Changed>
+  void change(Index /*n*/, Index k, Count count, int delta, Changed&& changed) {
     if (game_.resource.empty()) {
       p_[k] = payoff(k, count);
+      changed(k);
       return;
     }
     const Index r = game_.resource_of(k);
     resource_count_[r] += delta;
-    for (Index i : on_resource_[static_cast<std::size_t>(r)]) p_[i] = payoff(i, resource_count_[r]);
+    for (Index i : on_resource_[static_cast<std::size_t>(r)]) {
+      p_[i] = payoff(i, resource_count_[r]);
+      changed(i);
+    }
   }
 
  private:
