@@ -56,6 +56,12 @@ endif()
 # only what it uses: PUBLIC where its public headers need it, PRIVATE otherwise. The include
 # order between layers is checked by the ctest `layers` (tools/check_layers.py).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the layers also go into the Python module
+# Binaries find their shared libraries through the system's paths, or through the link
+# directories outside them (an MPI in its own prefix), written in as they are. CMake's own
+# build RPATH ends in an empty entry, which the loader reads as the working directory: at every
+# start of an MPI build it tried about 200 paths there (tls/, haswell/, ... for each library).
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 function(popsim_layer name)
   cmake_parse_arguments(LAYER "" "" "PUBLIC;PRIVATE;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/popsim/${name}/*.cpp)

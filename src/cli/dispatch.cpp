@@ -10,6 +10,7 @@
 #include <exception>
 
 #include "command.hpp"
+#include "popsim/core/durable_writes.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/core/version.hpp"
@@ -48,6 +49,11 @@ int run_popsim(int argc, const char* const* argv) {
   app.add_option("--unset", global.unsets, "remove a key or section of the scenario (repeatable)")
       ->type_name("KEY");
   app.add_flag("--quiet", global.quiet, "print nothing but errors");
+  bool no_sync = false;  // outputs renamed into place without an fsync first
+  app.add_flag("--no-sync", no_sync,
+               "write outputs without flushing each to the disk first (fsync, 1-30 ms a file): "
+               "still whole or absent if popsim is killed, but a crash of the machine within "
+               "seconds may lose them");
   app.add_flag("--force", global.force,
                "allow up to 10^8 output rows (time.horizon / time.output_step; default limit "
                "10^6), and runs whose estimated memory exceeds what is available");
@@ -86,6 +92,7 @@ int run_popsim(int argc, const char* const* argv) {
     return kBadInput;
   }
 
+  if (no_sync) set_durable_writes(false);  // for the rest of the process
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();

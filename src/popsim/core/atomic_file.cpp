@@ -3,12 +3,23 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <system_error>
 
+#include "popsim/core/durable_writes.hpp"
 #include "popsim/core/error.hpp"
 
 namespace popsim {
+namespace {
+
+std::atomic<bool> g_durable{true};
+
+}  // namespace
+
+void set_durable_writes(bool durable) {
+  g_durable.store(durable, std::memory_order_relaxed);
+}
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   std::error_code ec;
@@ -21,7 +32,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) throw RuntimeFailure(fmt::format("cannot write {}", temp.string()));
   const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+  const bool flushed = std::fflush(file) == 0 &&
+                       (!g_durable.load(std::memory_order_relaxed) || ::fsync(::fileno(file)) == 0);
   const bool closed = std::fclose(file) == 0;
   if (!(written && flushed && closed)) {
     std::filesystem::remove(temp, ec);
