@@ -22,20 +22,21 @@ namespace {
 
 const std::string kFig1 = std::string(POPSIM_SOURCE_DIR) + "/tools/scenarios/paper/fig1.toml";
 
-// fig1 with N = 10^4, or nullopt (and the benchmark skipped) when it cannot be loaded.
-std::optional<Scenario> fig1_or_skip(benchmark::State& state) {
+// fig1 with N agents (10^4 unless told), or nullopt (and the benchmark skipped) when it
+// cannot be loaded.
+std::optional<Scenario> fig1_or_skip(benchmark::State& state, const std::string& agents = "10000") {
   try {
-    return load_scenario(kFig1, {{"agents.N", "10000"}});
+    return load_scenario(kFig1, {{"agents.N", agents}});
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return std::nullopt;
   }
 }
 
-void BM_EnsembleFig1(benchmark::State& state) {
+// R replicates of fig1 with N agents on state.range(0) threads.
+void run_fig1_ensemble(benchmark::State& state, int replicates, const std::string& agents) {
   const int threads = static_cast<int>(state.range(0));
-  const int replicates = 64;
-  const std::optional<Scenario> loaded = fig1_or_skip(state);
+  const std::optional<Scenario> loaded = fig1_or_skip(state, agents);
   if (!loaded) return;
   const Scenario& scenario = *loaded;
   std::uint64_t events = 0;
@@ -49,13 +50,22 @@ void BM_EnsembleFig1(benchmark::State& state) {
   state.counters["events_per_s"] =
       benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_EnsembleFig1)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->UseRealTime()
-    ->Unit(benchmark::kSecond);
+// 1 and 2 threads, one run per repetition, wall clock.
+void thread_scaling(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->Iterations(1)->Repetitions(3)->UseRealTime()->Unit(benchmark::kSecond);
+}
+
+void BM_EnsembleFig1(benchmark::State& state) {
+  run_fig1_ensemble(state, 64, "10000");
+}
+BENCHMARK(BM_EnsembleFig1)->Apply(thread_scaling);
+
+// Fewer, longer replicates: R = 16 of fig1 with N = 2 x 10^5 (T = 30), the 2-thread speed-up
+// of issue 18 (target 1.9x): 8 replicates per thread, so an uneven split shows.
+void BM_EnsembleFig1Large(benchmark::State& state) {
+  run_fig1_ensemble(state, 16, "200000");
+}
+BENCHMARK(BM_EnsembleFig1Large)->Apply(thread_scaling);
 
 // The same run with each replicate's CPU time charged to the pool thread that ran it. On a
 // shared machine the wall time above also measures the neighbours; busy_max_s, the CPU time
@@ -88,13 +98,7 @@ void BM_EnsembleFig1Busy(benchmark::State& state) {
   state.counters["busy_max_s"] = *std::max_element(busy.begin(), busy.end()) / iterations;
   state.counters["busy_sum_s"] = std::accumulate(busy.begin(), busy.end(), 0.0) / iterations;
 }
-BENCHMARK(BM_EnsembleFig1Busy)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->UseRealTime()
-    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_EnsembleFig1Busy)->Apply(thread_scaling);
 
 // A synthetic 3-strategy path of `rows` rows.
 Trajectory synthetic_path(Engine& engine, Index rows) {

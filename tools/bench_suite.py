@@ -196,6 +196,34 @@ def ensemble_command_probe(key: str, popsim: Path, ranks: int, threads: int,
     return Probe(key, " ".join(base + ["--out", "TMP"]), run)
 
 
+def timed_runs(argv: list, runs: int, timeout_s: float) -> tuple:
+    """Wall and CPU seconds of each of `runs` runs of argv (TMP: a fresh empty folder), timed
+    from spawn to reap with a blocking wait (no polling, which would add its own latency)."""
+    walls, cpus = [], []
+    for _ in range(runs):
+        with tempfile.TemporaryDirectory(prefix="popsim-bench-") as folder:
+            words = [str(w).replace("TMP", folder) for w in argv]
+            start = time.perf_counter()
+            pid = os.posix_spawn(words[0], words, os.environ, file_actions=[
+                (os.POSIX_SPAWN_OPEN, 1, os.devnull, os.O_WRONLY, 0)])
+            _, status, usage = os.wait4(pid, 0)
+            walls.append(time.perf_counter() - start)
+            cpus.append(usage.ru_utime + usage.ru_stime)
+            if os.waitstatus_to_exitcode(status) != 0 or walls[-1] > timeout_s:
+                raise ProbeError(f"exit {os.waitstatus_to_exitcode(status)}: {' '.join(words)}")
+    return walls, cpus
+
+
+def process_probe(key: str, argv: list, timeout_s: float, runs: int = 31) -> Probe:
+    """A short command as a whole process, run `runs` times: the median wall and CPU time
+    (a start-up of milliseconds needs many runs; the median resists a neighbour's burst)."""
+    def run() -> dict:
+        walls, cpus = timed_runs(argv, runs, timeout_s)
+        return {"real_s": statistics.median(walls), "cpu_s": statistics.median(cpus),
+                "min_s": min(walls), "runs": runs}
+    return Probe(key, " ".join(map(str, argv)) + f"  (x{runs}, stdout to /dev/null)", run)
+
+
 def has_mpi(build: Path) -> bool:
     return cmake_cache(build).get("POPSIM_MPI", "OFF").upper() in ("ON", "1", "TRUE", "YES")
 
@@ -311,6 +339,13 @@ def make_probes(plan: Plan, build: Path) -> list:
     for count in (1, 2):
         probes.append(benchmark_probe(f"populations/{count}", bench,
                                       f"BM_ExactEventPopulations/{count}", plan.min_time, t))
+    for n in STRATEGY_COUNTS:
+        probes.append(benchmark_probe(f"strategies/{n}", bench, f"BM_ExactEvent/{n}",
+                                      plan.min_time, t))
+    for threads in (1, 2):
+        probes.append(benchmark_probe(f"ensemble-large/{threads}", bench,
+                                      f"BM_EnsembleFig1Large/{threads}", None, t))
+    probes += startup_probes(popsim, t)
     for k in TAU_LEAP_EXPONENTS:
         probes.append(benchmark_probe(f"tauleap/{k}", bench, f"BM_TauLeapFig1/{k}",
                                       plan.min_time, t))
@@ -329,6 +364,21 @@ def make_probes(plan: Plan, build: Path) -> list:
                                           agents),
                    python_probe("python/ensemble", build, ["ensemble", agents, replicates], t)]
     return probes
+
+
+STRATEGY_COUNTS = (3, 10, 30, 100)  # BM_ExactEvent/n: cyclic RPS of n strategies, Smith
+STRATEGY_TARGETS_NS = {10: 45.0, 30: 70.0, 100: 120.0}
+
+
+def startup_probes(popsim: Path, t: float) -> list:
+    fig1 = str(FIG1)
+    quiet = ["--quiet", "--out", "TMP"]
+    return [process_probe("process/true", ["/bin/true"], t),
+            process_probe("process/version", [popsim, "--version"], t),
+            process_probe("process/check", [popsim, "check", fig1, "--quiet"], t),
+            process_probe("process/meanfield", [popsim, "meanfield", fig1] + quiet, t),
+            process_probe("process/simulate", [popsim, "simulate", fig1, "--set", "agents.N=1000",
+                                               "--set", "time.horizon=10"] + quiet, t)]
 
 
 @dataclass
@@ -412,15 +462,8 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
                  lambda v: bench_time(v["meanfield/fig1"]), Target("<=", 5.0, "< 5 ms")),
              Row(section, "4-strategy game, delays on no grid", "ms", 1e-3,
                  lambda v: bench_time(v["meanfield/four"]))]
-    section = "Ensemble, fig1 N = 10^4, R = 64 replicates (wall clock)"
-    rows += [Row(section, "1 thread", "s", 1.0, lambda v: v["ensemble/1"]["real_s"]),
-             Row(section, "2 threads", "s", 1.0, lambda v: v["ensemble/2"]["real_s"]),
-             Row(section, "speed-up, 2 threads over 1", "x", 1.0,
-                 lambda v: v["ensemble/1"]["real_s"] / v["ensemble/2"]["real_s"],
-                 Target(">=", 1.8, ">= 1.8")),
-             Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
-                 "x", 1.0, lambda v: v["ensemble/2"]["process_cpu_s"]
-                 / v["ensemble/1"]["process_cpu_s"])]
+    rows += ensemble_rows("Ensemble, fig1 N = 10^4, R = 64 replicates (wall clock)", "ensemble",
+                          1.8)
     section = "Several populations: exact simulator, cost per event (cyclic RPS, n = 3 each)"
     rows += [Row(section, "P = 1 population of 3 strategies", "ns", 1e-9,
                  lambda v: bench_time(v["populations/1"])),
@@ -429,6 +472,9 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
              Row(section, "cost per event, P = 2 over P = 1", "x", 1.0,
                  lambda v: bench_time(v["populations/2"]) / bench_time(v["populations/1"]),
                  Target("<=", 1.3, "<= 1.3"))]
+    rows += strategy_rows(bench_time) + startup_rows()
+    rows += ensemble_rows("Ensemble, fig1 N = 2 x 10^5, R = 16 replicates (wall clock)",
+                          "ensemble-large", 1.9)
     if mpi:
         rows += mpi_rows()
     if python:
@@ -437,6 +483,45 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
 
 
 TAU_LEAP_EXPONENTS = (6, 8, 9, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
+
+
+def ensemble_rows(section: str, key: str, target: float) -> list:
+    """1 and 2 threads (probes KEY/1, KEY/2): wall times, speed-up, CPU-time ratio."""
+    one, two = f"{key}/1", f"{key}/2"
+    return [Row(section, "1 thread", "s", 1.0, lambda v: v[one]["real_s"]),
+            Row(section, "2 threads", "s", 1.0, lambda v: v[two]["real_s"]),
+            Row(section, "speed-up, 2 threads over 1", "x", 1.0,
+                lambda v: v[one]["real_s"] / v[two]["real_s"],
+                Target(">=", target, f">= {target:g}")),
+            Row(section, "process CPU time, 2 threads / 1 thread (1: no parallel overhead)",
+                "x", 1.0, lambda v: v[two]["process_cpu_s"] / v[one]["process_cpu_s"])]
+
+
+def strategy_rows(bench_time) -> list:
+    section = "Many strategies: exact simulator, cost per event (cyclic RPS, Smith, BM_ExactEvent)"
+    rows = []
+    for n in STRATEGY_COUNTS:
+        target = STRATEGY_TARGETS_NS.get(n)
+        rows.append(Row(section, f"n = {n}", "ns", 1e-9,
+                        lambda v, n=n: bench_time(v[f"strategies/{n}"]),
+                        Target("<=", target, f"<= {target:g} ns") if target else None))
+    return rows
+
+
+def startup_rows() -> list:
+    section = "Whole processes, fig1 (wall clock, median of 31 runs each)"
+    def wall(key):
+        return lambda v: v[key]["real_s"]
+    return [Row(section, "/bin/true", "ms", 1e-3, wall("process/true")),
+            Row(section, "popsim --version", "ms", 1e-3, wall("process/version")),
+            Row(section, "popsim --version less /bin/true", "ms", 1e-3,
+                lambda v: v["process/version"]["real_s"] - v["process/true"]["real_s"],
+                Target("<=", 1.5, "< 1.5 ms")),
+            Row(section, "popsim check fig1", "ms", 1e-3, wall("process/check")),
+            Row(section, "popsim meanfield fig1 (T = 30, files written)", "ms", 1e-3,
+                wall("process/meanfield"), Target("<=", 4.0, "< 4 ms")),
+            Row(section, "popsim simulate fig1, N = 10^3, T = 10 (files written)", "ms", 1e-3,
+                wall("process/simulate"))]
 
 
 def tau_leap_rows(bench_time) -> list:
@@ -562,7 +647,8 @@ def contention(repetitions: list) -> float | None:
     ratios = []
     for rep in repetitions:
         for key, r in rep.items():
-            if not isinstance(r, dict) or "ensemble" in key:  # the multi-threaded ones
+            # the multi-threaded ones, and the start-up probes (milliseconds, mostly waiting)
+            if not isinstance(r, dict) or "ensemble" in key or key.startswith("process/"):
                 continue
             wall = r.get("real_s", r.get("loop_wall_s"))
             if wall and r.get("cpu_s"):
@@ -660,6 +746,15 @@ bench/results.json for the exact commands):
   as a whole process (it also writes its files and checkpoint); memory: the growth of the peak
   resident size (VmHWM, reset before the call) over the size before it, against
   paths.nbytes = R T 2n 8 bytes.
+- many strategies: BM_ExactEvent/n (bench/agents_bench.cpp), one event of the exact simulator
+  on an n-strategy cyclic RPS (each column of A has two nonzero entries) with Smith at half its
+  admissible rho, N = 10^6, in steady state; n >= 48 takes the incremental rates (GainTree).
+- whole processes: each command run 31 times per repetition (spawn to reap, blocking wait,
+  stdout to /dev/null), the median; "less /bin/true" within the repetition. meanfield and
+  simulate write their files (two fsyncs each unless --no-sync) into a fresh folder on the
+  disk of /tmp.
+- ensemble R = 16: BM_EnsembleFig1Large/1 and /2 (16 replicates of fig1 with N = 2 x 10^5,
+  T = 30; median of its 3 internal repetitions per process), wall clock.
 - Status compares the median with the target; min and max show the spread."""
 
 
