@@ -335,7 +335,9 @@ class SweepResult:
 class BenchResult(_Summarized):
     """popsim.tune_bench(): every policy of the bench on every game. cases, one dict per game
     and policy (game, policy, meanfield and agents: the metrics; meanfield_path and
-    agents_path: t, distance, transit and lambda arrays; replicates_reached); rows, the rows of
+    agents_path: t, distance, transit and lambda arrays; replicates_reached; decisions and
+    decision_seconds, the predictive policy's own decisions in the mean field and their wall
+    time, 0 for the other policies; the fixed-oracle is a case of its own); rows, the rows of
     tune_bench.csv as dicts; markdown, tune_bench.md; curves_csv(), curves.csv."""
 
     COLUMNS = ("game", "policy", "mode", "reached", "t_reach", "transit_integral",

@@ -47,7 +47,7 @@ int run_tune_bench(const TuneBenchOptions& options, const GlobalOptions& global)
     throw InputError(InputLocation{"command line", 0, "--set"},
                      "tune-bench takes its settings from the bench file, not from --set");
   const auto start = std::chrono::steady_clock::now();
-  const BenchSpec spec = load_bench(options.bench);
+  BenchSpec spec = load_bench(options.bench);  // run_bench sets the fixed-oracle rates
   const ThreadCount threads = thread_count(options.threads, global.quiet);
   const std::filesystem::path dir = options.out
                                         ? std::filesystem::path(*options.out)

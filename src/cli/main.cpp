@@ -3,6 +3,7 @@
 #include <csignal>
 
 #include "command.hpp"
+#include "popsim/control/install.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/distributed.hpp"
 
@@ -18,6 +19,7 @@ extern "C" void on_stop_signal(int signal_number) {
 
 int main(int argc, char** argv) {
   popsim::DistributedSession session(argc, argv);
+  popsim::install_control_policies();  // rate.policy = "predictive" (docs/architecture.md)
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   return session.finish(popsim::cli::run_popsim(argc, argv));

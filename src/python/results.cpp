@@ -300,6 +300,9 @@ void bind_bench(py::module_& m) {
               c["agents_path"] = o.has_agents ? py::object(path_dict(o.agents_path)) : py::none();
               c["replicates_reached"] = o.replicates_reached;
               c["replicates"] = d.spec.agents.replicates;
+              // The policy's own decisions in the mean field (the predictive policy's).
+              c["decisions"] = o.meanfield_work.decisions;
+              c["decision_seconds"] = o.meanfield_work.seconds;
               cases.append(c);
             }
             return cases;

@@ -21,15 +21,22 @@ class RateControl {
  public:
   // The problem must pass check_problem (analysis/problem_check.hpp).
   explicit RateControl(const Problem& problem);
+  // With these policies, one per population (no shared rate), instead of the problem's specs:
+  // for callers that run the same problem at many rates (the predictive policy's model).
+  RateControl(const Problem& problem, std::vector<RatePolicy> own);
 
   int populations() const { return static_cast<int>(masses_.size()); }
   double lambda(int population) const;
   // The state at time t: x the flat in-game shares (of all agents), p = F(x), transit[q] the
   // share of all agents in transit of population q. True when some rate changed (in force from
-  // t on).
-  bool observe(Time t, const Vector& x, const Vector& p, const double* transit);
+  // t on). `view`: the engine's agents in transit, for the policies that predict (one
+  // population only; ignored otherwise).
+  bool observe(Time t, const Vector& x, const Vector& p, const double* transit,
+               const TransitView* view = nullptr);
   // Every rate of a population in force, starting with [0, lambda_0].
   std::vector<RateUpdate> updates(int population) const;
+  // The computation of the policies' own decisions, summed over the populations.
+  RuleWork work() const;
 
  private:
   Layout layout_;

@@ -3,6 +3,9 @@
 // that default to multiples of d_max.
 #pragma once
 
+#include <functional>
+#include <memory>
+
 #include "popsim/model/problem.hpp"
 #include "popsim/model/rate/policy.hpp"
 
@@ -16,5 +19,12 @@ RatePolicy make_rate_policy(const Problem& problem, int population = 0);
 // The policy of the problem's shared rate (Problem::shared_rate), governing all populations at
 // once: B and M of the whole flat game, Smith's rho of the first population.
 RatePolicy make_shared_rate_policy(const Problem& problem);
+
+// Rate rules from above (docs/architecture.md): a policy whose rule needs a higher layer (the
+// predictive policy needs the mean-field solver) is built by a factory that layer installs,
+// once, before any engine runs (control/install.hpp: the program, the Python module and
+// tune-bench do it). The factory gets the problem and the population whose rate it governs.
+using RateRuleFactory = std::function<std::unique_ptr<RateRule>(const Problem&, int population)>;
+void install_rate_rule_factory(std::string_view policy, RateRuleFactory factory);
 
 }  // namespace popsim

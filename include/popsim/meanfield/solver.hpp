@@ -71,13 +71,18 @@ class SampleSink {
 // the flat state of all populations), rates (the policies in the loop), algorithm (options),
 // and an observer. Throws InputError for inconsistent input and RuntimeFailure when the payoff
 // map produces a non-finite value (naming time and state).
+// `before`: departures before t = 0 still in transit at 0 (the initial function of the delay
+// equation; none when null), so that a run can continue another from its state and history.
+// The problem's initial state is then the in-game part only.
 MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
-                                   const MeanfieldOptions& options, SampleSink observer);
+                                   const MeanfieldOptions& options, SampleSink observer,
+                                   const TransitHistory* before = nullptr);
 
 template <class Observer>
 MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
-                                   const MeanfieldOptions& options, Observer&& observer) {
-  return integrate_meanfield(problem, rates, options, SampleSink(observer));
+                                   const MeanfieldOptions& options, Observer&& observer,
+                                   const TransitHistory* before = nullptr) {
+  return integrate_meanfield(problem, rates, options, SampleSink(observer), before);
 }
 
 struct MeanfieldResult {
@@ -86,6 +91,7 @@ struct MeanfieldResult {
   std::vector<std::vector<RateUpdate>> rate_updates;  // of every population
   long steps = 0;
   MeanfieldStats stats;
+  RuleWork rate_work;  // the rate policies' own computation (the predictive policy's)
 };
 
 // The solver's setting a user chooses (a scenario's [meanfield] section).

@@ -21,6 +21,9 @@ struct BenchOutcome {
   BenchPath agents_path;
   int replicates_reached = 0;  // replicates whose own path reaches the neighbourhood
   double mean_wall_s = 0.0;    // mean-field solve time
+  // The policy's own decisions in the mean field (the predictive policy; 0 for the others).
+  RuleWork meanfield_work;
+  int oracle_solves = 0;  // fixed-oracle: the mean-field solves of its search
 };
 
 struct BenchResults {
@@ -30,6 +33,8 @@ struct BenchResults {
 
 // Mean fields in parallel over the cases, then one pool of agent ensembles (replicate r of a
 // case draws from stream(seed, r)); results do not depend on `threads`.
-BenchResults run_bench(const BenchSpec& spec, int threads, Progress* progress);
+// The fixed-oracle cases' rates are searched first (fixed_oracle.hpp); `spec` receives them.
+// Installs the control layer's policies (control/install.hpp).
+BenchResults run_bench(BenchSpec& spec, int threads, Progress* progress);
 
 }  // namespace popsim

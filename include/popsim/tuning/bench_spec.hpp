@@ -30,6 +30,15 @@ struct BenchAgents {
   std::optional<AgentMethod> method;  // agents.method of every game (default: each file's)
 };
 
+// policy = "fixed-oracle" (bench files only): the best fixed rate in hindsight, searched for
+// on the mean field over [lambda_min, lambda] (tuning/fixed_oracle.hpp); that rate is then the
+// case's fixed rate, in the mean field and in the agents.
+struct OracleSearch {
+  double lambda_min = 1e-3;
+  double lambda_max = 1.0;
+  std::vector<double> rate_scale;  // the game's (bench_file: rate_scale), one per population
+};
+
 // One run: a game (its scenario file, with the bench's horizon, grid and agents) under one
 // policy (the bench's [rate] table in place of the file's own).
 struct BenchCase {
@@ -38,6 +47,7 @@ struct BenchCase {
   Problem problem;
   MeanfieldSpec meanfield;
   AgentSpec agents;
+  std::optional<OracleSearch> oracle = std::nullopt;  // its rate is the search's
 };
 
 struct BenchSpec {

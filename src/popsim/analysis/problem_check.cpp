@@ -43,6 +43,9 @@ void check_rate_against_game(const RateSpec& rate, const std::string& prefix,
                                                    policy)});
     return;
   }
+  if (const auto* p = std::get_if<PredictiveSpec>(&rate); p && p->model_rho != 1.0 && !all_smith)
+    out.push_back(
+        {prefix + ".model_rho", "needs protocol.kind = \"smith\" (it scales Smith's rho)"});
   if (paper && !std::get<Algorithm1Spec>(rate).M) {
     const double M =
         algorithm1_M(governed.strategies, governed.protocol.scale(), governed.B, delays);
@@ -57,7 +60,12 @@ void check_rate_against_game(const RateSpec& rate, const std::string& prefix,
         {prefix + ".window", "is required when no delay is positive (its default is d_max)"});
   const auto* step_down = std::get_if<StepDownSpec>(&rate);
   const auto* transit = std::get_if<TransitTargetSpec>(&rate);
-  if ((step_down && !step_down->period) || (transit && !transit->period))
+  const auto* predictive = std::get_if<PredictiveSpec>(&rate);
+  if (predictive && !predictive->horizon)
+    out.push_back({prefix + ".horizon",
+                   "is required when no delay is positive (its default is a multiple of d_max)"});
+  if ((step_down && !step_down->period) || (transit && !transit->period) ||
+      (predictive && !predictive->period))
     out.push_back({prefix + ".period",
                    "is required when no delay is positive (its default is a multiple of d_max)"});
 }
@@ -70,6 +78,18 @@ void check_problem(const Problem& problem, Violations& out) {
   if (out.size() != before) return;  // the analysis needs a well-formed problem
   const Game game = flat_game(problem);
   for (int q = 0; q < problem.population_count(); ++q) check_admissible(problem, game, q, out);
+  for (int q = 0; q < problem.population_count(); ++q)
+    if (std::holds_alternative<PredictiveSpec>(
+            problem.populations[static_cast<std::size_t>(q)].rate) &&
+        problem.population_count() > 1)
+      out.push_back({population_prefix(problem, q) + "rate.policy",
+                     "predictive governs one population only (its model is that population's "
+                     "mean field)"});
+  if (problem.shared_rate && std::holds_alternative<PredictiveSpec>(*problem.shared_rate)) {
+    out.push_back(
+        {"rate.policy", "predictive cannot be a shared rate (it governs one population)"});
+    return;
+  }
   if (problem.shared_rate) {
     bool all_smith = true;
     for (const Population& p : problem.populations) all_smith = all_smith && p.protocol.is_smith();

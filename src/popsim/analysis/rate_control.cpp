@@ -17,13 +17,23 @@ RateControl::RateControl(const Problem& problem)
   for (int q = 0; q < problem.population_count(); ++q) own_.push_back(make_rate_policy(problem, q));
 }
 
+RateControl::RateControl(const Problem& problem, std::vector<RatePolicy> own)
+    : layout_(problem.layout()), coupling_(problem.coupling), own_(std::move(own)) {
+  for (const Population& population : problem.populations) {
+    masses_.push_back(population.mass);
+    kappa_.push_back(population.kappa);
+  }
+}
+
 double RateControl::lambda(int population) const {
   if (shared_) return kappa_[static_cast<std::size_t>(population)] * shared_->lambda();
   return own_[static_cast<std::size_t>(population)].lambda();
 }
 
-bool RateControl::observe(Time t, const Vector& x, const Vector& p, const double* transit) {
-  if (!shared_ && own_.size() == 1) return own_.front().observe(Observation{t, x, p, transit[0]});
+bool RateControl::observe(Time t, const Vector& x, const Vector& p, const double* transit,
+                          const TransitView* view) {
+  if (!shared_ && own_.size() == 1)
+    return own_.front().observe(Observation{t, x, p, transit[0], nullptr, view});
   if (shared_) {
     double in_transit = 0.0;
     for (int q = 0; q < populations(); ++q) in_transit += transit[q];
@@ -43,6 +53,17 @@ bool RateControl::observe(Time t, const Vector& x, const Vector& p, const double
     changed |= own_[static_cast<std::size_t>(q)].observe({t, x_, p_, transit[q] / mass});
   }
   return changed;
+}
+
+RuleWork RateControl::work() const {
+  RuleWork sum = shared_ ? shared_->work() : RuleWork{};
+  for (const RatePolicy& policy : own_) {
+    const RuleWork w = policy.work();
+    sum.decisions += w.decisions;
+    sum.predictions += w.predictions;
+    sum.seconds += w.seconds;
+  }
+  return sum;
 }
 
 std::vector<RateUpdate> RateControl::updates(int population) const {

@@ -1,5 +1,7 @@
 #include "popsim/analysis/rate_policy.hpp"
 
+#include <map>
+#include <mutex>
 #include <string>
 
 #include "popsim/analysis/algorithm1_constants.hpp"
@@ -41,8 +43,34 @@ double period_or(const std::optional<double>& period, const GovernedConstants& g
   return value;
 }
 
+std::mutex& factories_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::map<std::string, RateRuleFactory, std::less<>>& factories() {
+  static std::map<std::string, RateRuleFactory, std::less<>> installed;
+  return installed;
+}
+
+RatePolicy external_rule(std::string_view policy, const Problem& problem, int population) {
+  RateRuleFactory factory;
+  {
+    const std::lock_guard<std::mutex> lock(factories_mutex());
+    const auto found = factories().find(policy);
+    if (found != factories().end()) factory = found->second;
+  }
+  if (!factory)
+    fail("policy", std::string(policy) +
+                       " is built by the control layer, which this program did not install "
+                       "(call popsim::install_control_policies(), control/install.hpp)");
+  return RatePolicy(ExternalRule(factory(problem, population)));
+}
+
 struct Build {
   const GovernedConstants& problem;
+  const Problem& whole;
+  int population;  // -1 for the shared rate
 
   RatePolicy operator()(const FixedRateSpec& s) const { return RatePolicy(FixedRate{s.lambda}); }
   RatePolicy operator()(const Algorithm1Spec& s) const {
@@ -83,19 +111,28 @@ struct Build {
     if (s.table.empty()) fail("table", "is required");
     return RatePolicy(RateTable{.rows = s.table});
   }
+  RatePolicy operator()(const PredictiveSpec& s) const {
+    if (population < 0) fail("policy", std::string(s.kName) + " cannot be a shared rate");
+    return external_rule(s.kName, whole, population);
+  }
 };
 
 }  // namespace
 
 RatePolicy make_rate_policy(const Problem& problem, int population) {
   const GovernedConstants governed = population_constants(problem, population);
-  return std::visit(Build{governed},
+  return std::visit(Build{governed, problem, population},
                     problem.populations[static_cast<std::size_t>(population)].rate);
 }
 
 RatePolicy make_shared_rate_policy(const Problem& problem) {
   const GovernedConstants governed = shared_constants(problem);
-  return std::visit(Build{governed}, *problem.shared_rate);
+  return std::visit(Build{governed, problem, -1}, *problem.shared_rate);
+}
+
+void install_rate_rule_factory(std::string_view policy, RateRuleFactory factory) {
+  const std::lock_guard<std::mutex> lock(factories_mutex());
+  factories()[std::string(policy)] = std::move(factory);
 }
 
 }  // namespace popsim

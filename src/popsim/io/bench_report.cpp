@@ -35,6 +35,21 @@ std::string speedup_cell(const PathMetrics& m, const PathMetrics& baseline) {
   return fmt::format("{}{:.3g}", baseline.reached ? "" : ">= ", baseline.t_reach / m.t_reach);
 }
 
+// Some policy decides by computation of its own (the predictive policy): the table then shows
+// what its decisions cost (a bench without one keeps its columns).
+bool reports_decisions(const BenchResults& results) {
+  for (const BenchOutcome& o : results.outcomes)
+    if (o.meanfield_work.decisions > 0) return true;
+  return false;
+}
+
+std::string decision_cells(const BenchOutcome& o) {
+  const RuleWork& w = o.meanfield_work;
+  if (w.decisions == 0) return " - | - |";
+  return fmt::format(" {} | {:.3g} |", w.decisions,
+                     1e3 * w.seconds / static_cast<double>(w.decisions));
+}
+
 std::size_t baseline_index(const BenchSpec& spec, std::size_t k) {
   return k - k % spec.policies.size();  // game-major: the game's first policy
 }
@@ -73,9 +88,12 @@ std::string bench_markdown(const BenchSpec& spec, const BenchResults& results) {
                        spec.agents.replicates, spec.agents.N);
   out += "\n\n| game | policy | MF time | MF speed-up | MF transit integral | MF final lambda |";
   out += agents ? " agents time | agents speed-up | agents transit integral | agents final "
-                  "lambda | replicates reached |\n"
-                : "\n";
-  out += agents ? "|---|---|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|\n";
+                  "lambda | replicates reached |"
+                : "";
+  const bool decisions = reports_decisions(results);
+  out += decisions ? " MF decisions | MF ms per decision |\n" : "\n";
+  out += agents ? "|---|---|---|---|---|---|---|---|---|---|---|" : "|---|---|---|---|---|---|";
+  out += decisions ? "---|---|\n" : "\n";
   for (std::size_t k = 0; k < spec.cases.size(); ++k) {
     const BenchOutcome& o = results.outcomes[k];
     const BenchOutcome& base = results.outcomes[baseline_index(spec, k)];
@@ -87,6 +105,7 @@ std::string bench_markdown(const BenchSpec& spec, const BenchResults& results) {
       out += fmt::format(" {} | {} | {:.3g} | {:.3g} | {}/{} |", time_cell(o.agents),
                          speedup_cell(o.agents, base.agents), o.agents.transit_integral,
                          o.agents.final_lambda, o.replicates_reached, spec.agents.replicates);
+    if (decisions) out += decision_cells(o);
     out += "\n";
   }
   return out;

@@ -125,4 +125,50 @@ void FluxHistory::forget_before(Index step) {
   base_ = std::clamp(step, base_, count_);
 }
 
+void FluxHistory::export_since(Time now, double span, TransitHistory& out) const {
+  const Index n = pairs_.strategies();
+  out = TransitHistory{};
+  Index first = base_;
+  while (first < count_ && end(first) <= now - span) ++first;
+  for (Index q = first; q < count_; ++q) {
+    if (q == first) out.edges.push_back(begin(q) - now);
+    out.edges.push_back(end(q) - now);
+    for (std::vector<Matrix>* m : {&out.start, &out.third, &out.two_thirds, &out.end, &out.mass})
+      m->push_back(Matrix::Zero(n, n));
+    for (Index k = 0; k < pairs_.delayed(); ++k) {
+      const double* c = profile(q, k);
+      const auto at = [c](double t) {
+        return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
+      };
+      const Index j = pairs_[k].from, i = pairs_[k].to;
+      out.start.back()(j, i) = at(0.0);
+      out.third.back()(j, i) = at(1.0 / 3.0);
+      out.two_thirds.back()(j, i) = at(2.0 / 3.0);
+      out.end.back()(j, i) = at(1.0);
+      out.mass.back()(j, i) = c[5];
+    }
+  }
+  if (!out.edges.empty()) out.edges.back() = 0.0;  // the observation's time itself
+}
+
+void FluxHistory::append_before_start(const TransitHistory& before) {
+  const Index delayed = pairs_.delayed();
+  std::vector<double> f0(static_cast<std::size_t>(delayed)), fa(f0), fb(f0), f1(f0), mass(f0),
+      rate(f0.size(), 1.0);
+  for (Index b = 0; b < before.intervals(); ++b) {
+    const auto ub = static_cast<std::size_t>(b);
+    for (Index k = 0; k < delayed; ++k) {
+      const Index j = pairs_[k].from, i = pairs_[k].to;
+      const auto uk = static_cast<std::size_t>(k);
+      f0[uk] = before.start[ub](j, i);
+      fa[uk] = before.third[ub](j, i);
+      fb[uk] = before.two_thirds[ub](j, i);
+      f1[uk] = before.end[ub](j, i);
+      mass[uk] = before.mass[ub](j, i);
+    }
+    append(before.edges[ub], before.edges[ub + 1],
+           StepFluxes{f0.data(), fa.data(), fb.data(), f1.data(), mass.data(), rate.data()});
+  }
+}
+
 }  // namespace popsim

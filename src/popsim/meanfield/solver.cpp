@@ -96,7 +96,8 @@ void check_input(const Game& game, const Delays& delays, const Vector& x0,
 }  // namespace
 
 MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
-                                   const MeanfieldOptions& options, SampleSink observer) {
+                                   const MeanfieldOptions& options, SampleSink observer,
+                                   const TransitHistory* before) {
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
   const Vector x0 = flat_initial_state(problem);
@@ -112,7 +113,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
           using GameT = std::decay_t<decltype(g)>;
           using ProtocolT = std::decay_t<decltype(p)>;
           meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, rates, options,
-                                                            observer);
+                                                            observer, before);
           return kernel.run();
         },
         game.model(), protocol.model());
@@ -125,7 +126,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
   return std::visit(
       [&](const auto& g) {
         meanfield_detail::Kernel<std::decay_t<decltype(g)>, BlockProtocols> kernel(
-            g, blocks, setup, x0, rates, options, observer);
+            g, blocks, setup, x0, rates, options, observer, before);
         return kernel.run();
       },
       game.model());
@@ -172,6 +173,7 @@ MeanfieldResult solve_meanfield(const Problem& problem, const MeanfieldOptions& 
   for (int q = 0; q < problem.population_count(); ++q)
     result.rate_updates.push_back(rates.updates(q));
   result.lambda_updates = result.rate_updates.front();
+  result.rate_work = rates.work();
   return result;
 }
 

@@ -12,6 +12,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/bench_file.hpp"
 #include "popsim/scenario/document.hpp"
+#include "popsim/tuning/fixed_oracle.hpp"
 #include "rate_reader.hpp"
 #include "toml_section.hpp"
 
@@ -180,6 +181,19 @@ void check_policy(const Problem& problem, TomlSection& section) {
   throw InputError(InputLocation{"", 0, first.key}, first.message);
 }
 
+// The [[policies]] entry of the fixed-oracle: its search interval.
+OracleSearch read_oracle(TomlSection s) {
+  OracleSearch search;
+  s.claim("policy");
+  s.claim("name");
+  search.lambda_max = s.positive("lambda", search.lambda_max);
+  search.lambda_min = s.positive("lambda_min", search.lambda_min);
+  s.require(search.lambda_min < search.lambda_max, "lambda_min",
+            fmt::format("must be below lambda ({}), got {}", search.lambda_max, search.lambda_min));
+  s.reject_unread("name, policy, lambda, lambda_min");
+  return search;
+}
+
 }  // namespace
 
 BenchSpec load_bench(const std::string& path) {
@@ -227,6 +241,14 @@ BenchSpec load_bench(const std::string& path) {
       // The policy sets the game's shared rate when it has one (each population revising at
       // kappa_p lambda, so the rates keep their ratios), else governs every population, each
       // with its own instance at rate_scale[p] times the policy's rates.
+      TomlSection probe = section;
+      if (probe.string("policy", "") == "fixed-oracle") {
+        c.oracle = read_oracle(section);
+        c.oracle->rate_scale = game.rate_scale;
+        const double placeholder = c.oracle->lambda_max;  // run_bench sets the search's rate
+        spec.cases.push_back(with_fixed_rate(std::move(c), placeholder));
+        continue;
+      }
       const RateSpec rate = detail::read_rate_section(section);
       if (c.problem.shared_rate)
         c.problem.shared_rate = rate;

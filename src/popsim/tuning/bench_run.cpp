@@ -1,9 +1,11 @@
 #include <map>
 
 #include "popsim/analysis/quantities.hpp"
+#include "popsim/control/install.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/tuning/bench_run.hpp"
+#include "popsim/tuning/fixed_oracle.hpp"
 #include "popsim/tuning/meanfield_batch.hpp"
 
 namespace popsim {
@@ -23,6 +25,7 @@ void run_meanfields(const BenchSpec& spec, const Equilibria& equilibria, int thr
                                               equilibria.at(spec.cases[k].game));
     out.meanfield = path_metrics(out.meanfield_path, spec.thresholds);
     out.mean_wall_s = solved[k].wall_s;
+    out.meanfield_work = solved[k].result.rate_work;
   }
 }
 
@@ -49,12 +52,20 @@ void run_agents(const BenchSpec& spec, const Equilibria& equilibria, int threads
 
 }  // namespace
 
-BenchResults run_bench(const BenchSpec& spec, int threads, Progress* progress) {
+BenchResults run_bench(BenchSpec& spec, int threads, Progress* progress) {
+  install_control_policies();
   Equilibria equilibria;
   for (const BenchCase& c : spec.cases)
     if (equilibria.count(c.game) == 0) equilibria[c.game] = problem_equilibria(c.problem);
   BenchResults results;
   results.outcomes.resize(spec.cases.size());
+  for (std::size_t k = 0; k < spec.cases.size(); ++k) {
+    BenchCase& c = spec.cases[k];
+    if (!c.oracle) continue;
+    const OracleResult found = fixed_oracle(c, spec.thresholds, equilibria.at(c.game), threads);
+    c = with_fixed_rate(std::move(c), found.lambda);
+    results.outcomes[k].oracle_solves = found.solves;
+  }
   run_meanfields(spec, equilibria, threads, results);
   if (spec.agents.enabled) run_agents(spec, equilibria, threads, progress, results);
   return results;

@@ -53,6 +53,19 @@ class ArrivalQueue {
     tail_->times[tail_index_++] = time;
     ++count_;
   }
+  // f(time) for every time queued, earliest first.
+  template <class F>
+  void for_each(F&& f) const {
+    const TimeBlock* block = head_;
+    std::uint32_t i = head_index_;
+    for (std::uint64_t k = 0; k < count_; ++k, ++i) {
+      if (i == kTimesPerBlock) {
+        block = block->next;
+        i = 0;
+      }
+      f(block->times[i]);
+    }
+  }
   void pop_front(BlockPool& pool) {
     ++head_index_;
     --count_;

@@ -120,7 +120,16 @@ SimulationResult run_on_grid(Simulator& sim, const Problem& problem, const Agent
         sim.in_transit_to(transit_to);
         driver_detail::transit_by_population(layout, transit_to, population, transit);
       }
-      if (rates.observe(t_control, x, p, transit.data())) sim.set_rates(rates);
+      bool changed = false;
+      // An engine that knows its agents' arrival times shows them to a predicting policy.
+      if constexpr (requires { sim.transit_view(t_control); }) {
+        const auto view = sim.transit_view(t_control);
+        changed =
+            rates.observe(t_control, x, p, transit.data(), populations == 1 ? &view : nullptr);
+      } else {
+        changed = rates.observe(t_control, x, p, transit.data());
+      }
+      if (changed) sim.set_rates(rates);
       ++next_control;
     }
     if (output_due) {

@@ -26,6 +26,7 @@
 #include "popsim/agents/detail/block_rates.hpp"
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
+#include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/analysis/rate_control.hpp"
@@ -113,6 +114,10 @@ class ExactEngine {
   const Counts& counts() const { return counts_; }
   Count in_transit() const { return queues_.total(); }
   void in_transit_to(CountVector& out) const { queues_.in_transit_to(out); }
+  // The agents in transit for a predicting policy, as of time `now` (the simulator's time).
+  QueueTransitView transit_view(Time now) const {
+    return QueueTransitView(queues_, n(), static_cast<double>(population_), now);
+  }
   const Vector& payoffs() const { return payoffs_.p(); }
   double switch_rate() const { return lambda_ * rates_.scale() * total_weight_; }
   std::uint64_t switches() const { return switches_; }

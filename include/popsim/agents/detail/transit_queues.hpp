@@ -58,6 +58,11 @@ class TransitQueues {
 
   Count total() const { return total_; }
   Count size(int queue) const { return static_cast<Count>(fifos_[queue].size()); }
+  // f(queue, arrival time) for every agent in transit.
+  template <class F>
+  void for_each_arrival(F&& f) const {
+    for (int q = 0; q < queues(); ++q) fifos_[q].for_each([&](double t) { f(q, t); });
+  }
   // Agents in transit to each strategy.
   void in_transit_to(CountVector& out) const;
   // Bytes of arrival-time storage allocated (the pool, used or free).

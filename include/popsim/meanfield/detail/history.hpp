@@ -16,6 +16,7 @@
 
 #include "popsim/core/types.hpp"
 #include "popsim/meanfield/detail/transit_pairs.hpp"
+#include "popsim/model/rate/observation.hpp"
 
 namespace popsim {
 
@@ -55,6 +56,11 @@ class FluxHistory {
   void delivered(Index group, HistoryPoint from, HistoryPoint to, double* out) const;
   // Lets the steps before `step` go (every reader has passed them).
   void forget_before(Index step);
+  // Every step still kept that ends after now - span, as departures relative to `now` (the
+  // end of the last step), pair k's entry at (from, to).
+  void export_since(Time now, double span, TransitHistory& out) const;
+  // Steps before the run's start (times < 0), from departures given that way.
+  void append_before_start(const TransitHistory& before);
 
  private:
   static constexpr Index kStride = 6;  // c0..c4 of r(theta), then D
@@ -77,6 +83,20 @@ class FluxHistory {
   Index count_ = 0;  // steps appended so far
   std::vector<Time> begin_, end_;
   std::vector<double> profiles_;  // per slot, per delayed pair, kStride numbers
+};
+
+// The mean field's own departures, for a policy that continues them (rate_control.hpp).
+class FluxHistoryView final : public TransitView {
+ public:
+  explicit FluxHistoryView(const FluxHistory& history) : history_(history) {}
+  void set_now(Time t) { now_ = t; }
+  void history(double span, TransitHistory& out) const override {
+    history_.export_since(now_, span, out);
+  }
+
+ private:
+  const FluxHistory& history_;
+  Time now_ = 0.0;
 };
 
 }  // namespace popsim

@@ -56,7 +56,8 @@ template <class GameT, class ProtocolT>
 class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
-         RateControl& rates, const MeanfieldOptions& options, SampleSink sink);
+         RateControl& rates, const MeanfieldOptions& options, SampleSink sink,
+         const TransitHistory* before = nullptr);
   MeanfieldStats run();
 
  private:
@@ -86,6 +87,9 @@ class Kernel {
   void note_kink(Index m, Time t);
   void register_offsets(Time t, const std::vector<double>& offsets);
   void emit(Time t);
+  // Departures before t = 0 still in transit: the history's first steps, the cursors at each
+  // delay before 0 and the transit balances.
+  void start_in_transit(const TransitHistory& before);
 
   FluxField<GameT, ProtocolT> field_;
   const KernelSetup& setup_;
@@ -94,6 +98,7 @@ class Kernel {
   MeanfieldOptions options_;
   SampleSink sink_;
   FluxHistory history_;
+  FluxHistoryView view_;  // what a predicting policy sees of history_
   StepPlanner planner_;
   MeanfieldStats stats_;
 

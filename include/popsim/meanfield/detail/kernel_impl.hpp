@@ -20,7 +20,8 @@ inline int sign(double v, double band) {
 template <class GameT, class ProtocolT>
 Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
                                  const KernelSetup& setup, const Vector& x0, RateControl& rates,
-                                 const MeanfieldOptions& options, SampleSink sink)
+                                 const MeanfieldOptions& options, SampleSink sink,
+                                 const TransitHistory* before)
     : field_(game, protocol, setup.pairs),
       setup_(setup),
       pairs_(setup.pairs),
@@ -28,6 +29,7 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
       options_(options),
       sink_(sink),
       history_(setup.pairs, setup.tol.snap),
+      view_(history_),
       // Steps never exceed the smallest delay: every arrival then reads a completed step.
       planner_(std::min(options.step, setup.pairs.min_delay()), options.output_step,
                options.horizon, setup.tol.merge),
@@ -47,6 +49,18 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
   last_kink_.assign(setup.switches.size(), -std::numeric_limits<Time>::infinity());
   cursor_.assign(static_cast<std::size_t>(pairs_.groups()), HistoryPoint{});
   target_ = cursor_;
+  if (before != nullptr && before->intervals() > 0 && delayed > 0) start_in_transit(*before);
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::start_in_transit(const TransitHistory& before) {
+  history_.append_before_start(before);
+  for (Index g = 0; g < pairs_.groups(); ++g) {
+    const auto gi = static_cast<std::size_t>(g);
+    cursor_[gi] = history_.locate(-pairs_.group_delay(g), Side::right, HistoryPoint{});
+    target_[gi] = history_.locate(0.0, Side::left, cursor_[gi]);
+    history_.delivered(g, cursor_[gi], target_[gi], y_.data());
+  }
 }
 
 template <class GameT, class ProtocolT>
@@ -329,7 +343,8 @@ void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
     for (std::size_t q = 0; q < lambda_.size(); ++q)
       transit_[q] = transit_of_population(static_cast<int>(q));
   }
-  if (rates_.observe(t1, x_, cur_.p, transit_.data())) {
+  view_.set_now(t1);
+  if (rates_.observe(t1, x_, cur_.p, transit_.data(), lambda_.size() == 1 ? &view_ : nullptr)) {
     for (std::size_t q = 0; q < lambda_.size(); ++q)
       lambda_[q] = rates_.lambda(static_cast<int>(q));
     set_pair_rates();

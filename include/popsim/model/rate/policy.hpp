@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "popsim/core/types.hpp"
+#include "popsim/model/rate/external_rule.hpp"
 #include "popsim/model/rate/heuristic_policies.hpp"
 #include "popsim/model/rate/measured_algorithm1.hpp"
 #include "popsim/model/rate/observation.hpp"
@@ -45,7 +46,7 @@ struct Algorithm1 {
 class RatePolicy {
  public:
   using Model = std::variant<FixedRate, Algorithm1, MeasuredAlgorithm1, StepDown, TransitTarget,
-                             PowerSchedule, RateTable>;
+                             PowerSchedule, RateTable, ExternalRule>;
 
   explicit RatePolicy(Model model);
 
@@ -57,6 +58,11 @@ class RatePolicy {
   const std::vector<RateUpdate>& updates() const { return updates_; }
   std::string kind() const;
   const Model& model() const { return model_; }
+  // The computation of a rule from above (ExternalRule); zero for the others.
+  RuleWork work() const {
+    const auto* external = std::get_if<ExternalRule>(&model_);
+    return external != nullptr ? external->rule->work() : RuleWork{};
+  }
 
  private:
   Model model_;

@@ -134,9 +134,47 @@ struct RateTableSpec {
   }
 };
 
+// Model-predictive: every `period` (default d_max) the policy continues the mean field from the
+// state it observes and the departures still in transit, over `horizon` time units (default
+// 25 d_max, at least 20 periods) for candidate rates in [lambda_min, lambda], and applies the
+// rate whose predicted path enters the neighbourhood (distance to the nearest equilibrium <=
+// `distance`, transit share <= `transit`) soonest, plus `transit_weight` times its predicted
+// transit integral (control/predictive.hpp, docs/scenario.md). The model_* keys give the policy
+// a deliberately wrong model of the population (the robustness study of docs/tuning.md):
+// Smith's rho times model_rho, the delays times model_delays, every payoff-matrix entry times
+// (1 +- model_payoffs) with a fixed pattern of signs.
+struct PredictiveSpec {
+  static constexpr std::string_view kName = "predictive";
+  double lambda = 1.0;  // lambda_0, the largest rate
+  double lambda_min = 0.01;
+  std::optional<double> period = std::nullopt;
+  std::optional<double> horizon = std::nullopt;
+  double distance = 0.01;
+  double transit = 1e-3;
+  double transit_weight = 0.0;
+  double step = 0.1;  // the prediction's mean-field step (at most the shortest delay)
+  double model_rho = 1.0;
+  double model_delays = 1.0;
+  double model_payoffs = 0.0;
+  template <class Self, class Fields>
+  static void describe(Self& self, Fields& f) {
+    f.positive("lambda", self.lambda);
+    f.positive("lambda_min", self.lambda_min);
+    f.optional_positive("period", self.period);
+    f.optional_positive("horizon", self.horizon);
+    f.between("distance", self.distance, 0.0, 1.0, "0 < distance < 1");
+    f.between("transit", self.transit, 0.0, 1.0, "0 < transit < 1");
+    f.at_least("transit_weight", self.transit_weight, 0.0);
+    f.positive("step", self.step);
+    f.positive("model_rho", self.model_rho);
+    f.positive("model_delays", self.model_delays);
+    f.between("model_payoffs", self.model_payoffs, -1.0, 1.0, "-1 < model_payoffs < 1");
+  }
+};
+
 // The registry of rate policies, in the order the documentation lists them.
 using RateSpec = std::variant<FixedRateSpec, Algorithm1Spec, MeasuredAlgorithm1Spec, StepDownSpec,
-                              TransitTargetSpec, ScheduleSpec, RateTableSpec>;
+                              TransitTargetSpec, ScheduleSpec, RateTableSpec, PredictiveSpec>;
 
 // lambda at t = 0 (a table's first rate).
 double initial_lambda(const RateSpec& rate);

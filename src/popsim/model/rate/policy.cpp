@@ -42,13 +42,14 @@ bool RatePolicy::observe(const Observation& obs) {
 
 std::string RatePolicy::kind() const {
   struct Name {
-    const char* operator()(const FixedRate&) const { return "fixed"; }
-    const char* operator()(const Algorithm1&) const { return "algorithm1"; }
-    const char* operator()(const MeasuredAlgorithm1&) const { return "algorithm1-measured"; }
-    const char* operator()(const StepDown&) const { return "step-down"; }
-    const char* operator()(const TransitTarget&) const { return "transit-target"; }
-    const char* operator()(const PowerSchedule&) const { return "schedule"; }
-    const char* operator()(const RateTable&) const { return "table"; }
+    std::string operator()(const ExternalRule& r) const { return r.rule->kind(); }
+    std::string operator()(const FixedRate&) const { return "fixed"; }
+    std::string operator()(const Algorithm1&) const { return "algorithm1"; }
+    std::string operator()(const MeasuredAlgorithm1&) const { return "algorithm1-measured"; }
+    std::string operator()(const StepDown&) const { return "step-down"; }
+    std::string operator()(const TransitTarget&) const { return "transit-target"; }
+    std::string operator()(const PowerSchedule&) const { return "schedule"; }
+    std::string operator()(const RateTable&) const { return "table"; }
   };
   return std::visit(Name{}, model_);
 }

@@ -56,7 +56,8 @@ RateSpec scaled_rates(RateSpec rate, double factor) {
         } else {
           spec.lambda *= factor;
           if constexpr (std::is_same_v<Spec, StepDownSpec> ||
-                        std::is_same_v<Spec, TransitTargetSpec>)
+                        std::is_same_v<Spec, TransitTargetSpec> ||
+                        std::is_same_v<Spec, PredictiveSpec>)
             spec.lambda_min *= factor;
         }
       },
@@ -71,6 +72,12 @@ void check_rate_spec(const RateSpec& rate, const std::string& prefix, Violations
   if (const auto* s = std::get_if<TransitTargetSpec>(&rate))
     check_lambda_min(s->lambda, s->lambda_min, prefix, out);
   if (const auto* s = std::get_if<RateTableSpec>(&rate)) check_table(s->table, prefix, out);
+  if (const auto* s = std::get_if<PredictiveSpec>(&rate)) {
+    check_lambda_min(s->lambda, s->lambda_min, prefix, out);
+    if (s->period && s->horizon && !(*s->horizon >= *s->period))
+      out.push_back({prefix + ".horizon", fmt::format("must be at least {}.period ({}), got {}",
+                                                      prefix, *s->period, *s->horizon)});
+  }
 }
 
 }  // namespace popsim
