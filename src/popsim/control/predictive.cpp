@@ -175,7 +175,7 @@ std::unique_ptr<RateRule> make_predictive_rule(const Problem& problem, int popul
   s.lambda0 = spec.lambda;
   s.lambda_min = spec.lambda_min;
   s.period = spec.period ? *spec.period : d_max;
-  s.horizon = spec.horizon ? *spec.horizon : std::max(25.0 * d_max, 20.0 * s.period);
+  s.horizon = spec.horizon ? *spec.horizon : std::max(50.0 * d_max, 20.0 * s.period);
   s.distance = spec.distance;
   s.transit = spec.transit;
   s.transit_weight = spec.transit_weight;

@@ -136,7 +136,7 @@ struct RateTableSpec {
 
 // Model-predictive: every `period` (default d_max) the policy continues the mean field from the
 // state it observes and the departures still in transit, over `horizon` time units (default
-// 25 d_max, at least 20 periods) for candidate rates in [lambda_min, lambda], and applies the
+// 50 d_max, at least 20 periods) for candidate rates in [lambda_min, lambda], and applies the
 // rate whose predicted path enters the neighbourhood (distance to the nearest equilibrium <=
 // `distance`, transit share <= `transit`) soonest, plus `transit_weight` times its predicted
 // transit integral (control/predictive.hpp, docs/scenario.md). The model_* keys give the policy
