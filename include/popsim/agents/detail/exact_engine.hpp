@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -121,7 +122,9 @@ class ExactEngine {
   Count in_transit() const { return queues_.total(); }
   void in_transit_to(CountVector& out) const { queues_.in_transit_to(out); }
   // The agents in transit for a predicting policy, as of time `now` (the simulator's time).
-  QueueTransitView transit_view(Time now) const {
+  // Fixed delays only: a departure time is then the arrival time minus the pair's delay (the
+  // predictive policy is refused with random transit times, analysis/problem_check.cpp).
+  QueueTransitView transit_view(Time now) const requires std::same_as<Transit, TransitQueues> {
     return QueueTransitView(queues_, n(), static_cast<double>(population_), now);
   }
   const Vector& payoffs() const { return payoffs_.p(); }
