@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../under_sanitizer.hpp"
 #include "scenario_exercise.hpp"
 
 namespace popsim {
@@ -53,15 +54,6 @@ TEST(FuzzRegressions, EveryPastFindingIsHandled) {
   ASSERT_FALSE(files_in(kFuzzFolder / "regressions").empty());
   replay(kFuzzFolder / "regressions");
 }
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define POPSIM_UNDER_ASAN 1
-#endif
-#endif
-#ifdef __SANITIZE_ADDRESS__
-#define POPSIM_UNDER_ASAN 1
-#endif
 
 // The corpus of the one-CPU-hour campaign (README.md there): inputs that each reach code no
 // other input reached, replayed on the code as it is now.

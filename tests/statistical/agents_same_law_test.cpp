@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../paper_scenarios.hpp"
+#include "../under_sanitizer.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "two_sample_ks.hpp"
@@ -129,14 +130,26 @@ Scenario cyclic48(const std::string& name, Protocol protocol) {
 // rho at the admissible bounds' order: 1 / 48 for Smith (a row sum reaches n at a vertex),
 // 1 / 3 for pairwise (x-weighted gains at most 3).
 TEST(AgentsSameLaw, SmithOn48StrategiesIncremental) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+                  "(the tree's memory use is covered there by gain_tree_test)";
+#endif
   expect_same_law(cyclic48("smith-48", Protocol{Smith{0.02}}), {20, 80, 200}, 3000);
 }
 
 TEST(AgentsSameLaw, PairwiseOn48StrategiesIncremental) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+                  "(the tree's memory use is covered there by gain_tree_test)";
+#endif
   expect_same_law(cyclic48("pairwise-48", Protocol{Pairwise{0.3}}), {20, 80, 200}, 3000);
 }
 
 TEST(AgentsSameLaw, SmithOnA48TaskCongestionGameIncremental) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+                  "(the tree's memory use is covered there by gain_tree_test)";
+#endif
   const Index n = 48;
   Scenario s = testing::paper_fig1(60, 20.0);
   s.name = "congestion-48";
