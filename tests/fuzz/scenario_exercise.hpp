@@ -21,6 +21,7 @@
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/analysis/analysis.hpp"
+#include "popsim/control/install.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/meanfield/solver.hpp"
@@ -250,6 +251,7 @@ inline void check_rejection(const InputError& e) {
 
 // Returns true when the scenario was accepted.
 inline bool exercise(std::string_view input) {
+  install_control_policies();  // as the program does: rate.policy = "predictive" runs
   const std::string text(input);
   Scenario scenario;
   try {
