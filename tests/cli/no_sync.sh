@@ -23,5 +23,7 @@ if command -v strace >/dev/null; then
                --out "$work/u2" 2>&1 >/dev/null | grep -c '^fsync\|] fsync' || true)
   [ "$synced" -ge 2 ] || fail "the default wrote $synced fsyncs (one per file expected)"
   [ "$unsynced" -eq 0 ] || fail "--no-sync still wrote $unsynced fsyncs"
+else
+  echo "no_sync: strace is not installed, so the fsync count was not checked"
 fi
 echo "no_sync: ok"
