@@ -1,6 +1,6 @@
 // The exact simulator step by step: conservation after every event, the one-FIFO-per-pair
 // transit, zero-delay switches, determinism and the output grid.
-#include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine_view.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,14 +56,13 @@ TEST(ExactEngine, ConservesAgentsAfterEveryEvent) {
   const Scenario s = mixed_delay_scenario(3000);
   Engine rng = stream(3, 0);
   const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
-  with_exact_engine(s, initial, 1.0, rng, [&](auto& sim) {
+  visit_exact_engine(s, initial, 1.0, rng, [&](ExactEngineView& sim) {
     const std::uint64_t events = step_and_check_conservation(sim, 6.0);
     EXPECT_EQ(events, sim.switches() + sim.arrivals());
     EXPECT_GT(sim.arrivals(), 100u);
     CountVector to;
     sim.in_transit_to(to);
     EXPECT_EQ(to.sum(), sim.in_transit());
-    return 0;
   });
 }
 
@@ -81,15 +80,15 @@ TEST(ExactEngine, ZeroDelaySwitchesNeverEnterTransit) {
   Scenario s = paper_fig1(500, 3.0);
   s.populations[0].delays = Delays::none(3);
   Engine rng = stream(4, 0);
-  with_exact_engine(s, initial_counts(s.populations[0].x0, 500), 1.0, rng, [&](auto& sim) {
-    Count most_in_transit = 0;
-    while (sim.advance(3.0) != AgentEvent::kNone)
-      most_in_transit = std::max(most_in_transit, sim.in_transit());
-    EXPECT_EQ(most_in_transit, 0);
-    EXPECT_GT(sim.switches(), 50u);
-    EXPECT_EQ(sim.arrivals(), 0u);
-    return 0;
-  });
+  visit_exact_engine(s, initial_counts(s.populations[0].x0, 500), 1.0, rng,
+                     [&](ExactEngineView& sim) {
+                       Count most_in_transit = 0;
+                       while (sim.advance(3.0) != AgentEvent::kNone)
+                         most_in_transit = std::max(most_in_transit, sim.in_transit());
+                       EXPECT_EQ(most_in_transit, 0);
+                       EXPECT_GT(sim.switches(), 50u);
+                       EXPECT_EQ(sim.arrivals(), 0u);
+                     });
 }
 
 // A rate of 0 is refused in scenarios (rate.lambda > 0), but a policy may drive the engine to
@@ -98,12 +97,11 @@ TEST(ExactEngine, ZeroRateFreezesThePopulation) {
   const Scenario s = paper_fig1(1000, 2.0);
   Engine rng = stream(1, 0);
   const CountVector initial = initial_counts(s.populations[0].x0, s.agents.N);
-  with_exact_engine(s, initial, 0.0, rng, [&](auto& sim) {
+  visit_exact_engine(s, initial, 0.0, rng, [&](ExactEngineView& sim) {
     EXPECT_EQ(sim.advance(2.0), AgentEvent::kNone);
     EXPECT_EQ(sim.time(), 2.0);
     EXPECT_EQ(sim.switches(), 0u);
     EXPECT_EQ(CountVector(sim.counts()), initial);
-    return 0;
   });
 }
 
@@ -199,8 +197,8 @@ TEST(SimulateExact, NonFinitePayoffsFailLoudly) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "game.A");
   }
-  EXPECT_THROW(with_exact_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng,
-                                 [](auto& sim) { return sim.advance(2.0); }),
+  EXPECT_THROW(visit_exact_engine(s, initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng,
+                                  [](ExactEngineView& sim) { sim.advance(2.0); }),
                RuntimeFailure);
 }
 

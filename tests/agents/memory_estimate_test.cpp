@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "../paper_scenarios.hpp"
+#include "popsim/agents/detail/arrival_queue.hpp"
 #include "popsim/agents/detail/driver.hpp"
-#include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine_view.hpp"
 #include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/memory_estimate.hpp"
@@ -19,11 +20,13 @@ namespace {
 double measured_transit_bytes(const Scenario& s) {
   Engine rng = stream(1, 0);
   agents_detail::RunSetup run = agents_detail::set_up_run(s, s.agents, AgentMethod::kExact);
-  return with_exact_engine(s, run.initial, agents_detail::initial_lambdas(run.rates), rng,
-                           [&](auto& sim) {
-                             run_on_grid(sim, s, s.agents, run.rates, SimulationOptions{});
-                             return static_cast<double>(sim.transit_bytes());
-                           });
+  double bytes = 0.0;
+  visit_exact_engine(s, run.initial, agents_detail::initial_lambdas(run.rates), rng,
+                     [&](ExactEngineView& sim) {
+                       run_on_grid(sim, s, s.agents, run.rates, SimulationOptions{});
+                       bytes = static_cast<double>(sim.transit_bytes());
+                     });
+  return bytes;
 }
 
 TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../paper_scenarios.hpp"
-#include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/exact_engine_view.hpp"
 #include "popsim/agents/simulate.hpp"
 
 namespace popsim {
@@ -29,12 +29,11 @@ TEST(AgentsCtmcRate, SwitchesInAShortWindowMatchTheExactRate) {
   for (int r = 0; r < replicates; ++r) {
     Engine rng = stream(20240, static_cast<std::uint64_t>(r));
     int switches = 0;
-    with_exact_engine(s, initial, lambda, rng, [&](auto& sim) {
+    visit_exact_engine(s, initial, lambda, rng, [&](ExactEngineView& sim) {
       while (sim.advance(window) == AgentEvent::kSwitch) {
         counted(sim.last_from(), sim.last_to()) += 1.0;
         ++switches;
       }
-      return 0;
     });
     per_replicate.push_back(switches);
   }
