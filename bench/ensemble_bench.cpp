@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "bench_paths.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/ensemble/agent_ensembles.hpp"
 #include "popsim/ensemble/statistics.hpp"

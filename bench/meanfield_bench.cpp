@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "bench_paths.hpp"
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/scenario/load.hpp"
 #include "popsim/scenario/run.hpp"

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_paths.hpp"
 #include "popsim/analysis/nash.hpp"
 #include "popsim/analysis/quantities.hpp"
 #include "popsim/io/command_summaries.hpp"

@@ -10,6 +10,7 @@
 #include <exception>
 #include <string>
 
+#include "bench_paths.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/scenario/load.hpp"
 #include "popsim/scenario/scenario.hpp"

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_paths.hpp"
+
 namespace popsim {
 namespace {
 

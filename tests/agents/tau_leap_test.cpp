@@ -17,6 +17,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/load.hpp"
 #include "popsim/scenario/run.hpp"
+#include "test_paths.hpp"
 
 namespace popsim {
 namespace {

@@ -13,6 +13,7 @@
 
 #include "../under_sanitizer.hpp"
 #include "scenario_exercise.hpp"
+#include "test_paths.hpp"
 
 namespace popsim {
 namespace {

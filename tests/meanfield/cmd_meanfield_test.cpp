@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_paths.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -9,6 +9,7 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/bench_file.hpp"
+#include "test_paths.hpp"
 
 namespace popsim {
 namespace {

@@ -6,6 +6,7 @@
 
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/document.hpp"
+#include "test_paths.hpp"
 
 namespace popsim {
 namespace {

@@ -8,6 +8,7 @@
 #include "popsim/core/error.hpp"
 #include "popsim/scenario/document.hpp"
 #include "popsim/scenario/load.hpp"
+#include "test_paths.hpp"
 
 namespace popsim {
 namespace {
