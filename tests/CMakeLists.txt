@@ -44,7 +44,10 @@ file(GLOB POPSIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.s
 foreach(script ${POPSIM_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
+  # COST: a clean build folder has no timings yet, and ctest starts the tests of highest cost
+  # first; the command-line tests are the long ones, so started first they do not trail at the
+  # end of a parallel run.
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600 COST 10)
 endforeach()
 
 # The Python module's tests (tests/python/test_*.py, pytest), one ctest per file so that they run
@@ -57,7 +60,7 @@ if(TARGET popsim_python)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME python_${name}
              COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${script})
-    set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 COST 10 ENVIRONMENT
                          "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POPSIM_BINARY=$<TARGET_FILE:popsim>")
   endforeach()
 endif()

@@ -18,7 +18,8 @@ add_test(NAME fuzz_scenario
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict ${POPSIM_FUZZ_SECONDS}
                  ${CMAKE_CURRENT_BINARY_DIR}/findings ${seeds})
 math(EXPR fuzz_timeout "${POPSIM_FUZZ_SECONDS} + 300")
-set_tests_properties(fuzz_scenario PROPERTIES TIMEOUT ${fuzz_timeout})
+# COST: the two longest tests of a sanitizer run start first (tests/CMakeLists.txt says why).
+set_tests_properties(fuzz_scenario PROPERTIES TIMEOUT ${fuzz_timeout} COST 100)
 add_test(NAME fuzz_replay_seeds COMMAND scenario_fuzz -runs=0 ${seeds}
                                         ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
-set_tests_properties(fuzz_replay_seeds PROPERTIES TIMEOUT 600)
+set_tests_properties(fuzz_replay_seeds PROPERTIES TIMEOUT 600 COST 100)
