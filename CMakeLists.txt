@@ -37,7 +37,7 @@ if(POPSIM_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback in the library too
 endif()
-include(cmake/Optimisation.cmake)  # opt-in -march=native, LTO, PGO
+include(cmake/Optimisation.cmake)  # opt-in -march=native, LTO
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)            # Boost.Random is header-only
