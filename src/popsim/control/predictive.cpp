@@ -105,15 +105,25 @@ double PredictiveRule::cost_of(const Vector& x, const TransitHistory& before, do
 
 PredictiveRule::Choice PredictiveRule::choose(const Vector& x, const TransitHistory& before,
                                               double current) {
-  Choice best{current, cost_of(x, before, current, kInfinite)};
+  const double in_force = cost_of(x, before, current, kInfinite);
+  Choice best{current, in_force};
   if (best.cost == 0.0) return best;  // inside over the whole horizon: nothing to gain
+  // A candidate's cost (the rate in force is not predicted twice). The grid's predictions stop
+  // once beyond the best so far (a stopped one cannot win: +infinity); the golden-section
+  // search's predictions run to the end, since it compares its two points even when neither
+  // wins.
+  auto evaluate = [&](double log_lambda, double bound) {
+    const double lambda = std::exp(log_lambda);
+    const double cost = lambda == current ? in_force : cost_of(x, before, lambda, bound);
+    if (cost < best.cost) best = {lambda, cost};
+    return cost;
+  };
   const double hi = std::log(settings_.lambda0), lo = std::log(settings_.lambda_min);
   std::vector<double> grid(kGrid), cost(kGrid);
   for (int k = 0; k < kGrid; ++k) {
     const auto uk = static_cast<std::size_t>(k);
     grid[uk] = hi + (lo - hi) * k / (kGrid - 1);
-    cost[uk] = cost_of(x, before, std::exp(grid[uk]), best.cost);
-    if (cost[uk] < best.cost) best = {std::exp(grid[uk]), cost[uk]};
+    cost[uk] = evaluate(grid[uk], best.cost);
   }
   const auto at =
       static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
@@ -122,24 +132,20 @@ PredictiveRule::Choice PredictiveRule::choose(const Vector& x, const TransitHist
   double a = grid[at == 0 ? 0 : at - 1], b = grid[std::min<std::size_t>(at + 1, kGrid - 1)];
   const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
   double c = b - ratio * (b - a), d = a + ratio * (b - a);
-  double fc = cost_of(x, before, std::exp(c), kInfinite);
-  double fd = cost_of(x, before, std::exp(d), kInfinite);
-  for (int step = 0;; ++step) {
-    if (fc < best.cost) best = {std::exp(c), fc};
-    if (fd < best.cost) best = {std::exp(d), fd};
-    if (step + 2 >= kGoldenSteps) break;
+  double fc = evaluate(c, kInfinite), fd = evaluate(d, kInfinite);
+  for (int step = 2; step < kGoldenSteps; ++step) {
     if (fc <= fd) {
       b = d;
       d = c;
       fd = fc;
       c = b - ratio * (b - a);
-      fc = cost_of(x, before, std::exp(c), kInfinite);
+      fc = evaluate(c, kInfinite);
     } else {
       a = c;
       c = d;
       fc = fd;
       d = a + ratio * (b - a);
-      fd = cost_of(x, before, std::exp(d), kInfinite);
+      fd = evaluate(d, kInfinite);
     }
   }
   return best;
@@ -174,7 +180,7 @@ std::unique_ptr<RateRule> make_predictive_rule(const Problem& problem, int popul
   PredictiveSettings s;
   s.lambda0 = spec.lambda;
   s.lambda_min = spec.lambda_min;
-  s.period = spec.period ? *spec.period : d_max;
+  s.period = spec.period ? *spec.period : 2.0 * d_max;
   s.horizon = spec.horizon ? *spec.horizon : std::max(50.0 * d_max, 20.0 * s.period);
   s.distance = spec.distance;
   s.transit = spec.transit;

@@ -152,7 +152,7 @@ struct PredictiveSpec {
   double distance = 0.01;
   double transit = 1e-3;
   double transit_weight = 0.0;
-  double step = 0.1;  // the prediction's mean-field step (at most the shortest delay)
+  double step = 0.25;  // the prediction's mean-field step (at most the shortest delay)
   double model_rho = 1.0;
   double model_delays = 1.0;
   double model_payoffs = 0.0;
