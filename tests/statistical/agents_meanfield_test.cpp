@@ -27,6 +27,24 @@ double sup_distance(const Trajectory& a, const Trajectory& b) {
   return sup;
 }
 
+// The least-squares slope of log(mean sup error against the mean field) on log N over
+// N = 500, 2000, 8000, 24 replicates each from master seed `seed`.
+double convergence_slope(const Scenario& s, std::uint64_t seed) {
+  const MeanfieldResult meanfield = solve_meanfield(s);
+  std::vector<double> log_n, log_error;
+  for (Count N : {500, 2000, 8000}) {
+    AgentSpec agents = s.agents;
+    agents.N = N;
+    const ReplicateStore store = run_ensemble(
+        24, 2, seed, [&](Engine& engine, int) { return simulate_exact(s, agents, engine).path; });
+    double mean = 0.0;
+    for (int r = 0; r < 24; ++r) mean += sup_error(store, r, meanfield.path) / 24.0;
+    log_n.push_back(std::log(static_cast<double>(N)));
+    log_error.push_back(std::log(mean));
+  }
+  return least_squares_slope(log_n, log_error);
+}
+
 TEST(AgentsMeanField, Fig1WithTenToTheFiveAgentsFollowsTheMeanField) {
   const Scenario s = testing::paper_fig1(100000, 30.0);
   const MeanfieldResult meanfield = solve_meanfield(s);
@@ -64,19 +82,22 @@ TEST(AgentsMeanField, AWrongRevisionScaleIsFarOff) {
 TEST(AgentsMeanField, LognormalTransitTimesConvergeAtRateOneOverRootN) {
   Scenario s = testing::paper_fig1(1000, 10.0);
   s.populations[0].delays.law = TransitLaw::lognormal(0.5);
-  const MeanfieldResult meanfield = solve_meanfield(s);
-  std::vector<double> log_n, log_error;
-  for (Count N : {500, 2000, 8000}) {
-    AgentSpec agents = s.agents;
-    agents.N = N;
-    const ReplicateStore store = run_ensemble(
-        24, 2, 7, [&](Engine& engine, int) { return simulate_exact(s, agents, engine).path; });
-    double mean = 0.0;
-    for (int r = 0; r < 24; ++r) mean += sup_error(store, r, meanfield.path) / 24.0;
-    log_n.push_back(std::log(static_cast<double>(N)));
-    log_error.push_back(std::log(mean));
-  }
-  const double slope = least_squares_slope(log_n, log_error);
+  const double slope = convergence_slope(s, 7);
+  ::testing::Test::RecordProperty("slope", std::to_string(slope));
+  EXPECT_NEAR(slope, -0.5, 0.15);
+}
+
+// Agents already on the road at t = 0 (initial.y = 10%, Erlang(4) trips: the mean field's
+// chains start with their stages equally full, the agents draw the same residual) converge to
+// the mean field at rate N^(-1/2), as above: the slope of log(mean sup error) on log N within
+// 0.15 of -1/2. A wrong residual (say uniform over the mean, or all arriving at once) shifts
+// the arrivals by O(0.01) whatever N, and the slope flattens.
+TEST(AgentsMeanField, AgentsStartedOnTheRoadConvergeAtRateOneOverRootN) {
+  Scenario s = testing::paper_fig1(1000, 10.0);
+  s.populations[0].delays.law = TransitLaw::erlang(4);
+  s.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.15);
+  s.populations[0].y0 = Eigen::Vector3d(0.04, 0.02, 0.04);
+  const double slope = convergence_slope(s, 11);
   ::testing::Test::RecordProperty("slope", std::to_string(slope));
   EXPECT_NEAR(slope, -0.5, 0.15);
 }

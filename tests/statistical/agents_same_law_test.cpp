@@ -104,6 +104,29 @@ TEST(AgentsSameLaw, Fig3WithLognormalTransitTimes) {
   expect_same_law(s, {20, 60, 100}, 3000);
 }
 
+// Agents already on the road at t = 0 (initial.y, 15% of them): the exact simulator's FIFOs
+// (fixed delays: the initial arrivals are placed in time order before any departure) and heap
+// (uniform and lognormal laws: the residuals drawn from size-biased trips) against the
+// reference, which gives each such agent its own arrival time the same way.
+Scenario started_on_the_road(const std::string& name, const TransitLaw& law) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = name;
+  s.populations[0].delays.law = law;
+  s.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.1);
+  s.populations[0].y0 = Eigen::Vector3d(0.05, 0.05, 0.05);
+  return s;
+}
+
+TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithFixedDelays) {
+  expect_same_law(started_on_the_road("road-fixed", TransitLaw::fixed()), {3, 10, 20, 60}, 3000);
+}
+
+TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithRandomTransitTimes) {
+  Scenario s = started_on_the_road("road-random", TransitLaw::uniform(0.8));
+  s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::lognormal(1.0)});
+  expect_same_law(s, {3, 10, 20, 60}, 3000);
+}
+
 // Many strategies on games whose count changes move few payoffs: the exact simulator takes
 // its incremental rates (GainTreeRates, O(log n) per event), the reference does not.
 Scenario cyclic48(const std::string& name, Protocol protocol) {

@@ -109,7 +109,14 @@ CountVector initial_counts(const Vector& x0, Count population);
 std::vector<Count> population_sizes(const Problem& problem, Count population);
 
 // The flat initial counts of all agents: population p's N_p agents by initial_counts of its
-// initial shares, block after block.
+// initial shares, block after block. With agents in transit (initial.y) the largest remainder
+// runs over x and y together, the 2 n_p shares (x_1, .., x_n, y_1, .., y_n) in that order.
+struct InitialCounts {
+  CountVector in_game;
+  CountVector in_transit;  // to each strategy
+};
+InitialCounts initial_agent_counts(const Problem& problem, Count population);
+// Its in-game part.
 CountVector initial_population_counts(const Problem& problem, Count population);
 
 }  // namespace popsim

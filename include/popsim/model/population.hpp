@@ -23,8 +23,12 @@ struct Population {
   double mass = 1.0;     // its share of all agents; the masses sum to 1
   Protocol protocol{Smith{}};
   Delays delays = Delays::abs_diff(3, 1.0);    // among its own strategies
-  Vector x0 = Vector::Constant(3, 1.0 / 3.0);  // shares of its agents at t = 0, on the simplex
-  RateSpec rate;                               // its own rate policy
+  Vector x0 = Vector::Constant(3, 1.0 / 3.0);  // shares of its agents in the game at t = 0
+  // Shares of its agents in transit to each strategy at t = 0 (empty: nobody); x0 + y0 sums to
+  // 1. They share the moves into a strategy equally (transit_origins) and have the renewal
+  // residual of their trip left (model/transit_residual.hpp).
+  Vector y0;
+  RateSpec rate;       // its own rate policy
   double kappa = 1.0;  // when one policy sets a shared rate lambda: it revises at kappa lambda
 };
 

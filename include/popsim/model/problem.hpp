@@ -65,6 +65,12 @@ Delays flat_delays(const Problem& problem);
 // The flat in-game state at t = 0: m_p times population p's initial shares, block by block.
 Vector flat_initial_state(const Problem& problem);
 
+// The flat transit at t = 0: m_p times population p's initial.y, block by block (zeros when
+// nobody is in transit).
+Vector flat_initial_transit(const Problem& problem);
+// Whether any population has agents in transit at t = 0.
+bool starts_in_transit(const Problem& problem);
+
 // The prefix of population p's keys in messages: "" when the problem has one unnamed
 // population (its keys are protocol.rho, delays.d, ...), else "population[p + 1]." (1-based, as
 // the [[population]] tables of a scenario file).

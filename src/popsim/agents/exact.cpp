@@ -1,5 +1,6 @@
 #include "popsim/agents/detail/driver.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/detail/initial_transit.hpp"
 #include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/simulate.hpp"
 
@@ -8,9 +9,13 @@ namespace popsim {
 SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                 const SimulationOptions& options) {
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
-  return with_exact_engine(
-      problem, run.initial, agents_detail::initial_lambdas(run.rates), engine,
-      [&](auto& simulator) { return run_on_grid(simulator, problem, agents, run.rates, options); });
+  const Count population = run.initial.sum() + run.in_transit.sum();
+  return with_exact_engine(problem, run.initial, population,
+                           agents_detail::initial_lambdas(run.rates), engine, [&](auto& simulator) {
+                             agents_detail::start_in_transit(simulator, flat_delays(problem),
+                                                             run.in_transit, engine);
+                             return run_on_grid(simulator, problem, agents, run.rates, options);
+                           });
 }
 
 }  // namespace popsim

@@ -122,16 +122,49 @@ std::vector<Count> population_sizes(const Problem& problem, Count population) {
   return sizes;
 }
 
-CountVector initial_population_counts(const Problem& problem, Count population) {
-  if (problem.populations.size() == 1)
-    return initial_counts(problem.populations.front().x0, population);
+namespace {
+
+// One population's N_p agents over x and y (y empty: all in the game, as initial_counts).
+void population_counts(const Population& p, Count size, Index n, CountVector& in_game,
+                       CountVector& in_transit) {
+  if (p.y0.size() == 0) {
+    in_game = initial_counts(p.x0, size);
+    in_transit.setZero(n);
+    return;
+  }
+  Vector both(2 * n);
+  both << p.x0, p.y0;
+  const CountVector counts = initial_counts(both, size);
+  in_game = counts.head(n);
+  in_transit = counts.tail(n);
+}
+
+}  // namespace
+
+InitialCounts initial_agent_counts(const Problem& problem, Count population) {
+  InitialCounts out;
+  if (problem.populations.size() == 1) {
+    const Population& p = problem.populations.front();
+    population_counts(p, population, p.x0.size(), out.in_game, out.in_transit);
+    return out;
+  }
   const std::vector<Count> sizes = population_sizes(problem, population);
   const Layout layout = problem.layout();
-  CountVector counts(layout.strategies());
-  for (int q = 0; q < layout.populations(); ++q)
-    counts.segment(layout.block(q).offset, layout.block(q).size) = initial_counts(
-        problem.populations[static_cast<std::size_t>(q)].x0, sizes[static_cast<std::size_t>(q)]);
-  return counts;
+  out.in_game.resize(layout.strategies());
+  out.in_transit.resize(layout.strategies());
+  for (int q = 0; q < layout.populations(); ++q) {
+    const Block& b = layout.block(q);
+    CountVector game, transit;
+    population_counts(problem.populations[static_cast<std::size_t>(q)],
+                      sizes[static_cast<std::size_t>(q)], b.size, game, transit);
+    out.in_game.segment(b.offset, b.size) = game;
+    out.in_transit.segment(b.offset, b.size) = transit;
+  }
+  return out;
+}
+
+CountVector initial_population_counts(const Problem& problem, Count population) {
+  return initial_agent_counts(problem, population).in_game;
 }
 
 }  // namespace popsim

@@ -34,14 +34,15 @@ double largest_rate(const RateSpec& rate) {
 }
 
 // The largest share of all agents in transit at once: population p's agents are in transit at
-// most lambda_p d_max,p of the time (at most all of them), lambda_p its largest rate.
+// most lambda_p d_max,p of the time (at most all of them), lambda_p its largest rate, plus those
+// on the road at t = 0 (initial.y).
 double transit_share_bound(const Problem& problem) {
   double share = 0.0;
   for (const Population& p : problem.populations) {
     const double rate =
         problem.shared_rate ? p.kappa * largest_rate(*problem.shared_rate) : largest_rate(p.rate);
     const double d_max = p.delays.max();
-    if (d_max > 0.0) share += p.mass * std::min(1.0, rate * d_max);
+    if (d_max > 0.0) share += p.mass * std::min(1.0, rate * d_max + p.y0.sum());
   }
   return std::min(1.0, share);
 }

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "popsim/agents/detail/driver.hpp"
+#include "popsim/agents/detail/initial_transit.hpp"
 #include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/simulate.hpp"
 #include "popsim/core/error.hpp"
@@ -138,11 +139,25 @@ void ReferenceEngine::in_transit_to(CountVector& out) const {
     if (a.in_transit) ++out[a.strategy];
 }
 
+void ReferenceEngine::start_in_transit(Index /*from*/, Index to,
+                                       const std::vector<double>& arrivals) {
+  if (agents_.size() + arrivals.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw InputError(InputLocation{"", 0, "agents.N"},
+                     "the per-agent reference simulator handles fewer than 2^32 agents");
+  for (double t : arrivals) {
+    const auto agent = static_cast<std::uint32_t>(agents_.size());
+    agents_.push_back({static_cast<std::int32_t>(to), 0, true});
+    heap_.push({t, agent, kArrival});
+    ++in_transit_;
+  }
+}
+
 SimulationResult simulate_reference(const Problem& problem, const AgentSpec& agents, Engine& engine,
                                     const SimulationOptions& options) {
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
   ReferenceEngine simulator(problem, run.initial, agents_detail::initial_lambdas(run.rates),
                             engine);
+  agents_detail::start_in_transit(simulator, flat_delays(problem), run.in_transit, engine);
   return run_on_grid(simulator, problem, agents, run.rates, options);
 }
 

@@ -1,12 +1,15 @@
 #include "popsim/agents/detail/run_setup.hpp"
 
+#include <utility>
+
 namespace popsim::agents_detail {
 
 RunSetup set_up_run(const Problem& problem, const AgentSpec& agents, AgentMethod method) {
   AgentSpec checked = agents;
   checked.method = method;
   check_agent_inputs(problem, checked);
-  return {RateControl(problem), initial_population_counts(problem, agents.N)};
+  InitialCounts counts = initial_agent_counts(problem, agents.N);
+  return {RateControl(problem), std::move(counts.in_game), std::move(counts.in_transit)};
 }
 
 std::vector<double> initial_lambdas(const RateControl& rates) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "popsim/agents/detail/tau_leap_binomial.hpp"
@@ -88,7 +89,7 @@ double TransitBuckets::slots_needed(const Delays& delays, double tau) {
 }
 
 TransitBuckets::TransitBuckets(const Delays& delays, double tau)
-    : n_(delays.size()), pair_of_(static_cast<std::size_t>(n_ * n_), kNoPair) {
+    : n_(delays.size()), pair_of_(static_cast<std::size_t>(n_ * n_), kNoPair), tau_(tau) {
   std::size_t offset = 0;
   for (Index j = 0; j < n_; ++j)
     for (Index i = 0; i < n_; ++i) {
@@ -98,41 +99,63 @@ TransitBuckets::TransitBuckets(const Delays& delays, double tau)
       if (law.is_fixed()) {
         const StepsOfDelay s = steps_of(delays.d(j, i), tau);
         const std::uint64_t length = ring_length(s);
-        rings_.push_back(Ring{i, s.whole, s.fraction, {}, length, offset});
+        rings_.push_back(Ring{i, s.whole, s.fraction, {}, length, offset, 0, law, delays.d(j, i)});
         offset += length;
       } else {
         const auto length = static_cast<std::uint64_t>(random_length(law, delays.d(j, i), tau));
-        rings_.push_back(
-            Ring{i, 0, 0.0, random_split(law, delays.d(j, i), tau, length), length, offset});
+        rings_.push_back(Ring{i, 0, 0.0, random_split(law, delays.d(j, i), tau, length), length,
+                              offset, 0, law, delays.d(j, i)});
         offset += length;
       }
     }
   slots_.assign(offset, 0);
 }
 
+void TransitBuckets::spread(Ring& ring, Count count, const std::vector<double>& split,
+                            Engine& engine) {
+  // The multinomial over the offsets by conditional binomials, until nobody is left.
+  Count left = count;
+  double mass_left = 1.0;
+  for (std::uint64_t m = 0; m < ring.length && left > 0; ++m) {
+    const double p = split[m];
+    const Count drawn = m + 1 == ring.length ? left : draw_binomial(engine, left, p / mass_left);
+    slots_[ring.offset + (step_ + m) % ring.length] += drawn;
+    left -= drawn;
+    mass_left -= p;
+  }
+  ring.in_transit += count;
+  total_ += count;
+}
+
 void TransitBuckets::depart(int pair, Count count, Engine& engine) {
   if (count == 0) return;
   Ring& ring = rings_[static_cast<std::size_t>(pair)];
-  if (!ring.split.empty()) {
-    // The multinomial over the offsets by conditional binomials, until nobody is left.
-    Count left = count;
-    double mass_left = 1.0;
-    for (std::uint64_t m = 0; m < ring.length && left > 0; ++m) {
-      const double p = ring.split[m];
-      const Count drawn = m + 1 == ring.length ? left : draw_binomial(engine, left, p / mass_left);
-      slots_[ring.offset + (step_ + m) % ring.length] += drawn;
-      left -= drawn;
-      mass_left -= p;
-    }
-    ring.in_transit += count;
-    total_ += count;
-    return;
-  }
+  if (!ring.split.empty()) return spread(ring, count, ring.split, engine);
   const Count late = ring.fraction > 0.0 ? draw_binomial(engine, count, ring.fraction) : 0;
   slots_[ring.offset + (step_ + ring.whole) % ring.length] += count - late;
   if (late > 0) slots_[ring.offset + (step_ + ring.whole + 1) % ring.length] += late;
   ring.in_transit += count;
   total_ += count;
+}
+
+void TransitBuckets::start_in_transit(int pair, Count count, Engine& engine) {
+  if (count == 0) return;
+  Ring& ring = rings_[static_cast<std::size_t>(pair)];
+  // G at k tau: (k tau - integral_0^{k tau} F) / mean; a fixed delay d has F = 0 before d.
+  std::vector<double> split;
+  double integral = 0.0, previous = 0.0, total = 0.0;
+  for (std::uint64_t k = 0; k + 1 < ring.length; ++k) {
+    const double a = static_cast<double>(k) * tau_;
+    const double b = a + tau_;
+    integral += ring.law.is_fixed() ? std::max(0.0, b - std::max(a, ring.mean))
+                                    : integrated_cdf(ring.law, ring.mean, a, tau_);
+    const double g = std::clamp((b - integral) / ring.mean, previous, 1.0);
+    split.push_back(g - previous);
+    total += split.back();
+    previous = g;
+  }
+  split.push_back(std::max(0.0, 1.0 - total));
+  spread(ring, count, split, engine);
 }
 
 void TransitBuckets::in_transit_to(CountVector& out) const {

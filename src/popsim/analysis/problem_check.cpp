@@ -91,6 +91,12 @@ void check_problem(const Problem& problem, Violations& out) {
       out.push_back({population_prefix(problem, q) + "rate.policy",
                      "predictive needs fixed transit times (delays.law = \"fixed\" for every "
                      "pair)"});
+    // Its predictions start from recorded departures; agents on the road at t = 0 have none.
+    if (p.y0.size() > 0 && (p.y0.array() > 0.0).any())
+      out.push_back({population_prefix(problem, q) + "initial.y",
+                     "rate.policy = \"predictive\" cannot start with agents in transit (its "
+                     "predictions continue recorded departures, and those on the road at t = 0 "
+                     "have none): set initial.y to zeros or choose another policy"});
   }
   if (problem.shared_rate && std::holds_alternative<PredictiveSpec>(*problem.shared_rate)) {
     out.push_back(

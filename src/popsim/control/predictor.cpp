@@ -28,7 +28,8 @@ PredictedPath MeanfieldPredictor::predict(const Vector& x, const TransitHistory&
   Problem run = model_;
   Population& population = run.populations.front();
   population.rate = FixedRateSpec{lambda};
-  population.x0 = x;
+  population.x0 = x;  // the in-game state; those in transit come from `before`
+  population.y0 = Vector();
   RateControl rates(run, {RatePolicy(FixedRate{lambda})});
   MeanfieldOptions options;
   options.horizon = horizon;

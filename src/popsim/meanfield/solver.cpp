@@ -121,6 +121,14 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
   const Vector x0 = flat_initial_state(problem);
+  for (int q = 0; q < problem.population_count(); ++q) {
+    const Vector& y = problem.populations[static_cast<std::size_t>(q)].y0;
+    if (y.size() != 0 &&
+        (y.size() != problem.size_of(q) || !y.allFinite() || (y.array() < 0.0).any()))
+      throw InputError(InputLocation{"", 0, population_prefix(problem, q) + "initial.y"},
+                       "needs one finite share >= 0 per strategy");
+  }
+  const Vector y0 = flat_initial_transit(problem);
   check_input(game, delays, x0, options);
   // The one runtime dispatch: from here on the game and protocol types are static. Several
   // populations run their protocols block by block (BlockProtocols).
@@ -133,7 +141,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
           using GameT = std::decay_t<decltype(g)>;
           using ProtocolT = std::decay_t<decltype(p)>;
           meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, rates, options,
-                                                            observer, before);
+                                                            observer, before, y0);
           return kernel.run();
         },
         game.model(), protocol.model());
@@ -146,7 +154,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
   return std::visit(
       [&](const auto& g) {
         meanfield_detail::Kernel<std::decay_t<decltype(g)>, BlockProtocols> kernel(
-            g, blocks, setup, x0, rates, options, observer, before);
+            g, blocks, setup, x0, rates, options, observer, before, y0);
         return kernel.run();
       },
       game.model());

@@ -1,4 +1,5 @@
 #include "popsim/model/problem.hpp"
+#include "popsim/model/transit_residual.hpp"
 
 #include <fmt/format.h>
 
@@ -105,18 +106,47 @@ void check_delays(const Delays& delays, Index n, const std::string& prefix, Viol
   }
 }
 
-void check_initial(const Vector& x, Index n, const std::string& prefix, Violations& out) {
+void check_initial(const Population& population, Index n, const std::string& prefix,
+                   Violations& out) {
+  const Vector& x = population.x0;
+  const Vector& y = population.y0;
   const std::string key = prefix + "initial.x";
+  const std::size_t before = out.size();
   if (x.size() != n)
     out.push_back({key, fmt::format("needs {} entries (one per strategy), got {}", n, x.size())});
   else if (!x.allFinite())
     out.push_back({key, "entries must be finite"});
   else if (!(x.array() >= 0.0).all())
     out.push_back({key, "entries must be >= 0"});
-  else if (!(std::abs(x.sum() - 1.0) <= 1e-9))
-    out.push_back({key, fmt::format("must lie on the simplex (sum to 1 within 1e-9), "
-                                    "sums to {}",
-                                    x.sum())});
+  if (y.size() == 0) {
+    if (out.size() == before && !(std::abs(x.sum() - 1.0) <= 1e-9))
+      out.push_back({key, fmt::format("must lie on the simplex (sum to 1 within 1e-9), "
+                                      "sums to {}",
+                                      x.sum())});
+    return;
+  }
+  const std::string y_key = prefix + "initial.y";
+  if (y.size() != n)
+    out.push_back({y_key, fmt::format("needs {} entries (the shares in transit to each "
+                                      "strategy), got {}",
+                                      n, y.size())});
+  else if (!y.allFinite())
+    out.push_back({y_key, "entries must be finite"});
+  else if (!(y.array() >= 0.0).all())
+    out.push_back({y_key, "entries must be >= 0"});
+  if (out.size() != before) return;
+  if (!(std::abs(x.sum() + y.sum() - 1.0) <= 1e-9))
+    out.push_back({y_key, fmt::format("initial.x and initial.y together must sum to 1 (within "
+                                      "1e-9): everyone is in the game or on the road; they sum "
+                                      "to {} + {} = {}",
+                                      x.sum(), y.sum(), x.sum() + y.sum())});
+  if (population.delays.d.rows() != n) return;  // check_delays reports it
+  for (Index i = 0; i < n; ++i)
+    if (y[i] > 0.0 && transit_origins(population.delays, i).empty())
+      out.push_back({fmt::format("{}[{}]", y_key, i),
+                     fmt::format("is {}, but no allowed move into strategy {} has a positive "
+                                 "delay: nobody can be on the road to it",
+                                 y[i], i)});
 }
 
 void check_time(const TimeSpec& time, Violations& out) {
@@ -177,7 +207,7 @@ void check_population(const Problem& problem, int p, Violations& out) {
   std::visit([&](const auto& m) { check_ranges(m, prefix + "protocol", out); },
              population.protocol.model());
   check_delays(population.delays, problem.size_of(p), prefix, out);
-  check_initial(population.x0, problem.size_of(p), prefix, out);
+  check_initial(population, problem.size_of(p), prefix, out);
   check_rate_spec(population.rate, prefix + "rate", out);
 }
 
@@ -287,6 +317,23 @@ Vector flat_initial_state(const Problem& problem) {
     x.segment(layout.block(p).offset, layout.block(p).size) = population.mass * population.x0;
   }
   return x;
+}
+
+Vector flat_initial_transit(const Problem& problem) {
+  const Layout layout = problem.layout();
+  Vector y = Vector::Zero(layout.strategies());
+  for (int p = 0; p < layout.populations(); ++p) {
+    const Population& population = problem.populations[static_cast<std::size_t>(p)];
+    if (population.y0.size() > 0)
+      y.segment(layout.block(p).offset, layout.block(p).size) = population.mass * population.y0;
+  }
+  return y;
+}
+
+bool starts_in_transit(const Problem& problem) {
+  for (const Population& population : problem.populations)
+    if (population.y0.size() > 0 && (population.y0.array() > 0.0).any()) return true;
+  return false;
 }
 
 void check_problem_structure(const Problem& problem, Violations& out) {

@@ -139,10 +139,11 @@ Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin, const std::st
          fmt::format("unknown delays '{}' (allowed: abs_diff, uniform, none, matrix)", kind));
 }
 
-Vector read_initial(TomlSection s, Index n) {
-  Vector x = s.vector("x").value_or(Vector::Constant(n, 1.0 / static_cast<double>(n)));
-  s.reject_unread("x");
-  return x;
+// Sets x0 and y0 (the shares in transit, empty when not given).
+void read_initial(TomlSection s, Index n, Population& p) {
+  p.x0 = s.vector("x").value_or(Vector::Constant(n, 1.0 / static_cast<double>(n)));
+  p.y0 = s.vector("y").value_or(Vector());
+  s.reject_unread("x, y");
 }
 
 TimeSpec read_time(TomlSection s) {
@@ -223,7 +224,7 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
     Population& p = sc.populations.front();
     p.protocol = read_protocol(root.section("protocol"));
     p.delays = read_delays(root.section("delays"), n, sc.origin, "");
-    p.x0 = read_initial(root.section("initial"), n);
+    read_initial(root.section("initial"), n, p);
     p.rate = detail::read_rate_section(root.section("rate"));
     return;
   }
@@ -270,7 +271,7 @@ void read_populations(TomlSection& root, const toml::table& table, const detail:
     p.protocol = read_protocol(own_or_file(s, root, "protocol", sc.origin));
     p.delays =
         read_delays(own_or_file(s, root, "delays", sc.origin), size, sc.origin, s.prefix() + ".");
-    p.x0 = read_initial(own_or_file(s, root, "initial", sc.origin), size);
+    read_initial(own_or_file(s, root, "initial", sc.origin), size, p);
     // With [shared_rate] one policy sets every rate; an own rate would be silently ignored.
     if (shared_rate)
       s.require(!s.has("rate"), "rate",
@@ -374,7 +375,11 @@ Scenario ScenarioDocument::read() const {
 Scenario ScenarioDocument::scenario(Uses uses, const ScenarioLimits& limits) const {
   Scenario sc = read();
   require_valid(sc, uses, limits);
-  for (Population& p : sc.populations) p.x0 /= p.x0.sum();
+  for (Population& p : sc.populations) {
+    const double total = p.x0.sum() + p.y0.sum();  // 1 within 1e-9 (check_problem_structure)
+    p.x0 /= total;
+    p.y0 /= total;
+  }
   return sc;
 }
 

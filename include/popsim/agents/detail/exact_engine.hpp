@@ -91,6 +91,17 @@ class ExactEngine {
     return AgentEvent::kArrival;
   }
 
+  // Agents on the move from -> to at t = 0, arriving at these times (increasing), before the
+  // first event: they count in N from the start (the payoff kernel must have been built for
+  // that N: with_exact_engine's `population`).
+  void start_in_transit(Index from, Index to, const std::vector<double>& arrivals) {
+    const int queue = queues_.queue_of(from, to);
+    assert(queue >= 0);
+    for (double t : arrivals) queues_.arrive_at(queue, t);
+    population_ += static_cast<Count>(arrivals.size());
+    resync();  // the shares are over N
+  }
+
   // The policy's new rate, in force from now on (the residual E carries over: exact).
   void set_lambda(double lambda) { lambda_ = lambda; }
   // Every population's rate after the rate control changed one (several populations fold their
@@ -297,8 +308,8 @@ decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays,
 // for two populations of three strategies, the common classes case), else BlockRates.
 template <class F>
 decltype(auto) with_block_engine(const Problem& problem, const Game& game, const Delays& delays,
-                                 const CountVector& initial, const std::vector<double>& lambda,
-                                 Engine& rng, F&& f) {
+                                 const CountVector& initial, Count population,
+                                 const std::vector<double>& lambda, Engine& rng, F&& f) {
   const Layout layout = problem.layout();
   bool uniform = true, two_by_three = layout.populations() == 2;
   for (int q = 0; q < layout.populations(); ++q) {
@@ -308,7 +319,7 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
   }
   return std::visit(
       [&](const auto& g, const auto& first) -> decltype(auto) {
-        auto payoffs = make_payoff_kernel(g, initial.sum());
+        auto payoffs = make_payoff_kernel(g, population);
         using P = decltype(payoffs);
         using Model = std::decay_t<decltype(first)>;
         using Kernel = typename Model::Kernel;
@@ -373,24 +384,28 @@ inline CongestionPayoffs incremental_payoffs(const CongestionGame& game, Count p
 // Builds the engine for the problem's game and protocols (the one std::visit; three strategies
 // of one population, the paper's case, get a fixed-size engine; several populations run their
 // kernels block by block: BlockRates) with the populations' rates `lambda`, and calls
-// f(engine); returns what f returns.
+// f(engine); returns what f returns. `population`: all N agents, the in-game `initial` ones and
+// those that f puts in transit at t = 0 (start_in_transit) before the first event: the payoffs
+// are of shares of N.
 template <class F>
 decltype(auto) with_exact_engine(const Problem& problem, const CountVector& initial,
-                                 const std::vector<double>& lambda, Engine& rng, F&& f) {
+                                 Count population, const std::vector<double>& lambda, Engine& rng,
+                                 F&& f) {
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
   if (problem.population_count() > 1)
-    return with_block_engine(problem, game, delays, initial, lambda, rng, std::forward<F>(f));
+    return with_block_engine(problem, game, delays, initial, population, lambda, rng,
+                             std::forward<F>(f));
   return std::visit(
       [&](const auto& g, const auto& protocol) -> decltype(auto) {
-        auto payoffs = make_payoff_kernel(g, initial.sum());
+        auto payoffs = make_payoff_kernel(g, population);
         auto rates = make_rate_kernel(protocol, game.size());
         using P = decltype(payoffs);
         using R = decltype(rates);
         if constexpr (exact_detail::kHasGainTree<std::decay_t<decltype(g)>,
                                                  std::decay_t<decltype(protocol)>>) {
           if (exact_detail::moves_few_payoffs(g)) {
-            auto sparse = exact_detail::incremental_payoffs(g, initial.sum());
+            auto sparse = exact_detail::incremental_payoffs(g, population);
             auto tree = make_gain_tree_rates(protocol, game.size());
             return run_exact_engine<decltype(sparse), decltype(tree)>(
                 std::move(sparse), std::move(tree), delays, initial, lambda.front(), rng, f);
@@ -401,6 +416,13 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
         return run_exact_engine<P, R>(payoffs, rates, delays, initial, lambda.front(), rng, f);
       },
       game.model(), problem.populations.front().protocol.model());
+}
+
+// Everyone in the game at t = 0.
+template <class F>
+decltype(auto) with_exact_engine(const Problem& problem, const CountVector& initial,
+                                 const std::vector<double>& lambda, Engine& rng, F&& f) {
+  return with_exact_engine(problem, initial, initial.sum(), lambda, rng, std::forward<F>(f));
 }
 
 // One population at rate `lambda`.

@@ -37,7 +37,11 @@ class RandomTransit {
   // A departure on `queue` at time t: arrives after a draw of the pair's law.
   void depart(int queue, double t) {
     const Pair& pair = pairs_[static_cast<std::size_t>(queue)];
-    heap_.push_back({t + pair.law.sample(pair.mean, *rng_), queue});
+    arrive_at(queue, t + pair.law.sample(pair.mean, *rng_));
+  }
+  // An agent on `queue` that arrives at `arrival` (any order).
+  void arrive_at(int queue, double arrival) {
+    heap_.push_back({arrival, queue});
     std::push_heap(heap_.begin(), heap_.end(), Later{});
     ++count_[static_cast<std::size_t>(queue)];
   }

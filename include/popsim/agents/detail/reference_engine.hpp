@@ -37,6 +37,8 @@ class ReferenceEngine {
   // Every population at rate `lambda`; every agent in the game redraws its clock.
   void set_lambda(double lambda);
   void resync() {}  // nothing is kept incrementally
+  // Agents on the move from -> to at t = 0, arriving at these times (before the first event).
+  void start_in_transit(Index from, Index to, const std::vector<double>& arrivals);
 
   Time time() const { return t_; }
   double lambda(int population = 0) const { return lambda_[static_cast<std::size_t>(population)]; }

@@ -9,7 +9,8 @@ namespace popsim::agents_detail {
 
 struct RunSetup {
   RateControl rates;
-  CountVector initial;
+  CountVector initial;     // in the game
+  CountVector in_transit;  // at t = 0, to each strategy (initial.y)
 };
 
 // Throws InputError for what check_agent_inputs reports with agents.method = `method`.

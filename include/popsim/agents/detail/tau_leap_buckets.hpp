@@ -53,6 +53,11 @@ class TransitBuckets {
 
   // `count` agents departing on `pair` in the current step.
   void depart(int pair, Count count, Engine& engine);
+  // `count` agents on `pair` at t = 0 (before the first step), with the renewal residual of the
+  // pair's law left (model/transit_residual.hpp): slot k (joining at the end of step k) gets
+  // those whose remaining time falls in (k tau, (k + 1) tau], a multinomial of
+  // G((k + 1) tau) - G(k tau), G(t) = integral_0^t (1 - F) / mean, the last slot the rest.
+  void start_in_transit(int pair, Count count, Engine& engine);
   // Empties the current step's slot of `pair`: the agents that join its destination at the end
   // of this step.
   Count release(int pair) {
@@ -81,7 +86,12 @@ class TransitBuckets {
     std::uint64_t length;
     std::size_t offset;  // of slot 0 in slots_
     Count in_transit = 0;
+    TransitLaw law;
+    double mean;
   };
+  // The multinomial of `count` agents over the ring's offsets 0 .. length - 1 by these
+  // probabilities (the last takes whoever is left).
+  void spread(Ring& ring, Count count, const std::vector<double>& p, Engine& engine);
 
   Index n_;
   std::vector<int> pair_of_;
@@ -89,6 +99,7 @@ class TransitBuckets {
   std::vector<Count> slots_;
   std::uint64_t step_ = 0;
   Count total_ = 0;
+  double tau_;
 };
 
 }  // namespace popsim

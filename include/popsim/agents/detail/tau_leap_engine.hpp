@@ -101,6 +101,11 @@ class TauLeapEngine {
       lambda_[static_cast<std::size_t>(q)] = rates.lambda(q);
   }
   void resync() {}  // nothing is kept incrementally: every leap starts from the counts
+  // `count` agents on the move from -> to at t = 0, before the first leap; they count in N.
+  void start_in_transit(Index from, Index to, Count count) {
+    buckets_.start_in_transit(buckets_.pair_of(from, to), count, *rng_);
+    population_ += count;
+  }
 
   Time time() const { return static_cast<double>(steps_) * tau_; }
   double lambda(int population = 0) const { return lambda_[static_cast<std::size_t>(population)]; }

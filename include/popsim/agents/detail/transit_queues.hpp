@@ -43,9 +43,11 @@ class TransitQueues {
   // A departure on `queue` at time t: arrives at t + delay. Times pushed on one queue must not
   // decrease (they do not: departures are processed in time order); a FIFO per pair is only
   // the earliest-first order of arrivals because of that, so debug builds check it.
-  void depart(int queue, double t) {
+  void depart(int queue, double t) { arrive_at(queue, t + delay_[queue]); }
+  // An agent on `queue` that arrives at `arrival`: not before the queue's last (departures, and
+  // the agents already in transit at t = 0 placed in time order before them).
+  void arrive_at(int queue, double arrival) {
     ArrivalQueue& fifo = fifos_[queue];
-    const double arrival = t + delay_[queue];
     assert(fifo.empty() || arrival >= fifo.back());
     fifo.push_back(arrival, pool_);
     ++total_;

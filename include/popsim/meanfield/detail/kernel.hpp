@@ -7,6 +7,7 @@
 #include "popsim/analysis/rate_control.hpp"
 #include "popsim/meanfield/detail/flux_field.hpp"
 #include "popsim/meanfield/detail/history.hpp"
+#include "popsim/meanfield/detail/initial_arrivals.hpp"
 #include "popsim/meanfield/detail/step_planner.hpp"
 #include "popsim/meanfield/detail/switching.hpp"
 #include "popsim/meanfield/detail/transit_pairs.hpp"
@@ -57,7 +58,7 @@ class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
          RateControl& rates, const MeanfieldOptions& options, SampleSink sink,
-         const TransitHistory* before = nullptr);
+         const TransitHistory* before = nullptr, const Vector& y0 = Vector());
   MeanfieldStats run();
 
  private:
@@ -127,6 +128,7 @@ class Kernel {
   Vector z_, z_stage_, z_new_, kz1_, kz2_, kz3_, kz4_;       // the chains' stages
   Vector r3_, r_end_;  // with chains: stage 3's and the step end's arrival rates
   std::vector<Time> last_kink_;
+  InitialArrivals initial_;  // those in transit at t = 0 (initial.y)
 };
 
 }  // namespace popsim::meanfield_detail

@@ -21,7 +21,7 @@ template <class GameT, class ProtocolT>
 Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
                                  const KernelSetup& setup, const Vector& x0, RateControl& rates,
                                  const MeanfieldOptions& options, SampleSink sink,
-                                 const TransitHistory* before)
+                                 const TransitHistory* before, const Vector& y0)
     : field_(game, protocol, setup.pairs),
       setup_(setup),
       pairs_(setup.pairs),
@@ -33,7 +33,8 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
       // Steps never exceed the smallest delay: every arrival then reads a completed step.
       planner_(std::min(options.step, setup.pairs.max_step()), options.output_step, options.horizon,
                setup.tol.merge),
-      x_(x0) {
+      x_(x0),
+      initial_(setup.pairs, y0) {
   for (int q = 0; q < rates.populations(); ++q) lambda_.push_back(rates.lambda(q));
   transit_.resize(lambda_.size());
   set_pair_rates();
@@ -58,6 +59,10 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
     r_end_.setZero(delayed);
   }
   if (before != nullptr && before->intervals() > 0 && delayed > 0) start_in_transit(*before);
+  if (!initial_.empty()) {
+    initial_.transit(y_);
+    initial_.stages(z_);
+  }
 }
 
 template <class GameT, class ProtocolT>
@@ -148,6 +153,11 @@ void Kernel<GameT, ProtocolT>::read_arrival_rates(Time t0, Time mid, Time t1) {
     r2_[node.pair] += node.weight * history_.rate(node.pair, p2);
     r4_[node.pair] += node.weight * history_.rate(node.pair, reader_target_[m]);
   }
+  if (!initial_.empty()) {
+    initial_.add_rates(t0, false, r1_.data());
+    initial_.add_rates(mid, false, r2_.data());
+    initial_.add_rates(t1, true, r4_.data());
+  }
 }
 
 template <class GameT, class ProtocolT>
@@ -223,6 +233,7 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
     arrived_[node.pair] +=
         node.weight * history_.delivered(node.pair, reader_cursor_[m], reader_target_[m]);
   }
+  if (!initial_.empty()) initial_.add_delivered(t0, t1, arrived_.data());
   // A chain delivers what its last stage's outflow integrates to, by the same quadrature as the
   // stages' update: the chain's mass changes by exactly departed minus arrived.
   for (const TransitChain& c : pairs_.chains())

@@ -1,0 +1,35 @@
+"""Agents already on the road at t = 0 (initial.y) from Python: Scenario.set and from_dict reach
+the key, the mean field, the exact simulator and an ensemble start with y at t = 0, x + y stays
+1, and a share that makes x + y exceed 1 is refused naming the key."""
+import numpy as np
+import pytest
+
+import popsim
+
+ROAD = {"game": {"kind": "rps"},
+        "initial": {"x": [0.5, 0.25, 0.15], "y": [0.04, 0.02, 0.04]},
+        "time": {"horizon": 6.0}, "agents": {"N": 5000}}
+
+
+def test_meanfield_and_simulate_start_on_the_road():
+    scenario = popsim.Scenario.from_dict(ROAD)
+    mf = popsim.meanfield(scenario)
+    assert np.array_equal(mf.y[0], [0.04, 0.02, 0.04])
+    assert np.max(np.abs(mf.x.sum(axis=1) + mf.y.sum(axis=1) - 1.0)) < 1e-13
+    agents = popsim.simulate(scenario, seed=3)
+    # 5000 agents by the largest remainder over x and y: exactly 200, 100, 200 on the road.
+    assert np.array_equal(agents.y[0] * 5000, [200, 100, 200])
+    assert np.allclose((agents.x.sum(axis=1) + agents.y.sum(axis=1)) * 5000, 5000, atol=1e-9)
+    # The agents follow the mean field (N = 5000: fluctuations of about 0.01).
+    assert np.max(np.abs(agents.x - mf.x)) < 0.05
+    ensemble = popsim.ensemble(scenario, replicates=2, threads=1)
+    assert ensemble.n == 3
+
+
+def test_set_reaches_initial_y_and_bad_shares_are_refused():
+    scenario = popsim.Scenario.from_dict({"game": {"kind": "rps"}})
+    scenario.set("initial.x", [0.6, 0.3, 0.05]).set("initial.y", [0.0, 0.0, 0.05])
+    assert np.array_equal(popsim.meanfield(scenario).y[0], [0.0, 0.0, 0.05])
+    scenario.set("initial.y", [0.0, 0.1, 0.05])
+    with pytest.raises(Exception, match="initial.y"):
+        popsim.meanfield(scenario)
