@@ -62,6 +62,30 @@ TEST(KindOverride, DelaysRateAndGame) {
   EXPECT_NE(notes[2].find("game.a (s.toml:3), game.b (s.toml:4)"), std::string::npos) << notes[2];
 }
 
+// delays.law is a kind too: its shape keys go with it, in [delays] and in [[delays.pair]].
+TEST(KindOverride, TransitLawsDropTheirShapeKeys) {
+  const std::string file =
+      "[game]\nkind = \"rps\"\n"                                             // lines 1-2
+      "[delays]\nlaw = \"erlang\"\nshape = 4\n"                              // lines 3-5
+      "[[delays.pair]]\nfrom = 0\nto = 2\nlaw = \"lognormal\"\ncv = 0.5\n";  // lines 6-10
+  ScenarioDocument document = ScenarioDocument::from_text(file, "s.toml");
+  document.set(std::vector<Override>{{"delays.law", "fixed"}, {"delays.pair[1].law", "uniform"}});
+  const Scenario s = document.scenario();
+  EXPECT_TRUE(s.populations[0].delays.law.is_fixed());
+  EXPECT_EQ(s.populations[0].delays.law_of(0, 2).family, TransitFamily::kUniform);
+  ASSERT_EQ(document.notes().size(), 2u);
+  EXPECT_EQ(document.notes()[0],
+            "delays.law = \"fixed\" drops the file's delays.shape (s.toml:5), which fixed does "
+            "not use");
+  EXPECT_NE(document.notes()[1].find("delays.pair[1].cv"), std::string::npos)
+      << document.notes()[1];
+  // erlang -> gamma keeps shape (both read it).
+  ScenarioDocument gamma = ScenarioDocument::from_text(file, "s.toml");
+  gamma.set(std::vector<Override>{{"delays.law", "gamma"}});
+  EXPECT_DOUBLE_EQ(gamma.scenario().populations[0].delays.law.shape, 4.0);
+  EXPECT_TRUE(gamma.notes().empty());
+}
+
 TEST(KindOverride, KeysGivenOnTheCommandLineStay) {
   // rho was asked for on the command line: logit does not read it, and that is an error.
   try {

@@ -39,6 +39,18 @@ const std::map<std::string, std::vector<std::string>>& delay_kinds() {
   return kinds;
 }
 
+// The transit laws (transit_reader.cpp) with their shape keys.
+const std::map<std::string, std::vector<std::string>>& law_kinds() {
+  static const std::map<std::string, std::vector<std::string>> kinds = {
+      {"fixed", {}},           {"exponential", {}},   {"erlang", {"shape"}},  {"gamma", {"shape"}},
+      {"uniform", {"spread"}}, {"lognormal", {"cv"}}, {"empirical", {"file"}}};
+  return kinds;
+}
+
+bool has_law(const std::string& section) {
+  return section == "delays" || section == "delays.pair";
+}
+
 std::optional<std::vector<std::string>> listed(
     const std::map<std::string, std::vector<std::string>>& kinds, const std::string& kind) {
   const auto found = kinds.find(kind);
@@ -48,13 +60,14 @@ std::optional<std::vector<std::string>> listed(
 
 }  // namespace
 
-std::optional<std::string> kind_key(const std::string& section) {
-  if (section == "game" || section == "protocol" || section == "delays") return "kind";
-  if (section == "rate") return "policy";
-  return std::nullopt;
+bool chooses_kind(const std::string& section, const std::string& key) {
+  if (key == "law") return has_law(section);
+  if (section == "game" || section == "protocol" || section == "delays") return key == "kind";
+  return section == "rate" && key == "policy";
 }
 
-std::string default_kind(const std::string& section) {
+std::string default_kind(const std::string& section, const std::string& key) {
+  if (key == "law") return "fixed";
   if (section == "protocol") return "smith";
   if (section == "delays") return "abs_diff";
   if (section == "rate") return "fixed";
@@ -62,7 +75,9 @@ std::string default_kind(const std::string& section) {
 }
 
 std::optional<std::vector<std::string>> keys_of_kind(const std::string& section,
+                                                     const std::string& key,
                                                      const std::string& kind) {
+  if (key == "law") return has_law(section) ? listed(law_kinds(), kind) : std::nullopt;
   if (section == "game") return listed(game_kinds(), kind);
   if (section == "delays") return listed(delay_kinds(), kind);
   if (section == "protocol") {

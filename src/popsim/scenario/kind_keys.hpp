@@ -10,17 +10,19 @@
 
 namespace popsim::detail {
 
-// The key that chooses the kind of `section` ("kind", or "policy" for rate); nullopt for a
-// section without kinds.
-std::optional<std::string> kind_key(const std::string& section);
+// Whether `key` chooses a kind in `section` (the table's path without indices): "kind" of game,
+// protocol and delays, "policy" of rate, and "law" of delays and of each [[delays.pair]]
+// ("delays.pair").
+bool chooses_kind(const std::string& section, const std::string& key);
 
 // The kind a section has when its kind key is absent (the reader's default); "" when the key is
 // required (game).
-std::string default_kind(const std::string& section);
+std::string default_kind(const std::string& section, const std::string& key);
 
-// The keys of `section` that kind `kind` reads, besides the kind key; nullopt when there is no
-// such kind.
+// The keys of `section` that kind `kind` (of kind key `key`) reads, besides the kind key;
+// nullopt when there is no such kind.
 std::optional<std::vector<std::string>> keys_of_kind(const std::string& section,
+                                                     const std::string& key,
                                                      const std::string& kind);
 
 }  // namespace popsim::detail

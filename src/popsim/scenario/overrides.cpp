@@ -63,31 +63,43 @@ std::optional<std::string> kind_text(const toml::node* node) {
   return std::nullopt;
 }
 
+// The path of the table holding key parts[last], indices dropped ("delays.pair" for
+// delays.pair[2].law).
+std::string section_of(const std::vector<std::string>& parts) {
+  std::string section;
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    const std::string part = parts[k].substr(0, parts[k].find('['));
+    section += (k == 0 ? "" : ".") + part;
+  }
+  return section;
+}
+
 // When `o` changes the kind of its section, removes the keys of the file that only the old
 // kind reads and records a note; keys given on the command line stay (they are the user's to
 // get right).
-void drop_keys_of_old_kind(toml::table& root, const Override& o,
+void drop_keys_of_old_kind(toml::table* table, const Override& o,
                            const std::vector<std::string>& parts, const toml::node& value,
                            OverrideLog& log) {
-  if (parts.size() != 2 || kind_key(parts[0]) != parts[1]) return;
-  const std::string& section = parts[0];
-  toml::table* table = root[section].as_table();
+  const std::string section = section_of(parts);
+  const std::string& key = parts.back();
+  if (parts.size() < 2 || !chooses_kind(section, key)) return;
   const std::optional<std::string> new_kind = kind_text(&value);
   const std::string old_kind =
-      kind_text(table != nullptr ? table->get(parts[1]) : nullptr).value_or(default_kind(section));
+      kind_text(table != nullptr ? table->get(key) : nullptr).value_or(default_kind(section, key));
   if (table == nullptr || !new_kind || *new_kind == old_kind) return;
-  const auto old_keys = keys_of_kind(section, old_kind);
-  const auto new_keys = keys_of_kind(section, *new_kind);
+  const auto old_keys = keys_of_kind(section, key, old_kind);
+  const auto new_keys = keys_of_kind(section, key, *new_kind);
   if (!old_keys || !new_keys) return;  // an unknown kind: the reader will say so
+  const std::string prefix = o.key.substr(0, o.key.size() - key.size());  // "delays.pair[2]."
   std::vector<std::string> dropped;
-  for (const std::string& key : *old_keys) {
-    const std::string dotted = section + "." + key;
-    const toml::node* node = table->get(key);
+  for (const std::string& old_key : *old_keys) {
+    const std::string dotted = prefix + old_key;
+    const toml::node* node = table->get(old_key);
     if (node == nullptr || log.overridden.count(dotted) > 0 ||
-        std::find(new_keys->begin(), new_keys->end(), key) != new_keys->end())
+        std::find(new_keys->begin(), new_keys->end(), old_key) != new_keys->end())
       continue;
     dropped.push_back(fmt::format("{} ({})", dotted, where_in_file(log, dotted)));
-    table->erase(key);
+    table->erase(old_key);
   }
   if (!dropped.empty())
     log.notes.push_back(fmt::format("{} = \"{}\" drops the file's {}, which {} does not use", o.key,
@@ -132,7 +144,7 @@ void apply_overrides(toml::table& table, const std::vector<Override>& overrides,
     }
     toml::table holder;
     auto value = parse_value(holder, o);
-    drop_keys_of_old_kind(table, o, parts, *value.node(), log);
+    drop_keys_of_old_kind(node, o, parts, *value.node(), log);
     node->insert_or_assign(parts.back(), *value.node());
     log.overridden.insert(o.key);
   }
