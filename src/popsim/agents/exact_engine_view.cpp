@@ -15,7 +15,7 @@ class ViewOf final : public ExactEngineView {
   void resync() override { sim_.resync(); }
   Time time() const override { return sim_.time(); }
   Count population() const override { return sim_.population(); }
-  CountVector counts() const override { return sim_.counts(); }
+  Eigen::Ref<const CountVector> counts() const override { return sim_.counts(); }
   Count in_transit() const override { return sim_.in_transit(); }
   void in_transit_to(CountVector& out) const override { sim_.in_transit_to(out); }
   std::uint64_t switches() const override { return sim_.switches(); }

@@ -31,7 +31,8 @@ class ExactEngineView {
   virtual void resync() = 0;
   virtual Time time() const = 0;
   virtual Count population() const = 0;
-  virtual CountVector counts() const = 0;
+  // The engine's own counts, not a copy (the grid driver reads them once per strategy).
+  virtual Eigen::Ref<const CountVector> counts() const = 0;
   virtual Count in_transit() const = 0;
   virtual void in_transit_to(CountVector& out) const = 0;
   virtual std::uint64_t switches() const = 0;
