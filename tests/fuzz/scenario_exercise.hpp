@@ -89,7 +89,11 @@ inline void check_loader_promises(const Scenario& s) {
     masses += p.mass;
     expect(std::isfinite(p.mass) && p.mass > 0.0, "a population of mass <= 0");
     expect(p.x0.size() == size && finite_nonnegative(p.x0), "x0 is not a finite state of the game");
-    expect(std::abs(p.x0.sum() - 1.0) <= 1e-12, "x0 is not on the simplex");
+    // initial.y: the agents already in transit; in game plus in transit is the whole population.
+    expect(p.y0.size() == 0 || (p.y0.size() == size && finite_nonnegative(p.y0)),
+           "y0 is neither empty nor finite shares of the game's strategies");
+    const double in_transit = p.y0.size() == 0 ? 0.0 : p.y0.sum();
+    expect(std::abs(p.x0.sum() + in_transit - 1.0) <= 1e-12, "x0 + y0 is not on the simplex");
     expect(p.delays.d.rows() == size && p.delays.d.cols() == size, "delays do not match the game");
     expect(finite_nonnegative(p.delays.d), "delays are not finite and >= 0");
     expect(p.delays.d.diagonal().isZero(0.0), "delays have a nonzero diagonal");
