@@ -38,6 +38,7 @@ if(POPSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback in the library too
 endif()
 include(cmake/Optimisation.cmake)  # opt-in -march=native, LTO
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)            # Boost.Random is header-only
@@ -88,12 +89,33 @@ popsim_layer(analysis PUBLIC popsim::model PRIVATE fmt::fmt)
 popsim_layer(meanfield PUBLIC popsim::analysis PRIVATE fmt::fmt)
 popsim_layer(agents PUBLIC popsim::analysis PRIVATE fmt::fmt)
 # One implementation of include/popsim/ensemble/distributed.hpp: MPI ranks, or this process.
+# With MPI, the library and the program do not link OpenMPI: its calls are in the module
+# popsim_mpi.so (src/mpi_module/), which the program opens only when started by mpirun or srun
+# (src/popsim/ensemble/mpi_calls.hpp), so that its other starts do not load OpenMPI's libraries.
 if(POPSIM_MPI)
   popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
-               PRIVATE fmt::fmt MPI::MPI_CXX EXCLUDE "/distributed_serial\\.cpp$")
+               PRIVATE fmt::fmt ${CMAKE_DL_LIBS} EXCLUDE "/distributed_serial\\.cpp$")
+  # Where the module is, from the program's folder (installed: PREFIX/bin to PREFIX/lib/popsim)
+  # and as installed; the loader also looks beside the program (a build folder).
+  set(POPSIM_MPI_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/popsim)
+  file(RELATIVE_PATH module_from_bindir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+       ${CMAKE_INSTALL_PREFIX}/${POPSIM_MPI_MODULE_DIR}/popsim_mpi.so)
+  set_source_files_properties(
+    ${PROJECT_SOURCE_DIR}/src/popsim/ensemble/mpi_module_loader.cpp TARGET_DIRECTORY popsim_ensemble
+    PROPERTIES COMPILE_DEFINITIONS
+    "POPSIM_MPI_MODULE_FROM_BINDIR=\"${module_from_bindir}\";POPSIM_MPI_MODULE_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${POPSIM_MPI_MODULE_DIR}/popsim_mpi.so\"")
+  add_library(popsim_mpi MODULE ${PROJECT_SOURCE_DIR}/src/mpi_module/popsim_mpi.cpp)
+  set_target_properties(popsim_mpi PROPERTIES PREFIX "" OUTPUT_NAME popsim_mpi
+                                              LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                                              CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(popsim_mpi PRIVATE ${PROJECT_SOURCE_DIR}/src/popsim/ensemble)
+  # MPI's C interface only: without OpenMPI's C++ bindings (deprecated), so without libmpi_cxx.
+  target_compile_definitions(popsim_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_options(popsim_mpi PRIVATE -Wl,--as-needed)
+  target_link_libraries(popsim_mpi PRIVATE MPI::MPI_CXX popsim_warnings)
 else()
   popsim_layer(ensemble PUBLIC popsim::agents TBB::tbb nlohmann_json::nlohmann_json
-               PRIVATE fmt::fmt EXCLUDE "/distributed_mpi\\.cpp$")
+               PRIVATE fmt::fmt EXCLUDE "/distributed_mpi\\.cpp$" "/mpi_module_loader\\.cpp$")
 endif()
 # TSan cannot see oneTBB's synchronization: its builds run the parallel loops on std::threads
 # (include/popsim/ensemble/thread_pool.hpp).
@@ -114,6 +136,9 @@ set_target_properties(popsim_library PROPERTIES EXPORT_NAME popsim)
 file(GLOB POPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(popsim ${POPSIM_CLI_SOURCES})
 target_link_libraries(popsim PRIVATE popsim::io CLI11::CLI11 fmt::fmt popsim_warnings)
+if(POPSIM_MPI)
+  add_dependencies(popsim popsim_mpi)  # built with the program, which opens it under mpirun
+endif()
 
 # `popsim run` and `tune-bench` draw figures with the plotting scripts, which they look for next
 # to the program: PREFIX/share/popsim/ when installed, build/share/popsim/ (links to the source
@@ -126,10 +151,12 @@ foreach(folder tools python)
   endif()
 endforeach()
 
-include(GNUInstallDirs)
 add_subdirectory(src/python)
 get_property(POPSIM_LAYER_TARGETS GLOBAL PROPERTY POPSIM_LAYERS)
 install(TARGETS popsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(POPSIM_MPI)
+  install(TARGETS popsim_mpi LIBRARY DESTINATION ${POPSIM_MPI_MODULE_DIR})
+endif()
 install(TARGETS ${POPSIM_LAYER_TARGETS} popsim_library EXPORT popsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/popsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -152,7 +179,7 @@ if(POPSIM_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
-# The MPI test runs 2 ranks (tests/mpi/, outside the tests/cli glob: only in MPI builds).
+# The MPI tests run 2 ranks (tests/mpi/, outside the tests/cli glob: only in MPI builds).
 if(POPSIM_MPI AND POPSIM_TESTS)
   add_test(NAME mpi_ensemble COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_ensemble.sh
                                      $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
@@ -160,4 +187,7 @@ if(POPSIM_MPI AND POPSIM_TESTS)
   add_test(NAME mpi_run COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_run.sh
                                 $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_run PROPERTIES TIMEOUT 600)
+  add_test(NAME mpi_module COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_module.sh
+                                   $<TARGET_FILE:popsim> ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_module PROPERTIES TIMEOUT 300)
 endif()

@@ -2,7 +2,8 @@
 # `cmake --install` into a fresh prefix, then the installed program run from another folder: it
 # finds its plotting scripts next to itself and writes the figures; a program built against
 # the installed headers and libraries (find_package(popsim CONFIG)) runs; and, in a build with
-# the Python module, the installed package imports from its site-packages folder and runs.
+# the Python module, the installed package imports from its site-packages folder and runs; in
+# a build with MPI, the installed program runs under mpirun with the installed MPI module.
 #   usage: install_test.sh BUILD_DIR ROOT
 set -u
 build=$1
@@ -26,6 +27,22 @@ mkdir "$work/elsewhere"
 for figure in trajectory simplex; do
   [ -s "$work/elsewhere/fig2/figures/$figure.png" ] || fail "no $figure.png from the installed popsim"
 done
+
+# A build with MPI installs its MPI module, and the installed program opens it under mpirun.
+mpirun=$(sed -n 's/^MPIEXEC_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+if grep -q '^POPSIM_MPI:BOOL=ON$' "$build/CMakeCache.txt"; then
+  module=$(find "$work/prefix" -name popsim_mpi.so)
+  [ -n "$module" ] || fail "not installed: popsim_mpi.so"
+  launch=("$mpirun" --oversubscribe -np 2)  # loopback, as tests/mpi/preamble.bash
+  [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
+  (cd "$work/elsewhere" && OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo \
+    OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_btl_vader_single_copy_mechanism=none \
+    "${launch[@]}" "$work/prefix/bin/popsim" ensemble "$root/tools/scenarios/paper/fig2.toml" \
+    --set agents.N=500 --set time.horizon=1 --replicates 2 --threads 1 --out mpi) \
+    >"$work/mpi.log" 2>&1 || { cat "$work/mpi.log"; fail "the installed popsim under mpirun failed"; }
+  grep -q "^ensemble: 2 replicates on 1 thread x 2 ranks, " "$work/mpi.log" ||
+    fail "the installed popsim under mpirun: $(cat "$work/mpi.log")"
+fi
 
 cmake -S "$root/tests/install" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_BUILD_TYPE=Release >"$work/consumer.log" 2>&1 &&

@@ -30,7 +30,8 @@ using RecordSink = std::function<void(ReplicateRecord&&)>;
 // The process-wide MPI lifetime, owned by main: initializes MPI (MPI_THREAD_FUNNELED: only
 // the main thread of a rank talks to other ranks) when the build has MPI and the process was
 // started by mpirun or srun, and does nothing otherwise, so a plain `popsim ...` never touches
-// MPI.
+// MPI. Under a launcher it opens the MPI module first (mpi_calls.hpp in src/popsim/ensemble/) and
+// throws RuntimeFailure, naming the paths tried, when it cannot.
 class DistributedSession {
  public:
   DistributedSession(int& argc, char**& argv);

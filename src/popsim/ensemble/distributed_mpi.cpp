@@ -1,4 +1,5 @@
-// The build with MPI (POPSIM_MPI=ON): rank 0 hands out tasks and gathers the results.
+// The build with MPI (POPSIM_MPI=ON): rank 0 hands out tasks and gathers the results. The MPI
+// calls go through popsim_mpi.so's table (mpi_calls.hpp), opened only under a launcher.
 //
 // Protocol (MPI_COMM_WORLD, only each rank's main thread calls MPI):
 //   worker -> 0  kResults: the records of its last chunk (replicate_record.hpp), empty at
@@ -11,8 +12,6 @@
 // stores it by index (and appends it to the checkpoint), so the outputs are the same bytes as
 // a single-process run. A failure anywhere stops the handing out; the running chunks finish
 // and are kept; then the failure is rethrown on rank 0 (Interrupted included).
-#include <mpi.h>
-
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -20,7 +19,9 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "mpi_calls.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/interrupt.hpp"
 #include "popsim/ensemble/distributed.hpp"
@@ -45,18 +46,42 @@ bool started_by_launcher() {
   return false;
 }
 
-std::string receive_bytes(const MPI_Status& probed) {
-  int length = 0;
-  MPI_Get_count(&probed, MPI_BYTE, &length);
-  std::string bytes(static_cast<std::size_t>(length), '\0');
-  MPI_Recv(bytes.data(), length, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
+// A message found by probe(): who sent it, with which tag, how many elements long.
+struct Probed {
+  int source = 0;
+  int tag = 0;
+  int count = 0;
+};
+
+// Waits for the next message from `source` with `tag` (kMpiAny: any), its length in `data`.
+Probed probe(int source, int tag, int data) {
+  Probed found;
+  int arrived = 0;
+  mpi_calls().probe(source, tag, 1, data, &arrived, &found.source, &found.tag, &found.count);
+  return found;
+}
+
+// The next message from any rank, if one has arrived (its length in bytes).
+bool probe_any_now(Probed& found) {
+  int arrived = 0;
+  mpi_calls().probe(kMpiAny, kMpiAny, 0, kPopsimMpiBytes, &arrived, &found.source, &found.tag,
+                    &found.count);
+  return arrived != 0;
+}
+
+std::string receive_bytes(const Probed& probed) {
+  std::string bytes(static_cast<std::size_t>(probed.count), '\0');
+  mpi_calls().receive(bytes.data(), probed.count, kPopsimMpiBytes, probed.source, probed.tag);
   return bytes;
 }
 
 void send_bytes(const std::string& bytes, int destination, int tag) {
-  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag,
-           MPI_COMM_WORLD);
+  mpi_calls().send(bytes.data(), static_cast<int>(bytes.size()), kPopsimMpiBytes, destination, tag);
+}
+
+void send_pairs(const std::vector<std::int32_t>& pairs, int destination) {
+  mpi_calls().send(pairs.data(), static_cast<int>(pairs.size()), kPopsimMpiInt32, destination,
+                   kTasks);
 }
 
 // Rank 0's list of tasks, shared by its own threads and the workers' requests.
@@ -99,21 +124,21 @@ struct Failure {
 };
 
 // One message from a worker: its records go to the sink; returns false when it left.
-bool serve_message(const MPI_Status& probed, TaskList& list, int threads, const RecordSink& sink,
+bool serve_message(const Probed& probed, TaskList& list, int threads, const RecordSink& sink,
                    Failure& failure) {
   const std::string bytes = receive_bytes(probed);
-  if (probed.MPI_TAG == kFailed) {
+  if (probed.tag == kFailed) {
     list.stop();
     failure.set(bytes == "interrupted"
                     ? std::make_exception_ptr(Interrupted())
                     : std::make_exception_ptr(RuntimeFailure(
-                          "rank " + std::to_string(probed.MPI_SOURCE) + " failed: " + bytes)));
+                          "rank " + std::to_string(probed.source) + " failed: " + bytes)));
     return false;
   }
   try {
     DecodedRecords decoded = decode_records(bytes);
     if (decoded.damaged_tail)
-      throw RuntimeFailure("rank " + std::to_string(probed.MPI_SOURCE) + " sent a damaged record");
+      throw RuntimeFailure("rank " + std::to_string(probed.source) + " sent a damaged record");
     for (ReplicateRecord& record : decoded.records) sink(std::move(record));
   } catch (...) {
     list.stop();
@@ -121,8 +146,7 @@ bool serve_message(const MPI_Status& probed, TaskList& list, int threads, const 
   }
   if (stop_requested()) list.stop();
   const std::vector<std::int32_t> tasks = list.chunk(threads);
-  MPI_Send(tasks.data(), static_cast<int>(tasks.size()), MPI_INT32_T, probed.MPI_SOURCE, kTasks,
-           MPI_COMM_WORLD);
+  send_pairs(tasks, probed.source);
   return !tasks.empty();
 }
 
@@ -140,10 +164,9 @@ void serve_as_root(const std::vector<ReplicateTask>& tasks, int threads, const T
   });
   int active = g_count - 1;
   while (active > 0) {
-    int arrived = 0;
-    MPI_Status probed;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &probed);
-    if (!arrived) {  // poll gently: this thread must not take a core from the local workers
+    Probed probed;
+    if (!probe_any_now(
+            probed)) {  // poll gently: this thread must not take a core from the local workers
       if (stop_requested()) list.stop();
       std::this_thread::sleep_for(std::chrono::microseconds(500));
       continue;
@@ -173,12 +196,9 @@ void work_for_root(int threads, const TaskRunner& run) {
   std::string results;
   while (true) {
     send_bytes(results, 0, kResults);
-    MPI_Status probed;
-    MPI_Probe(0, kTasks, MPI_COMM_WORLD, &probed);
-    int count = 0;
-    MPI_Get_count(&probed, MPI_INT32_T, &count);
-    std::vector<std::int32_t> pairs(static_cast<std::size_t>(count));
-    MPI_Recv(pairs.data(), count, MPI_INT32_T, 0, kTasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const Probed probed = probe(0, kTasks, kPopsimMpiInt32);
+    std::vector<std::int32_t> pairs(static_cast<std::size_t>(probed.count));
+    mpi_calls().receive(pairs.data(), probed.count, kPopsimMpiInt32, 0, kTasks);
     if (pairs.empty()) return;
     try {
       results = run_chunk(pairs, threads, run);
@@ -196,11 +216,8 @@ void work_for_root(int threads, const TaskRunner& run) {
 
 DistributedSession::DistributedSession(int& argc, char**& argv) {
   if (!started_by_launcher()) return;
-  int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  mpi_calls().init(&argc, &argv, &g_rank, &g_count);  // throws if the module is missing
   g_initialized = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &g_count);
 }
 
 int DistributedSession::finish(int status) {
@@ -210,8 +227,8 @@ int DistributedSession::finish(int status) {
   const bool verdict = status == 0 || status == 1 || status == 4;
   const bool others_may_wait =
       g_exchange == Exchange::open || (g_exchange == Exchange::never && !verdict && g_count > 1);
-  if (others_may_wait) MPI_Abort(MPI_COMM_WORLD, status);
-  MPI_Finalize();
+  if (others_may_wait) mpi_calls().abort(status);
+  mpi_calls().finalize();
   return status;
 }
 
@@ -227,13 +244,12 @@ int value_of_output_rank(int value) {
   if (!g_initialized || g_count == 1) return value;
   // Waiting ranks poll gently: a blocking broadcast spins, and would take a core from rank 0,
   // which may be running a part on its own (the mean field) meanwhile.
-  MPI_Request request = MPI_REQUEST_NULL;
-  MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  mpi_calls().start_broadcast(&value);
   int done = 0;
-  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  mpi_calls().test_broadcast(&done);
   while (!done) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    mpi_calls().test_broadcast(&done);
   }
   return value;
 }
