@@ -11,6 +11,16 @@ std::string format_number(double value) {
   return fmt::format("{}", value);
 }
 
+namespace {
+
+// format_number(value) appended to `out` in place: without a string per number, which was most
+// of the cost of a small run's file.
+void append_number(fmt::memory_buffer& out, double value) {
+  if (!std::isnan(value)) fmt::format_to(std::back_inserter(out), "{}", value);
+}
+
+}  // namespace
+
 std::string trajectory_csv(const Trajectory& path, const QuantityContext& context) {
   const auto names = trajectory_quantities(context, path.strategies());
   fmt::memory_buffer out;
@@ -18,8 +28,11 @@ std::string trajectory_csv(const Trajectory& path, const QuantityContext& contex
   std::vector<double> row(names.size());
   for (Index r = 0; r < path.rows(); ++r) {
     trajectory_quantities_row(path, r, context, row.data());
-    fmt::format_to(std::back_inserter(out), "{}", format_number(path.time(r)));
-    for (double v : row) fmt::format_to(std::back_inserter(out), ",{}", format_number(v));
+    append_number(out, path.time(r));
+    for (double v : row) {
+      out.push_back(',');
+      append_number(out, v);
+    }
     out.push_back('\n');
   }
   return fmt::to_string(out);
