@@ -64,20 +64,23 @@ int run_popsim(int argc, const char* const* argv) {
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(),
             [](const Command& a, const Command& b) { return a.order < b.order; });
-  std::vector<std::pair<CLI::App*, CommandRunner>> runners;
-  for (const Command& command : registry) {
-    CommandRunner runner = command.install(app, global);
-    runners.emplace_back(app.get_subcommand(command.name), std::move(runner));
-  }
-
   // CLI11 would only say that a subcommand is required; name the word and the choices.
   std::vector<std::string> names;
   for (const Command& command : registry) names.push_back(command.name);
-  if (argc > 1 && argv[1][0] != '-' &&
-      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+  const bool command_first = argc > 1 && argv[1][0] != '-';
+  if (command_first && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
     fmt::print(stderr, "popsim: error: unknown command '{}' (allowed: {}); see popsim --help\n",
                argv[1], fmt::join(names, ", "));
     return kBadInput;
+  }
+  // With the command word first, only that command's options are built: all of them took a
+  // sizeable part of a small run's start (bench/RESULTS.md). Otherwise (`popsim --help`, global
+  // options before the command) every command is there, to be listed or chosen.
+  std::vector<std::pair<CLI::App*, CommandRunner>> runners;
+  for (const Command& command : registry) {
+    if (command_first && command.name != argv[1]) continue;
+    CommandRunner runner = command.install(app, global);
+    runners.emplace_back(app.get_subcommand(command.name), std::move(runner));
   }
   try {
     app.parse(argc, argv);
