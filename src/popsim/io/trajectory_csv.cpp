@@ -13,8 +13,8 @@ std::string format_number(double value) {
 
 namespace {
 
-// format_number(value) appended to `out` in place: without a string per number, which was most
-// of the cost of a small run's file.
+// format_number(value) appended to `out` in place, without a string (an allocation) per number:
+// the same bytes, in less of a small run's time.
 void append_number(fmt::memory_buffer& out, double value) {
   if (!std::isnan(value)) fmt::format_to(std::back_inserter(out), "{}", value);
 }
