@@ -1,11 +1,11 @@
 // The MPI calls the distributed ensemble makes (distributed_mpi.cpp), as a table of plain C
 // functions that the MPI module (src/mpi_module/popsim_mpi.cpp, popsim_mpi.so) fills in.
 //
-// Why a module: linking OpenMPI into the program costs every start about 1.5 ms of loading
+// Why a module: linking OpenMPI into the program costs every start about 1.4 ms of CPU
 // (nine libraries), also for the runs that never use MPI (`popsim --version`, `check`, a
 // mean field). The program opens the module with dlopen only when it was started by mpirun or
 // srun (mpi_module_loader.cpp), so only then are OpenMPI's libraries loaded. No MPI type crosses
-// this table: sources and tags are ints (kAny for MPI_ANY_SOURCE / MPI_ANY_TAG), data are bytes
+// this table: sources and tags are ints (kMpiAny for MPI_ANY_SOURCE / MPI_ANY_TAG), data are bytes
 // or int32 (PopsimMpiData), every call answers with MPI's error code (0: MPI_SUCCESS).
 #pragma once
 
