@@ -43,6 +43,19 @@ TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
   }
 }
 
+TEST(MemoryEstimate, CountedStagesHoldTheirCellsWhateverN) {
+  // Erlang k = 4 on fig1's 6 moves: a tree of 8 + 1 slots and 6 x 8 stage counts, the same for
+  // 10^5 agents as for 10^12.
+  Scenario s = testing::paper_scenario(1.0, 5.0);
+  s.populations[0].delays.law = TransitLaw::erlang(4);
+  s.agents.N = 100000;
+  const double measured = measured_transit_bytes(s);
+  EXPECT_EQ(simulation_memory(s, s.agents).transit, measured);
+  EXPECT_EQ(measured, (9.0 + 48.0) * sizeof(Count));
+  s.agents.N = 1'000'000'000'000;
+  EXPECT_EQ(simulation_memory(s, s.agents).transit, measured);
+}
+
 TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
   // lambda d_max = 0.01 * 2: at most 2% of the agents can be in transit.
   Scenario s = testing::paper_scenario(0.01, 30.0);

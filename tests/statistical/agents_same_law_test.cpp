@@ -96,6 +96,16 @@ TEST(AgentsSameLaw, Fig1WithUniformTransitTimes) {
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
+// Exponential and Erlang laws: the exact simulator's counted stages (StagedTransit: no arrival
+// times, k exponential stage completions per trip) against the reference's per-agent draws.
+TEST(AgentsSameLaw, Fig1WithErlangTransitTimesInCountedStages) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = "erlang-stages";
+  s.populations[0].delays.law = TransitLaw::erlang(4);
+  s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::exponential()});
+  expect_same_law(s, {5, 15, 30, 60}, 3000);
+}
+
 TEST(AgentsSameLaw, Fig3WithLognormalTransitTimes) {
   Scenario s = testing::paper_fig3(60, 10.0);
   s.name = "lognormal-delays";
@@ -124,6 +134,14 @@ TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithFixedDelays) {
 TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithRandomTransitTimes) {
   Scenario s = started_on_the_road("road-random", TransitLaw::uniform(0.8));
   s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::lognormal(1.0)});
+  expect_same_law(s, {3, 10, 20, 60}, 3000);
+}
+
+// Counted stages: each agent on the road starts in a stage drawn uniformly (the renewal residual
+// of an Erlang trip); the reference draws its remaining time.
+TEST(AgentsSameLaw, Fig1StartedOnTheRoadInCountedStages) {
+  Scenario s = started_on_the_road("road-stages", TransitLaw::erlang(3));
+  s.populations[0].delays.pair_laws.push_back({2, 0, TransitLaw::exponential()});
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "popsim/agents/detail/arrival_queue.hpp"
+#include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
 
@@ -60,6 +61,11 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
   if (agents.method == AgentMethod::kTauLeap) {
     memory.transit =
         TransitBuckets::slots_needed(flat_delays(problem), agents.tau) * sizeof(double);
+    return memory;
+  }
+  const Delays delays = flat_delays(problem);
+  if (!delays.all_fixed() && StagedTransit::fits(delays)) {  // counts per stage, whatever N
+    memory.transit = static_cast<double>(StagedTransit::bytes_for(delays));
     return memory;
   }
   const double share = transit_share_bound(problem);

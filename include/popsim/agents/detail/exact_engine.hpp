@@ -13,6 +13,9 @@
 // the next arrival; no allocation once the transit storage has grown to its peak. Rates with
 // kIncremental (GainTreeRates: Smith and pairwise on games whose count changes move few
 // payoffs) instead update a tree per changed payoff and draw the pair from it: O(log n).
+// With counted stages (StagedTransit) the store's next event may be a stage completion inside
+// transit: advance() then goes on to the next one; the completion changes no count and is no
+// event.
 #pragma once
 
 #include <algorithm>
@@ -34,6 +37,7 @@
 #include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/agents/detail/random_transit.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
+#include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
@@ -45,11 +49,14 @@
 namespace popsim {
 
 // Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n. Transit:
-// TransitQueues (FIFOs per pair) for fixed delays, RandomTransit (a heap) for random ones.
+// TransitQueues (FIFOs per pair) for fixed delays, StagedTransit (counts per stage) for
+// exponential and Erlang ones, RandomTransit (a heap) for the other random ones.
 template <class Payoffs, class Rates, int Size = -1, class Transit = TransitQueues>
 class ExactEngine {
  public:
   using Counts = Eigen::Matrix<Count, Size, 1>;
+  // The transit store counts agents per stage (exponential and Erlang laws).
+  static constexpr bool kStaged = std::same_as<Transit, StagedTransit>;
 
   ExactEngine(Payoffs payoffs, Rates rates, const Delays& delays, const CountVector& initial,
               double lambda, Engine& rng)
@@ -73,22 +80,23 @@ class ExactEngine {
   // (E against R times the time to the next arrival or limit) so that no division sits on the
   // path of arrivals.
   [[gnu::flatten]] AgentEvent advance(Time limit) {
-    const double rate = lambda_ * rates_.scale() * total_weight_;
-    const Time t_arrival = queues_.next_time();
-    const bool arrival_due = t_arrival <= limit;
-    const Time until = arrival_due ? t_arrival : limit;
-    const double hazard = rate * (until - t_);  // NaN when rate = 0 and until = infinity
-    if (residual_ < hazard) {
-      t_ = std::min(t_ + residual_ / rate, until);  // min: rounding must not pass `until`
-      residual_ = exponential1(*rng_);
-      return switch_one() ? AgentEvent::kSwitch : AgentEvent::kNullRevision;
+    for (;;) {  // loops only past stage completions inside transit (counted stages)
+      const double rate = lambda_ * rates_.scale() * total_weight_;
+      const Time t_arrival = queues_.next_time();
+      const bool arrival_due = t_arrival <= limit;
+      const Time until = arrival_due ? t_arrival : limit;
+      const double hazard = rate * (until - t_);  // NaN when rate = 0 and until = infinity
+      if (residual_ < hazard) {
+        t_ = std::min(t_ + residual_ / rate, until);  // min: rounding must not pass `until`
+        residual_ = exponential1(*rng_);
+        return switch_one() ? AgentEvent::kSwitch : AgentEvent::kNullRevision;
+      }
+      if (!(until < kInfinity)) return AgentEvent::kNone;  // nothing will ever happen
+      residual_ = std::max(0.0, residual_ - hazard);
+      t_ = until;
+      if (!arrival_due) return AgentEvent::kNone;
+      if (arrive()) return AgentEvent::kArrival;
     }
-    if (!(until < kInfinity)) return AgentEvent::kNone;  // nothing will ever happen
-    residual_ = std::max(0.0, residual_ - hazard);
-    t_ = until;
-    if (!arrival_due) return AgentEvent::kNone;
-    arrive();
-    return AgentEvent::kArrival;
   }
 
   // Agents on the move from -> to at t = 0, arriving at these times (increasing), before the
@@ -100,6 +108,15 @@ class ExactEngine {
     for (double t : arrivals) queues_.arrive_at(queue, t);
     population_ += static_cast<Count>(arrivals.size());
     resync();  // the shares are over N
+  }
+  // Counted stages: `count` agents on the move from -> to at t = 0, each in a stage of its own
+  // drawn by the store (no arrival times to give).
+  void start_in_transit(Index from, Index to, Count count) requires kStaged {
+    const int queue = queues_.queue_of(from, to);
+    assert(queue >= 0);
+    queues_.start_in_transit(queue, count);
+    population_ += count;
+    resync();
   }
 
   // The policy's new rate, in force from now on (the residual E carries over: exact).
@@ -146,6 +163,13 @@ class ExactEngine {
   Index last_from() const { return last_from_; }
   Index last_to() const { return last_to_; }
   std::uint64_t transit_bytes() const { return queues_.storage_bytes(); }
+  // Counted stages: the stage completions that were not arrivals (no events), else 0.
+  std::uint64_t stage_steps() const {
+    if constexpr (kStaged)
+      return queues_.stage_steps();
+    else
+      return 0;
+  }
   // In-game plus in-transit agents equal N.
   bool conserved() const { return counts_.sum() + queues_.total() == population_; }
 
@@ -197,12 +221,21 @@ class ExactEngine {
     total_weight_ = total;
   }
 
-  void arrive() {
-    const int queue = queues_.arrive();
+  // The store's next event: an arrival (true), or with counted stages possibly a stage
+  // completion that keeps the agent in transit (false: nothing else changes).
+  bool arrive() {
+    int queue;
+    if constexpr (kStaged) {
+      queue = queues_.complete_stage();
+      if (queue == Transit::kNoQueue) return false;
+    } else {
+      queue = queues_.arrive();
+    }
     change_count(queues_.to(queue), +1);
     refresh_rates();
     ++arrivals_;
     assert(conserved());
+    return true;
   }
 
   // Picks the pair (i, j) with probability c_i rho_ij / sum: one uniform for both; false when
@@ -289,11 +322,17 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
-// Builds the engine with the transit store its delays need (random ones: the heap) and calls
-// f(engine).
+// Builds the engine with the transit store its delays need and calls f(engine): fixed delays
+// the FIFOs, exponential and Erlang ones (StagedTransit::fits) counted stages, other random
+// ones the heap.
 template <class P, class R, int Size = -1, class F>
 decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays,
                                 const CountVector& initial, double lambda, Engine& rng, F&& f) {
+  if (!delays.all_fixed() && StagedTransit::fits(delays)) {
+    ExactEngine<P, R, Size, StagedTransit> engine(std::move(payoffs), std::move(rates), delays,
+                                                  initial, lambda, rng);
+    return f(engine);
+  }
   if (!delays.all_fixed()) {
     ExactEngine<P, R, Size, RandomTransit> engine(std::move(payoffs), std::move(rates), delays,
                                                   initial, lambda, rng);
