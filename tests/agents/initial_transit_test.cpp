@@ -12,6 +12,7 @@
 #include "popsim/agents/simulate.hpp"
 #include "popsim/agents/tau_leap.hpp"
 #include "popsim/analysis/problem_check.hpp"
+#include "popsim/model/transit_residual.hpp"
 
 namespace popsim {
 namespace {
@@ -111,6 +112,66 @@ TEST(InitialTransit, NobodyRevisingEveryoneArrivesWithinTheTrip) {
   }
 }
 
+// initial.y_arrival: nobody switching, the travellers to i all join i at t_a(i) and no other
+// time, in every simulator: every row before t_a shows exactly the initial counts on the road
+// to i, every row after it none and x_i = in game + in transit. The times 1.55, 0.55, 0.95 lie
+// between output rows (step 0.1; an arrival exactly on a row would test only the driver's
+// tie rule); 0.55 is a multiple of tau = 0.01, where tau-leaping is exact too (its slot joins at
+// the end of the step that contains the time). 1.55 into 0 exceeds the move 1 -> 0 (d = 1):
+// only 2 -> 0 takes those agents.
+TEST(InitialTransitArrival, TheTravellersJoinAtTheirTimeExactly) {
+  const Count N = 10000;
+  const auto n = static_cast<double>(N);
+  const Vector arrival = Eigen::Vector3d(1.55, 0.55, 0.95);
+  for (const TransitLaw& law : {TransitLaw::fixed(), TransitLaw::erlang(3)}) {
+    Scenario s = on_the_road(law, N, false);
+    s.populations[0].y_arrival = arrival;
+    const InitialCounts counts = initial_agent_counts(s, N);
+    for (const Method& m : methods()) {
+      Engine rng = stream(11, 0);
+      const SimulationResult result = m.simulate(s, rng);
+      const std::string what = m.name + " with " + law.describe();
+      for (Index r = 0; r < result.path.rows(); ++r) {
+        const double t = result.path.time(r);
+        for (Index i = 0; i < 3; ++i) {
+          const bool arrived = t > arrival[i];
+          const auto on_road = static_cast<double>(arrived ? 0 : counts.in_transit[i]);
+          const auto in_game =
+              static_cast<double>(counts.in_game[i] + (arrived ? counts.in_transit[i] : 0));
+          ASSERT_EQ(std::round(result.path.y(r)[i] * n), on_road) << what << " at t = " << t;
+          ASSERT_EQ(std::round(result.path.x(r)[i] * n), in_game) << what << " at t = " << t;
+        }
+      }
+    }
+  }
+}
+
+// With switching, fixed delays and the arrival times at the moves' full length (t_a = d: every
+// departure after t = 0 on that move arrives later, so the FIFO stays in order): the mass is
+// exact in every row, in every simulator.
+TEST(InitialTransitArrival, SwitchingConservesMassWithArrivalsAtTheTripsEnd) {
+  const Count N = 10000;
+  const auto n = static_cast<double>(N);
+  Scenario s = on_the_road(TransitLaw::fixed(), N, true);
+  s.populations[0].y_arrival = Eigen::Vector3d(2.0, 1.0, 2.0);
+  for (const Method& m : methods()) {
+    Engine rng = stream(13, 0);
+    const SimulationResult result = m.simulate(s, rng);
+    for (Index r = 0; r < result.path.rows(); ++r)
+      ASSERT_EQ(std::round((result.path.x(r).sum() + result.path.y(r).sum()) * n), n)
+          << m.name << " at t = " << result.path.time(r);
+  }
+}
+
+TEST(InitialTransitArrival, ArrivalOriginsAreTheMovesThatReachThatFar) {
+  const Delays d = Delays::abs_diff(3, 1.0);
+  EXPECT_EQ(arrival_origins(d, 0, 1.0), (std::vector<Index>{1, 2}));
+  EXPECT_EQ(arrival_origins(d, 0, 1.5), (std::vector<Index>{2}));
+  EXPECT_TRUE(arrival_origins(d, 0, 2.5).empty());
+  EXPECT_EQ(longest_reach_into(d, 0), 2.0);
+  EXPECT_EQ(longest_reach_into(d, 1), 1.0);
+}
+
 TEST(InitialTransit, PredictiveRefusesAgentsOnTheRoad) {
   Scenario s = on_the_road(TransitLaw::fixed(), 1000, true);
   s.populations[0].rate = PredictiveSpec{};
@@ -119,6 +180,15 @@ TEST(InitialTransit, PredictiveRefusesAgentsOnTheRoad) {
   ASSERT_FALSE(out.empty());
   bool named = false;
   for (const Violation& v : out) named = named || v.key == "initial.y";
+  EXPECT_TRUE(named);
+  // The same with arrival times given.
+  s.populations[0].y_arrival = Eigen::Vector3d(1.0, 1.0, 1.0);
+  out.clear();
+  check_problem(s, out);
+  named = false;
+  for (const Violation& v : out)
+    named =
+        named || (v.key == "initial.y" && v.message.find("initial.y_arrival") != std::string::npos);
   EXPECT_TRUE(named);
 }
 

@@ -9,6 +9,7 @@
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "popsim/meanfield/solver.hpp"
 #include "popsim/model/problem.hpp"
@@ -110,6 +111,56 @@ TEST(MeanfieldInitialTransit, MassStaysExactWhileAgentsRevise) {
     for (Index r = 0; r < result.path.rows(); ++r)
       ASSERT_NEAR(result.path.x(r).sum() + result.path.y(r).sum(), 1.0, 1e-13)
           << law.describe() << " at t = " << result.path.time(r);
+  }
+}
+
+// initial.y_arrival: the travellers to i are a point mass at t_a(i). A step ends on t_a and the
+// mass joins the game after it, so with nobody switching x_i is x_i(0) before t_a and
+// x_i(0) + y_i from t_a on (the row at t_a shows them arrived), to rounding, on every path: the
+// fixed-delay history, a chain (Erlang), the quadrature (uniform, and Erlang without the chain
+// trick). 0.573 is no point of the step grid (h = 0.01) nor of the output grid (0.05).
+TEST(MeanfieldInitialTransit, ArrivalTimesArePointMassesOnEveryPath) {
+  const Vector arrival = Eigen::Vector3d(1.55, 0.573, 0.95);
+  for (const bool chain_trick : {true, false})
+    for (const TransitLaw& law :
+         {TransitLaw::fixed(), TransitLaw::erlang(4), TransitLaw::uniform(0.5)}) {
+      Problem problem = on_the_road(law, false);
+      problem.populations[0].y_arrival = arrival;
+      const MeanfieldResult result = solve(problem, chain_trick);
+      const std::string what = law.describe() + (chain_trick ? "" : " by quadrature");
+      EXPECT_EQ(result.path.y(0), kY0) << what;
+      for (Index r = 0; r < result.path.rows(); ++r) {
+        const double t = result.path.time(r);
+        for (Index i = 0; i < 3; ++i) {
+          const bool arrived = t >= arrival[i];
+          ASSERT_NEAR(result.path.x(r)[i], kX0[i] + (arrived ? kY0[i] : 0.0), 1e-15)
+              << what << ": x_" << i << " at t = " << t;
+          ASSERT_NEAR(result.path.y(r)[i], arrived ? 0.0 : kY0[i], 1e-15)
+              << what << ": y_" << i << " at t = " << t;
+        }
+      }
+    }
+}
+
+// With revisions: the mass stays exact, and x_1 jumps by y_1 = 0.02 at t_a = 0.55 and there
+// only: over the output step (0.01) that ends there it rises by y_1 plus what revisions move in
+// 0.01 (at most lambda * 0.01 = 0.01, a few 1e-4 here), over the steps around it by no more.
+TEST(MeanfieldInitialTransit, ArrivalTimesWhileAgentsRevise) {
+  for (const TransitLaw& law : {TransitLaw::fixed(), TransitLaw::erlang(3)}) {
+    Problem problem = on_the_road(law, true, 3.0);
+    problem.time.output_step = 0.01;
+    problem.populations[0].y_arrival = Eigen::Vector3d(2.0, 0.55, 1.0);
+    const MeanfieldResult result = solve(problem);
+    for (Index r = 0; r < result.path.rows(); ++r)
+      ASSERT_NEAR(result.path.x(r).sum() + result.path.y(r).sum(), 1.0, 1e-13)
+          << law.describe() << " at t = " << result.path.time(r);
+    const Index at = 55;
+    ASSERT_NEAR(result.path.time(at), 0.55, 1e-15);
+    const auto rise = [&](Index r) { return result.path.x(r)[1] - result.path.x(r - 1)[1]; };
+    EXPECT_NEAR(rise(at), kY0[1], 2e-3) << law.describe();
+    EXPECT_LT(std::abs(rise(at - 1)), 2e-3) << law.describe();
+    EXPECT_LT(std::abs(rise(at + 1)), 2e-3) << law.describe();
+    EXPECT_NEAR(result.path.y(at - 1)[1] - result.path.y(at)[1], kY0[1], 2e-3) << law.describe();
   }
 }
 

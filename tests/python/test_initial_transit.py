@@ -33,3 +33,26 @@ def test_set_reaches_initial_y_and_bad_shares_are_refused():
     scenario.set("initial.y", [0.0, 0.1, 0.05])
     with pytest.raises(Exception, match="initial.y"):
         popsim.meanfield(scenario)
+
+
+def test_arrival_times_reach_every_engine_and_bad_times_are_refused():
+    # Nobody switches (a zero game: equal payoffs): the travellers to 1 and 2 join at 0.55 and
+    # 1.55 exactly, in the mean field (the row at t_a shows them arrived) and in the agents
+    # (the first row after t_a).
+    scenario = popsim.Scenario.from_dict({
+        "game": {"kind": "matrix", "A": [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]},
+        "initial": {"x": [0.5, 0.25, 0.15], "y": [0.0, 0.04, 0.06]},
+        "time": {"horizon": 3.0, "output_step": 0.05}, "agents": {"N": 1000}})
+    scenario.set("initial.y_arrival", [0.0, 0.55, 1.55])
+    mf = popsim.meanfield(scenario)
+    before, after = mf.t < 0.55 - 1e-12, mf.t >= 0.55 - 1e-12
+    assert np.array_equal(mf.y[0], [0.0, 0.04, 0.06])
+    assert np.allclose(mf.x[before, 1], 0.25, atol=1e-15)
+    assert np.allclose(mf.x[after, 1], 0.29, atol=1e-15)
+    agents = popsim.simulate(scenario, seed=5)
+    assert np.array_equal(agents.y[agents.t < 1.55, 2] * 1000, np.full(np.sum(agents.t < 1.55), 60))
+    assert np.array_equal(agents.y[agents.t > 1.55, 2], np.zeros(np.sum(agents.t > 1.55)))
+    assert np.allclose((agents.x.sum(axis=1) + agents.y.sum(axis=1)) * 1000, 1000, atol=1e-9)
+    scenario.set("initial.y_arrival", [0.0, 0.55, 2.5])  # no trip into 2 takes 2.5 (d <= 2)
+    with pytest.raises(Exception, match=r"initial.y_arrival\[2\]"):
+        popsim.meanfield(scenario)

@@ -127,6 +127,19 @@ TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithRandomTransitTimes) {
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 
+// The same travellers all arriving at given times (initial.y_arrival): the FIFOs receive them
+// before any departure (each time within the moves it travels on), the heap likewise; the
+// arrivals at 0.5 and 1.5 fall between the sampled rows 0.3, 1.0 and 2.0.
+TEST(AgentsSameLaw, Fig1StartedOnTheRoadArrivingAtGivenTimes) {
+  Scenario s = started_on_the_road("road-arrival-fixed", TransitLaw::fixed());
+  s.populations[0].y_arrival = Eigen::Vector3d(1.5, 0.5, 1.0);
+  expect_same_law(s, {3, 10, 20, 60}, 3000);
+  s.name = "road-arrival-random";
+  s.populations[0].delays.law = TransitLaw::uniform(0.8);
+  s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::lognormal(1.0)});
+  expect_same_law(s, {3, 10, 20, 60}, 3000);
+}
+
 // Many strategies on games whose count changes move few payoffs: the exact simulator takes
 // its incremental rates (GainTreeRates, O(log n) per event), the reference does not.
 Scenario cyclic48(const std::string& name, Protocol protocol) {

@@ -28,6 +28,11 @@ struct Population {
   // 1. They share the moves into a strategy equally (transit_origins) and have the renewal
   // residual of their trip left (model/transit_residual.hpp).
   Vector y0;
+  // When given (n entries, one per strategy): the time at which the agents in transit to each
+  // strategy arrive, all of them at once, instead of the renewal residual. An entry with
+  // y0_i > 0 lies in (0, the longest reach into i]; those agents travel on the moves into i
+  // that reach that far (arrival_origins). Empty: the renewal residual.
+  Vector y_arrival;
   RateSpec rate;       // its own rate policy
   double kappa = 1.0;  // when one policy sets a shared rate lambda: it revises at kappa lambda
 };

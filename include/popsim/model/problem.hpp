@@ -68,6 +68,9 @@ Vector flat_initial_state(const Problem& problem);
 // The flat transit at t = 0: m_p times population p's initial.y, block by block (zeros when
 // nobody is in transit).
 Vector flat_initial_transit(const Problem& problem);
+// The flat arrival times of those in transit at t = 0 (initial.y_arrival), block by block; 0
+// where a population gives none (its travellers have the renewal residual left).
+Vector flat_initial_arrival(const Problem& problem);
 // Whether any population has agents in transit at t = 0.
 bool starts_in_transit(const Problem& problem);
 

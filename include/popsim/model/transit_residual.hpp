@@ -37,4 +37,12 @@ class TransitResidual {
 // d(j, to) > 0, in index order; they share those agents equally (initial.y gives no origin).
 std::vector<Index> transit_origins(const Delays& delays, Index to);
 
+// The moves into `to` that agents arriving there at time `arrival` (initial.y_arrival) are on:
+// those of transit_origins whose reach (Delays::reach) is at least `arrival`, so that the trip
+// can take that long (and a fixed delay's first-in first-out order holds: every later departure
+// on the move arrives after them). Empty when `arrival` exceeds longest_reach_into(to).
+std::vector<Index> arrival_origins(const Delays& delays, Index to, double arrival);
+// The largest reach among the moves of transit_origins (0 when there are none).
+double longest_reach_into(const Delays& delays, Index to);
+
 }  // namespace popsim

@@ -13,7 +13,8 @@ SimulationResult simulate_exact(const Problem& problem, const AgentSpec& agents,
   return with_exact_engine(problem, run.initial, population,
                            agents_detail::initial_lambdas(run.rates), engine, [&](auto& simulator) {
                              agents_detail::start_in_transit(simulator, flat_delays(problem),
-                                                             run.in_transit, engine);
+                                                             run.in_transit,
+                                                             flat_initial_arrival(problem), engine);
                              return run_on_grid(simulator, problem, agents, run.rates, options);
                            });
 }

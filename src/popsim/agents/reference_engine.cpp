@@ -157,7 +157,8 @@ SimulationResult simulate_reference(const Problem& problem, const AgentSpec& age
   agents_detail::RunSetup run = agents_detail::set_up_run(problem, agents, AgentMethod::kExact);
   ReferenceEngine simulator(problem, run.initial, agents_detail::initial_lambdas(run.rates),
                             engine);
-  agents_detail::start_in_transit(simulator, flat_delays(problem), run.in_transit, engine);
+  agents_detail::start_in_transit(simulator, flat_delays(problem), run.in_transit,
+                                  flat_initial_arrival(problem), engine);
   return run_on_grid(simulator, problem, agents, run.rates, options);
 }
 

@@ -66,7 +66,8 @@ SimulationResult simulate_tau_leap(const Problem& problem, const AgentSpec& agen
   return with_tau_leap_engine(
       problem, run.initial, agents_detail::initial_lambdas(run.rates), agents.tau, agents.scheme,
       engine, [&](auto& simulator) {
-        agents_detail::start_in_transit(simulator, flat_delays(problem), run.in_transit, engine);
+        agents_detail::start_in_transit(simulator, flat_delays(problem), run.in_transit,
+                                        flat_initial_arrival(problem), engine);
         SimulationResult result = run_on_grid(simulator, problem, agents, run.rates, options);
         result.events = simulator.agent_events();  // the driver counted leaps
         result.leaps = simulator.steps();

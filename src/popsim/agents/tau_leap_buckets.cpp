@@ -158,6 +158,18 @@ void TransitBuckets::start_in_transit(int pair, Count count, Engine& engine) {
   spread(ring, count, split, engine);
 }
 
+void TransitBuckets::start_arriving(int pair, Count count, Time arrival) {
+  if (count == 0) return;
+  Ring& ring = rings_[static_cast<std::size_t>(pair)];
+  // The step k with k tau < arrival <= (k + 1) tau; a multiple of tau (within steps_of's
+  // rounding) ends its step.
+  const StepsOfDelay s = steps_of(arrival, tau_);
+  const std::uint64_t step = s.fraction > 0.0 ? s.whole : std::max<std::uint64_t>(s.whole, 1) - 1;
+  slots_[ring.offset + (step_ + std::min(step, ring.length - 1)) % ring.length] += count;
+  ring.in_transit += count;
+  total_ += count;
+}
+
 void TransitBuckets::in_transit_to(CountVector& out) const {
   out.setZero(n_);
   for (const Ring& ring : rings_) out[ring.to] += ring.in_transit;

@@ -94,7 +94,8 @@ void check_problem(const Problem& problem, Violations& out) {
     // Its predictions start from recorded departures; agents on the road at t = 0 have none.
     if (p.y0.size() > 0 && (p.y0.array() > 0.0).any())
       out.push_back({population_prefix(problem, q) + "initial.y",
-                     "rate.policy = \"predictive\" cannot start with agents in transit (its "
+                     "rate.policy = \"predictive\" cannot start with agents in transit, "
+                     "whether they arrive at given times (initial.y_arrival) or not (its "
                      "predictions continue recorded departures, and those on the road at t = 0 "
                      "have none): set initial.y to zeros or choose another policy"});
   }

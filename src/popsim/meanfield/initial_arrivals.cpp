@@ -4,7 +4,8 @@
 
 namespace popsim::meanfield_detail {
 
-InitialArrivals::InitialArrivals(const TransitPairs& pairs, const Vector& y_to)
+InitialArrivals::InitialArrivals(const TransitPairs& pairs, const Vector& y_to,
+                                 const Vector& arrival_to)
     : transit_(static_cast<std::size_t>(pairs.delayed()), 0.0) {
   if (y_to.size() == 0 || !(y_to.array() > 0.0).any()) return;
   std::vector<int> into(static_cast<std::size_t>(pairs.strategies()), 0);
@@ -13,9 +14,17 @@ InitialArrivals::InitialArrivals(const TransitPairs& pairs, const Vector& y_to)
     const Index i = pairs[k].to;
     transit_[static_cast<std::size_t>(k)] = y_to[i] / into[static_cast<std::size_t>(i)];
   }
+  const auto arrival = [&](Index i) { return arrival_to.size() > 0 ? arrival_to[i] : 0.0; };
+  for (Index k = 0; k < pairs.delayed(); ++k) {
+    const double mass = transit_[static_cast<std::size_t>(k)];
+    if (mass > 0.0 && arrival(pairs[k].to) > 0.0)
+      points_.push_back({k, arrival(pairs[k].to), mass});
+  }
+  std::stable_sort(points_.begin(), points_.end(),
+                   [](const Point& a, const Point& b) { return a.time < b.time; });
   for (Index k = 0; k < pairs.in_history(); ++k) {
     const double mass = transit_[static_cast<std::size_t>(k)];
-    if (!(mass > 0.0)) continue;
+    if (!(mass > 0.0) || arrival(pairs[k].to) > 0.0) continue;
     Piece piece{k, mass, 0.0, 0.0, {}};
     if (k < pairs.grouped()) piece.nodes.push_back({pairs[k].delay, 1.0});
     for (const TransitReader& r : pairs.readers())
@@ -28,7 +37,7 @@ InitialArrivals::InitialArrivals(const TransitPairs& pairs, const Vector& y_to)
   }
   for (const TransitChain& c : pairs.chains()) {
     const double mass = transit_[static_cast<std::size_t>(c.pair)];
-    if (mass > 0.0) {
+    if (mass > 0.0 && !(arrival(pairs[c.pair].to) > 0.0)) {
       stages_.emplace_back(c.first, mass / c.stages);
       chain_stage_count_.push_back(c.stages);
     }

@@ -127,8 +127,13 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
         (y.size() != problem.size_of(q) || !y.allFinite() || (y.array() < 0.0).any()))
       throw InputError(InputLocation{"", 0, population_prefix(problem, q) + "initial.y"},
                        "needs one finite share >= 0 per strategy");
+    const Vector& t = problem.populations[static_cast<std::size_t>(q)].y_arrival;
+    if (t.size() != 0 && (y.size() != t.size() || !t.allFinite() || (t.array() < 0.0).any()))
+      throw InputError(InputLocation{"", 0, population_prefix(problem, q) + "initial.y_arrival"},
+                       "needs one finite time >= 0 per strategy, with initial.y");
   }
   const Vector y0 = flat_initial_transit(problem);
+  const Vector y_arrival = flat_initial_arrival(problem);
   check_input(game, delays, x0, options);
   // The one runtime dispatch: from here on the game and protocol types are static. Several
   // populations run their protocols block by block (BlockProtocols).
@@ -141,7 +146,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
           using GameT = std::decay_t<decltype(g)>;
           using ProtocolT = std::decay_t<decltype(p)>;
           meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, rates, options,
-                                                            observer, before, y0);
+                                                            observer, before, y0, y_arrival);
           return kernel.run();
         },
         game.model(), protocol.model());
@@ -154,7 +159,7 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
   return std::visit(
       [&](const auto& g) {
         meanfield_detail::Kernel<std::decay_t<decltype(g)>, BlockProtocols> kernel(
-            g, blocks, setup, x0, rates, options, observer, before, y0);
+            g, blocks, setup, x0, rates, options, observer, before, y0, y_arrival);
         return kernel.run();
       },
       game.model());

@@ -106,8 +106,41 @@ void check_delays(const Delays& delays, Index n, const std::string& prefix, Viol
   }
 }
 
+// initial.y_arrival, once initial.y and the delays are valid: one time per strategy, > 0 where
+// someone is on the road to it and within the longest trip into it.
+void check_arrivals(const Population& population, Index n, const std::string& prefix,
+                    Violations& out) {
+  const Vector& t = population.y_arrival;
+  if (t.size() == 0) return;
+  const std::string key = prefix + "initial.y_arrival";
+  if (t.size() != n) {
+    out.push_back({key, fmt::format("needs {} entries (the arrival time of the agents in transit "
+                                    "to each strategy), got {}",
+                                    n, t.size())});
+    return;
+  }
+  for (Index i = 0; i < n; ++i) {
+    const std::string entry = fmt::format("{}[{}]", key, i);
+    const double yi = population.y0[i];
+    if (!std::isfinite(t[i])) {
+      out.push_back({entry, "must be a finite time"});
+    } else if (t[i] < 0.0 || (yi > 0.0 && !(t[i] > 0.0))) {
+      out.push_back({entry, fmt::format("is {}, but an arrival time must be > 0 (agents arriving "
+                                        "at t = 0 are in the game: count them in initial.x)",
+                                        t[i])});
+    } else if (yi > 0.0 && t[i] > longest_reach_into(population.delays, i)) {
+      out.push_back({entry, fmt::format("is {}, beyond the longest trip into strategy {} ({}, "
+                                        "the largest reach of its moves; for an unbounded law "
+                                        "its {} quantile): nobody on the road to it arrives "
+                                        "that late",
+                                        t[i], i, longest_reach_into(population.delays, i),
+                                        Delays::kReachQuantile)});
+    }
+  }
+}
+
 void check_initial(const Population& population, Index n, const std::string& prefix,
-                   Violations& out) {
+                   bool delays_valid, Violations& out) {
   const Vector& x = population.x0;
   const Vector& y = population.y0;
   const std::string key = prefix + "initial.x";
@@ -119,6 +152,9 @@ void check_initial(const Population& population, Index n, const std::string& pre
   else if (!(x.array() >= 0.0).all())
     out.push_back({key, "entries must be >= 0"});
   if (y.size() == 0) {
+    if (population.y_arrival.size() > 0)
+      out.push_back({prefix + "initial.y_arrival",
+                     "needs initial.y (the shares in transit that arrive at these times)"});
     if (out.size() == before && !(std::abs(x.sum() - 1.0) <= 1e-9))
       out.push_back({key, fmt::format("must lie on the simplex (sum to 1 within 1e-9), "
                                       "sums to {}",
@@ -140,13 +176,14 @@ void check_initial(const Population& population, Index n, const std::string& pre
                                       "1e-9): everyone is in the game or on the road; they sum "
                                       "to {} + {} = {}",
                                       x.sum(), y.sum(), x.sum() + y.sum())});
-  if (population.delays.d.rows() != n) return;  // check_delays reports it
+  if (!delays_valid) return;  // check_delays reports it
   for (Index i = 0; i < n; ++i)
     if (y[i] > 0.0 && transit_origins(population.delays, i).empty())
       out.push_back({fmt::format("{}[{}]", y_key, i),
                      fmt::format("is {}, but no allowed move into strategy {} has a positive "
                                  "delay: nobody can be on the road to it",
                                  y[i], i)});
+  if (out.size() == before) check_arrivals(population, n, prefix, out);
 }
 
 void check_time(const TimeSpec& time, Violations& out) {
@@ -206,8 +243,9 @@ void check_population(const Problem& problem, int p, Violations& out) {
   const std::string prefix = population_prefix(problem, p);
   std::visit([&](const auto& m) { check_ranges(m, prefix + "protocol", out); },
              population.protocol.model());
+  const std::size_t before_delays = out.size();
   check_delays(population.delays, problem.size_of(p), prefix, out);
-  check_initial(population, problem.size_of(p), prefix, out);
+  check_initial(population, problem.size_of(p), prefix, out.size() == before_delays, out);
   check_rate_spec(population.rate, prefix + "rate", out);
 }
 
@@ -319,15 +357,31 @@ Vector flat_initial_state(const Problem& problem) {
   return x;
 }
 
-Vector flat_initial_transit(const Problem& problem) {
+namespace {
+
+// A per-population vector (`member`, empty: zeros) laid out block by block on the flat
+// strategies, times the population's mass when `by_mass`.
+Vector flat_blocks(const Problem& problem, Vector Population::*member, bool by_mass) {
   const Layout layout = problem.layout();
-  Vector y = Vector::Zero(layout.strategies());
+  Vector flat = Vector::Zero(layout.strategies());
   for (int p = 0; p < layout.populations(); ++p) {
     const Population& population = problem.populations[static_cast<std::size_t>(p)];
-    if (population.y0.size() > 0)
-      y.segment(layout.block(p).offset, layout.block(p).size) = population.mass * population.y0;
+    const Vector& own = population.*member;
+    if (own.size() > 0)
+      flat.segment(layout.block(p).offset, layout.block(p).size) =
+          (by_mass ? population.mass : 1.0) * own;
   }
-  return y;
+  return flat;
+}
+
+}  // namespace
+
+Vector flat_initial_transit(const Problem& problem) {
+  return flat_blocks(problem, &Population::y0, true);
+}
+
+Vector flat_initial_arrival(const Problem& problem) {
+  return flat_blocks(problem, &Population::y_arrival, false);
 }
 
 bool starts_in_transit(const Problem& problem) {

@@ -70,4 +70,18 @@ std::vector<Index> transit_origins(const Delays& delays, Index to) {
   return origins;
 }
 
+std::vector<Index> arrival_origins(const Delays& delays, Index to, double arrival) {
+  std::vector<Index> origins;
+  for (const Index j : transit_origins(delays, to))
+    if (delays.reach(j, to) >= arrival) origins.push_back(j);
+  return origins;
+}
+
+double longest_reach_into(const Delays& delays, Index to) {
+  double longest = 0.0;
+  for (const Index j : transit_origins(delays, to))
+    longest = std::max(longest, delays.reach(j, to));
+  return longest;
+}
+
 }  // namespace popsim

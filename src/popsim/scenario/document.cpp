@@ -139,11 +139,13 @@ Delays read_delays(TomlSection s, Index n, ScenarioOrigin& origin, const std::st
          fmt::format("unknown delays '{}' (allowed: abs_diff, uniform, none, matrix)", kind));
 }
 
-// Sets x0 and y0 (the shares in transit, empty when not given).
+// Sets x0, y0 (the shares in transit) and y_arrival (their arrival times); the last two empty
+// when not given.
 void read_initial(TomlSection s, Index n, Population& p) {
   p.x0 = s.vector("x").value_or(Vector::Constant(n, 1.0 / static_cast<double>(n)));
   p.y0 = s.vector("y").value_or(Vector());
-  s.reject_unread("x, y");
+  p.y_arrival = s.vector("y_arrival").value_or(Vector());
+  s.reject_unread("x, y, y_arrival");
 }
 
 TimeSpec read_time(TomlSection s) {

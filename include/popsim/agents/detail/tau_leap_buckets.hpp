@@ -58,6 +58,10 @@ class TransitBuckets {
   // those whose remaining time falls in (k tau, (k + 1) tau], a multinomial of
   // G((k + 1) tau) - G(k tau), G(t) = integral_0^t (1 - F) / mean, the last slot the rest.
   void start_in_transit(int pair, Count count, Engine& engine);
+  // `count` agents on `pair` at t = 0 that all arrive at time `arrival` > 0: the slot of the step
+  // that contains it, k tau < arrival <= (k + 1) tau (joining at its end, so exactly at
+  // `arrival` when it is a multiple of tau; arrival_origins keeps it within the ring).
+  void start_arriving(int pair, Count count, Time arrival);
   // Empties the current step's slot of `pair`: the agents that join its destination at the end
   // of this step.
   Count release(int pair) {

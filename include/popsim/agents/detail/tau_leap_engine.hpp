@@ -106,6 +106,11 @@ class TauLeapEngine {
     buckets_.start_in_transit(buckets_.pair_of(from, to), count, *rng_);
     population_ += count;
   }
+  // `count` agents on the move from -> to at t = 0, all arriving at time `arrival` > 0.
+  void start_arriving(Index from, Index to, Count count, Time arrival) {
+    buckets_.start_arriving(buckets_.pair_of(from, to), count, arrival);
+    population_ += count;
+  }
 
   Time time() const { return static_cast<double>(steps_) * tau_; }
   double lambda(int population = 0) const { return lambda_[static_cast<std::size_t>(population)]; }

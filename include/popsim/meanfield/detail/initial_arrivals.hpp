@@ -7,6 +7,11 @@
 // uniform on (0, d] for a fixed delay; it reaches exactly 1 at the longest lag, so every bit
 // arrives once. A chain (exponential, Erlang) starts with its stages equally full, the exact
 // residual of a chain of equal stages.
+//
+// With arrival times (initial.y_arrival) a strategy's travellers are instead a point mass: each
+// pair into it holds its share until that time and delivers all of it then (points()). The
+// solver ends a step on the time and moves the mass into the game after accepting that step, so
+// x jumps exactly there and no step's dense output straddles the jump (kernel_impl.hpp).
 #pragma once
 
 #include <utility>
@@ -19,10 +24,21 @@ namespace popsim::meanfield_detail {
 
 class InitialArrivals {
  public:
-  // y_to: the flat shares in transit to each strategy at t = 0 (zeros: nobody).
-  InitialArrivals(const TransitPairs& pairs, const Vector& y_to);
+  // A pair's travellers that all arrive at one time.
+  struct Point {
+    Index pair;
+    Time time;
+    double mass;
+  };
 
-  bool empty() const { return pieces_.empty() && stages_.empty(); }
+  // y_to: the flat shares in transit to each strategy at t = 0 (zeros: nobody); arrival_to:
+  // their arrival times (0 or empty: the renewal residual).
+  InitialArrivals(const TransitPairs& pairs, const Vector& y_to,
+                  const Vector& arrival_to = Vector());
+
+  bool empty() const { return pieces_.empty() && stages_.empty() && points_.empty(); }
+  // The point masses, in increasing time.
+  const std::vector<Point>& points() const { return points_; }
   // Each delayed pair's transit at t = 0, into y (size pairs.delayed()).
   void transit(Vector& y) const;
   // The chains' stages at t = 0, into z (size pairs.chain_stages()).
@@ -46,6 +62,7 @@ class InitialArrivals {
   double cumulative(const Piece& piece, Time t) const;
 
   std::vector<Piece> pieces_;
+  std::vector<Point> points_;
   std::vector<double> transit_;                   // per delayed pair
   std::vector<std::pair<Index, double>> stages_;  // (first stage, mass per stage) per chain
   std::vector<int> chain_stage_count_;

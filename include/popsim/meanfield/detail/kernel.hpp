@@ -58,7 +58,8 @@ class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
          RateControl& rates, const MeanfieldOptions& options, SampleSink sink,
-         const TransitHistory* before = nullptr, const Vector& y0 = Vector());
+         const TransitHistory* before = nullptr, const Vector& y0 = Vector(),
+         const Vector& y_arrival = Vector());
   MeanfieldStats run();
 
  private:
@@ -96,6 +97,9 @@ class Kernel {
   // Departures before t = 0 still in transit: the history's first steps, the cursors at each
   // delay before 0 and the transit balances.
   void start_in_transit(const TransitHistory& before);
+  // After the step ending at t: moves the point masses of initial.y_arrival due by t into the
+  // game, and restarts the flux there (it jumps: a breakpoint, and its echoes).
+  void deliver_point_arrivals(Time t);
 
   FluxField<GameT, ProtocolT> field_;
   const KernelSetup& setup_;
@@ -128,7 +132,9 @@ class Kernel {
   Vector z_, z_stage_, z_new_, kz1_, kz2_, kz3_, kz4_;       // the chains' stages
   Vector r3_, r_end_;  // with chains: stage 3's and the step end's arrival rates
   std::vector<Time> last_kink_;
-  InitialArrivals initial_;  // those in transit at t = 0 (initial.y)
+  InitialArrivals initial_;     // those in transit at t = 0 (initial.y)
+  std::size_t next_point_ = 0;  // the first of initial_.points() not yet delivered
+  Vector point_pending_;        // per delayed pair: its point masses not yet delivered
 };
 
 }  // namespace popsim::meanfield_detail

@@ -21,7 +21,8 @@ template <class GameT, class ProtocolT>
 Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
                                  const KernelSetup& setup, const Vector& x0, RateControl& rates,
                                  const MeanfieldOptions& options, SampleSink sink,
-                                 const TransitHistory* before, const Vector& y0)
+                                 const TransitHistory* before, const Vector& y0,
+                                 const Vector& y_arrival)
     : field_(game, protocol, setup.pairs),
       setup_(setup),
       pairs_(setup.pairs),
@@ -34,7 +35,7 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
       planner_(std::min(options.step, setup.pairs.max_step()), options.output_step, options.horizon,
                setup.tol.merge),
       x_(x0),
-      initial_(setup.pairs, y0) {
+      initial_(setup.pairs, y0, y_arrival) {
   for (int q = 0; q < rates.populations(); ++q) lambda_.push_back(rates.lambda(q));
   transit_.resize(lambda_.size());
   set_pair_rates();
@@ -63,6 +64,34 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
     initial_.transit(y_);
     initial_.stages(z_);
   }
+  point_pending_.setZero(delayed);
+  for (const InitialArrivals::Point& p : initial_.points()) point_pending_[p.pair] += p.mass;
+}
+
+template <class GameT, class ProtocolT>
+void Kernel<GameT, ProtocolT>::deliver_point_arrivals(Time t) {
+  const std::vector<InitialArrivals::Point>& points = initial_.points();
+  if (next_point_ == points.size() || points[next_point_].time > t + setup_.tol.merge) return;
+  for (; next_point_ < points.size() && points[next_point_].time <= t + setup_.tol.merge;
+       ++next_point_) {
+    const InitialArrivals::Point& p = points[next_point_];
+    x_[pairs_[p.pair].to] += p.mass;
+    y_[p.pair] -= p.mass;
+    point_pending_[p.pair] -= p.mass;
+  }
+  // The state jumps: evaluate the flux again, and take the switching functions' signs after the
+  // jump as the new reference (a sign the jump changes is no crossing inside a step).
+  cur_.x = x_;
+  field_.evaluate(cur_, t);
+  if (options_.locate_kinks) {
+    switching(cur_, g_cur_);
+    band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+    for (Index m = 0; m < g_cur_.size(); ++m) {
+      const int s = sign(g_cur_[m], band_);
+      if (s != 0) sign_[static_cast<std::size_t>(m)] = s;
+    }
+  }
+  register_offsets(t, setup_.jump_offsets);
 }
 
 template <class GameT, class ProtocolT>
@@ -86,12 +115,14 @@ MeanfieldStats Kernel<GameT, ProtocolT>::run() {
   for (Index m = 0; m < g_cur_.size(); ++m)
     sign_[static_cast<std::size_t>(m)] = sign(g_cur_[m], band_);
   register_offsets(0.0, setup_.jump_offsets);  // the flux jumps from 0 at s = 0
+  for (const InitialArrivals::Point& p : initial_.points()) planner_.add_breakpoint(p.time);
   emit(0.0);
   while (!planner_.finished()) {
     const Time t0 = planner_.now();
     Index kink = -1;
     const Time t1 = step_from(t0, planner_.planned_end(), kink);
     accept(t0, t1);
+    deliver_point_arrivals(t1);
     after_step(t1, kink);
   }
   return stats_;
@@ -400,7 +431,7 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
   if (!pairs_.chains().empty()) {
     z_ = z_new_;
     for (const TransitChain& c : pairs_.chains()) {
-      y_[c.pair] = z_.segment(c.first, c.stages).sum();
+      y_[c.pair] = z_.segment(c.first, c.stages).sum() + point_pending_[c.pair];
       y_carry_[c.pair] = 0.0;
     }
   }
