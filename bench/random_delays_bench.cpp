@@ -8,7 +8,8 @@
 //                            2 Erlang k = 4 (chain trick); counter `error`, the sup distance of
 //                            x to the same law at step 0.00125 (the accuracy the time buys).
 //                            Target: Erlang under 3x fixed at the same accuracy (fixed at step
-//                            0.01 has error 2e-12, Erlang needs 0.0025 for 1e-12).
+//                            0.01 has error 2e-12; Erlang, its chains propagated exactly over
+//                            each step, 4e-12 at 0.01 and 7e-13 at 0.005).
 // Run: build/bench/popsim_bench --benchmark_filter='Law/'
 #include <benchmark/benchmark.h>
 

@@ -71,7 +71,9 @@ TEST(MeanfieldInitialTransit, FixedDelaysDeliverUniformlyOverTheTrip) {
 TEST(MeanfieldInitialTransit, ErlangChainsStartWithEqualStages) {
   // An Erlang law of k stages of rate k / d, found under way: each stage equally likely, and
   // from stage s on the remaining time is Erlang(k - s + 1), so
-  // G_d(t) = (1/k) sum_{m=1..k} P(Erlang(m, k/d) <= t). Runge-Kutta's error at h = 0.01: 1e-9.
+  // G_d(t) = (1/k) sum_{m=1..k} P(Erlang(m, k/d) <= t). With nobody departing the chains only
+  // decay, which their exact propagator does to rounding (measured 6.7e-16; 1e-9 when the
+  // stages took Runge-Kutta steps).
   constexpr int k = 4;
   const auto G = [](double d, double t) {
     double sum = 0.0;
@@ -80,7 +82,7 @@ TEST(MeanfieldInitialTransit, ErlangChainsStartWithEqualStages) {
   };
   const MeanfieldResult chain = solve(on_the_road(TransitLaw::erlang(k), false));
   EXPECT_EQ(chain.path.y(0), kY0);
-  expect_arrivals(chain.path, G, 1e-9);
+  expect_arrivals(chain.path, G, 1e-14);
   // The quadrature path delivers the residual of its discretised law: second order in h.
   const MeanfieldResult quadrature = solve(on_the_road(TransitLaw::erlang(k), false), false);
   expect_arrivals(quadrature.path, G, 2e-4);

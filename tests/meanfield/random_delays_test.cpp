@@ -107,13 +107,14 @@ TEST(RandomDelays, ErlangChainAgreesWithAnIndependentSolver) {
   const Problem problem = rps_with(TransitLaw::erlang(3), 10.0);
   const Trajectory path = solve(problem, 0.01).path;
   // The hand-written solver does not land on the protocol's kinks: first order there, so it
-  // takes steps of 2.5e-4 to be well within the tolerance.
+  // takes steps of 2.5e-4 to be well within the tolerance (measured 1.7e-10 with the chains'
+  // exact propagator; the issue asks 1e-6, 1e-8 leaves a factor 60).
   const auto reference = hand_written_erlang(3, 10.0, 2.5e-4, 0.1);
   ASSERT_EQ(static_cast<Index>(reference.size()), path.rows());
   double sup = 0.0;
   for (Index r = 0; r < path.rows(); ++r)
     sup = std::max(sup, (path.x(r) - reference[static_cast<std::size_t>(r)]).cwiseAbs().maxCoeff());
-  EXPECT_LT(sup, 1e-6);
+  EXPECT_LT(sup, 1e-8);
 }
 
 // Two strategies of constant payoffs 0 and 1 under Smith at rho: only 0 -> 1 moves, at rate
@@ -140,7 +141,8 @@ TEST(RandomDelays, ExponentialMatchesTheClosedForm) {
       sup = std::max({sup, std::abs(path.x(r)[0] - x0), std::abs(path.y(r)[1] - y),
                       std::abs(path.x(r)[1] - (1.0 - x0 - y))});
     }
-    // The chain is the exact ODE: RK4's error at h = 0.01 (measured 3.7e-12). The quadrature is
+    // The chain is the exact ODE: the error is x's own Runge-Kutta error at h = 0.01 (measured
+    // 3.7e-12 with Runge-Kutta stages, 2.6e-12 with the exact propagator). The quadrature is
     // second order (measured 5.6e-6 at h = 0.01, 1.4e-6 at 0.005): the density's largest at 0,
     // and every node's arrivals switch on with a small jump as the first departures reach it.
     EXPECT_LT(sup, chain ? 1e-10 : 2e-5) << (chain ? "chain" : "quadrature");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "popsim/analysis/rate_control.hpp"
+#include "popsim/meanfield/detail/chain_stepper.hpp"
 #include "popsim/meanfield/detail/flux_field.hpp"
 #include "popsim/meanfield/detail/history.hpp"
 #include "popsim/meanfield/detail/initial_arrivals.hpp"
@@ -70,10 +71,10 @@ class Kernel {
 
   Time step_from(Time t0, Time planned, Index& kink);
   void read_arrival_rates(Time t0, Time mid, Time t1);
-  // The chains' arrival rates (k/d) z_k at chain state z, into r; and dz/dt at evaluation e.
+  // The chains' arrival rates (k/d) z_k at chain state z, into r.
   void chain_arrivals(const Vector& z, Vector& r) const;
-  void chain_slope(const Vector& z, const FluxEvaluation& e, Vector& dz) const;
-  // The chains' Runge-Kutta stages, alongside attempt's: the stage state for stage s (1-4).
+  // After the field's stage s (1-4) at evaluation e, alongside attempt's: the chains' arrival
+  // rates at the next stage (s = 1, 2, 3), or their stages at the step's end (s = 4).
   void chain_stage(int s, double h, const FluxEvaluation& e);
   void attempt(Time t0, Time t1);
   void stage(const Vector& slope, double fraction, double h, FluxEvaluation& e, Time t);
@@ -129,12 +130,15 @@ class Kernel {
   std::vector<int> sign_;  // per function, the last sign outside the band
   std::vector<HistoryPoint> cursor_, target_;
   std::vector<HistoryPoint> reader_cursor_, reader_target_;  // per quadrature node
-  Vector z_, z_stage_, z_new_, kz1_, kz2_, kz3_, kz4_;       // the chains' stages
+  Vector z_, z_new_;                                         // the chains' stages
   Vector r3_, r_end_;  // with chains: stage 3's and the step end's arrival rates
+  std::vector<ChainStepper> chain_steppers_;  // one per distinct (rate, stages) of the chains
+  std::vector<std::size_t> stepper_of_;       // per chain: its propagator in chain_steppers_
+  std::vector<const ChainStep*> chain_step_;  // per stepper: the attempted step's
+  Vector chain_work_;  // per chain: the attempt's departure flux at stages 1-3, E(h/2) z's last
   std::vector<Time> last_kink_;
   InitialArrivals initial_;     // those in transit at t = 0 (initial.y)
   std::size_t next_point_ = 0;  // the first of initial_.points() not yet delivered
-  Vector point_pending_;        // per delayed pair: its point masses not yet delivered
 };
 
 }  // namespace popsim::meanfield_detail

@@ -53,19 +53,28 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
   target_ = cursor_;
   reader_cursor_.assign(pairs_.readers().size(), HistoryPoint{});
   reader_target_ = reader_cursor_;
-  for (Vector* z : {&z_, &z_stage_, &z_new_, &kz1_, &kz2_, &kz3_, &kz4_})
-    z->setZero(pairs_.chain_stages());
+  for (Vector* z : {&z_, &z_new_}) z->setZero(pairs_.chain_stages());
   if (!pairs_.chains().empty()) {
     r3_.setZero(delayed);
     r_end_.setZero(delayed);
+    // Chains of the same rate and length (fig1's delays |i - j| have two) share a propagator,
+    // computed once for each new step length.
+    for (const TransitChain& c : pairs_.chains()) {
+      std::size_t s = 0;
+      while (s < chain_steppers_.size() &&
+             !(chain_steppers_[s].rate() == c.rate && chain_steppers_[s].stages() == c.stages))
+        ++s;
+      if (s == chain_steppers_.size()) chain_steppers_.emplace_back(c.rate, c.stages);
+      stepper_of_.push_back(s);
+    }
+    chain_step_.assign(chain_steppers_.size(), nullptr);
+    chain_work_.setZero(4 * static_cast<Index>(pairs_.chains().size()));
   }
   if (before != nullptr && before->intervals() > 0 && delayed > 0) start_in_transit(*before);
   if (!initial_.empty()) {
     initial_.transit(y_);
     initial_.stages(z_);
   }
-  point_pending_.setZero(delayed);
-  for (const InitialArrivals::Point& p : initial_.points()) point_pending_[p.pair] += p.mass;
 }
 
 template <class GameT, class ProtocolT>
@@ -77,7 +86,6 @@ void Kernel<GameT, ProtocolT>::deliver_point_arrivals(Time t) {
     const InitialArrivals::Point& p = points[next_point_];
     x_[pairs_[p.pair].to] += p.mass;
     y_[p.pair] -= p.mass;
-    point_pending_[p.pair] -= p.mass;
   }
   // The state jumps: evaluate the flux again, and take the switching functions' signs after the
   // jump as the new reference (a sign the jump changes is no crossing inside a step).
@@ -196,25 +204,39 @@ void Kernel<GameT, ProtocolT>::chain_arrivals(const Vector& z, Vector& r) const 
   for (const TransitChain& c : pairs_.chains()) r[c.pair] = c.rate * z[c.first + c.stages - 1];
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::chain_slope(const Vector& z, const FluxEvaluation& e,
-                                           Vector& dz) const {
-  for (const TransitChain& c : pairs_.chains()) {
-    dz[c.first] = pair_rate_[c.pair] * e.q[c.pair] - c.rate * z[c.first];
-    for (Index s = c.first + 1; s < c.first + c.stages; ++s) dz[s] = c.rate * (z[s - 1] - z[s]);
-  }
-}
-
-// Stage s of the chains: before the field's stage s (s = 1: z itself; 2, 3: z + h/2 k_{s-1};
-// 4: z + h k_3), sets that stage's arrival rates; after it (e = the stage's evaluation), the
-// stage's slope k_s.
+// The chains step exactly (chain_stepper.hpp). Inside the step the stages the field's stages 2-4
+// read are the classical Runge-Kutta stages of w = E(t0 - t) z, which moves only by the forcing
+// (Lawson's integrating factor): z_2 = E(h/2) (z + h/2 e_1 phi_1), z_3 = E(h/2) z + h/2 e_1 phi_2,
+// z_4 = E(h) z + h E(h/2) e_1 phi_3, so the coupled step of x and w is the classical fourth-order
+// one. The step's end is the exact solution for the departure flux that the step's departed
+// mass integrates (the quadratic through phi_1, (phi_2 + phi_3) / 2, phi_4).
 template <class GameT, class ProtocolT>
 void Kernel<GameT, ProtocolT>::chain_stage(int s, double h, const FluxEvaluation& e) {
-  Vector* slope[] = {&kz1_, &kz2_, &kz3_, &kz4_};
-  chain_slope(z_stage_, e, *slope[s - 1]);
-  if (s == 4) return;
-  z_stage_ = z_ + (s == 3 ? h : 0.5 * h) * *slope[s - 1];
-  chain_arrivals(z_stage_, s == 1 ? r2_ : s == 2 ? r3_ : r4_);
+  const std::vector<TransitChain>& chains = pairs_.chains();
+  for (std::size_t ci = 0; ci < chains.size(); ++ci) {
+    const TransitChain& c = chains[ci];
+    const ChainStep& step = *chain_step_[stepper_of_[ci]];
+    const double* z = z_.data() + c.first;
+    const int last = c.stages - 1;
+    const double phi = pair_rate_[c.pair] * e.q[c.pair];
+    // kept: phi_1, phi_2, phi_3 and the last stage of E(h/2) z.
+    double* kept = chain_work_.data() + 4 * ci;
+    if (s < 4) kept[s - 1] = phi;
+    if (s == 1) {
+      kept[3] = step.half.stage(z, last);
+      r2_[c.pair] = c.rate * (kept[3] + 0.5 * h * phi * step.half.from_first(last));
+    } else if (s == 2) {
+      r3_[c.pair] = c.rate * (kept[3] + (last == 0 ? 0.5 * h * phi : 0.0));
+    } else if (s == 3) {
+      r4_[c.pair] = c.rate * (step.full.stage(z, last) + h * phi * step.half.from_first(last));
+    } else {
+      // What left the stages: the mass before plus the departed less the mass after, so the
+      // chain's mass changes by exactly departed minus arrived.
+      const double drop = chain_steppers_[stepper_of_[ci]].advance(
+          step, z, kept[0], 0.5 * (kept[1] + kept[2]), phi, z_new_.data() + c.first);
+      arrived_[c.pair] = mass_[c.pair] + drop;
+    }
+  }
 }
 
 // One RK4 step [t0, t1] from the current state, not yet committed: fills x_new_, mass_,
@@ -232,7 +254,8 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   if (chains) {
     r3_ = r2_;
     r3 = r3_.data();
-    z_stage_ = z_;
+    for (std::size_t s = 0; s < chain_steppers_.size(); ++s)
+      chain_step_[s] = &chain_steppers_[s].at(h);
     chain_arrivals(z_, r1_);
   }
   field_.derivative(cur_, pair_rate_, r1, k1_);
@@ -245,10 +268,6 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   if (chains) chain_stage(3, h, s3_);
   stage(k3_, 1.0, h, s4_, t1);
   field_.derivative(s4_, pair_rate_, r4, k4_);
-  if (chains) {
-    chain_stage(4, h, s4_);
-    z_new_ = z_ + (h / 6.0) * (kz1_ + 2.0 * (kz2_ + kz3_) + kz4_);
-  }
 
   for (Index k = 0; k < pairs_.size(); ++k) {
     const double w = pair_rate_[k] * h / 6.0;
@@ -265,10 +284,7 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
         node.weight * history_.delivered(node.pair, reader_cursor_[m], reader_target_[m]);
   }
   if (!initial_.empty()) initial_.add_delivered(t0, t1, arrived_.data());
-  // A chain delivers what its last stage's outflow integrates to, by the same quadrature as the
-  // stages' update: the chain's mass changes by exactly departed minus arrived.
-  for (const TransitChain& c : pairs_.chains())
-    arrived_[c.pair] = (h / 6.0) * (r1[c.pair] + 2.0 * (r2[c.pair] + r3[c.pair]) + r4[c.pair]);
+  if (chains) chain_stage(4, h, s4_);  // after mass_: it delivers by balance
   // The update moves exactly the departed and the delivered masses.
   x_new_ = x_;
   const Index delayed = pairs_.delayed();
@@ -427,14 +443,9 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
     y_carry_[k] = (sum - y_[k]) - change;
     y_[k] = sum;
   }
-  // A chain's transit is its stages' mass.
-  if (!pairs_.chains().empty()) {
-    z_ = z_new_;
-    for (const TransitChain& c : pairs_.chains()) {
-      y_[c.pair] = z_.segment(c.first, c.stages).sum() + point_pending_[c.pair];
-      y_carry_[c.pair] = 0.0;
-    }
-  }
+  // A chain's transit (the balance above) is its stages' mass (and its point masses of
+  // initial.y_arrival not yet delivered).
+  if (!pairs_.chains().empty()) std::swap(z_, z_new_);  // every attempt writes all of z_new_
   x_ = x_new_;
   std::swap(cur_, end_);
   if (options_.locate_kinks) {

@@ -7,7 +7,8 @@
 //                           lag (readers());
 //   [in_history(), delayed()) exponential and Erlang delays by the linear chain trick: the
 //                           transit is k stages of extra state, z_1' = phi - (k/d) z_1,
-//                           z_m' = (k/d)(z_{m-1} - z_m), arrivals (k/d) z_k (chains());
+//                           z_m' = (k/d)(z_{m-1} - z_m), arrivals (k/d) z_k (chains();
+//                           propagated exactly over each step: chain_stepper.hpp);
 //   [delayed(), size())     zero delay: the departures arrive at once.
 #pragma once
 
@@ -72,8 +73,10 @@ class TransitPairs {
   // The smallest positive fixed delay; +infinity when there is none.
   double min_delay() const;
   // The longest step the solver may take: every arrival then reads a completed step (the
-  // shortest fixed delay or quadrature lag), and the chains' stages are resolved (h k / d <= 1,
-  // well inside the Runge-Kutta method's stability interval of 2.78).
+  // shortest fixed delay or quadrature lag), and the chains' stages are resolved (h k / d <= 1:
+  // their propagation is exact at any step, but the departures' interpolation over a step and
+  // the x stages' reading of the chains' arrivals are accurate only when a stage is not passed
+  // within one step; it also keeps their propagators' bands short).
   double max_step() const;
   // The longest time the history must reach back.
   double longest_lag() const;
