@@ -1,6 +1,8 @@
 """Agents already on the road at t = 0 (initial.y) from Python: Scenario.set and from_dict reach
 the key, the mean field, the exact simulator and an ensemble start with y at t = 0, x + y stays
-1, and a share that makes x + y exceed 1 is refused naming the key."""
+1, and a share that makes x + y exceed 1 is refused naming the key; initial.y_arrival's
+travellers join at their time in the mean field, the simulator and an ensemble, and a time no
+trip takes is refused naming the entry."""
 import numpy as np
 import pytest
 
@@ -53,6 +55,11 @@ def test_arrival_times_reach_every_engine_and_bad_times_are_refused():
     assert np.array_equal(agents.y[agents.t < 1.55, 2] * 1000, np.full(np.sum(agents.t < 1.55), 60))
     assert np.array_equal(agents.y[agents.t > 1.55, 2], np.zeros(np.sum(agents.t > 1.55)))
     assert np.allclose((agents.x.sum(axis=1) + agents.y.sum(axis=1)) * 1000, 1000, atol=1e-9)
+    # An ensemble: every replicate has all 60 on the road to 2 before 1.55 and none after.
+    ensemble = popsim.ensemble(scenario, replicates=3, threads=1)
+    y3 = ensemble["y3"]
+    assert np.array_equal(y3.q05[ensemble.t < 1.55] * 1000, np.full(np.sum(ensemble.t < 1.55), 60))
+    assert np.array_equal(y3.q95[ensemble.t > 1.55], np.zeros(np.sum(ensemble.t > 1.55)))
     scenario.set("initial.y_arrival", [0.0, 0.55, 2.5])  # no trip into 2 takes 2.5 (d <= 2)
     with pytest.raises(Exception, match=r"initial.y_arrival\[2\]"):
         popsim.meanfield(scenario)
