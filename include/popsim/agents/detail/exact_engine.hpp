@@ -322,13 +322,20 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
+// Counted stages hold no arrival times, so agents that arrive at given times
+// (initial.y_arrival) put the engine on the heap even when every law is phase-type.
+inline bool counted_stages_fit(const Problem& problem, const Delays& delays) {
+  return !delays.all_fixed() && StagedTransit::fits(delays) &&
+         !(flat_initial_arrival(problem).array() > 0.0).any();
+}
+
 // Builds the engine with the transit store its delays need and calls f(engine): fixed delays
-// the FIFOs, exponential and Erlang ones (StagedTransit::fits) counted stages, other random
-// ones the heap.
+// the FIFOs, exponential and Erlang ones counted stages when `counted_stages`
+// (counted_stages_fit), other random ones the heap.
 template <class P, class R, int Size = -1, class F>
-decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays,
+decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays, bool counted_stages,
                                 const CountVector& initial, double lambda, Engine& rng, F&& f) {
-  if (!delays.all_fixed() && StagedTransit::fits(delays)) {
+  if (counted_stages) {
     ExactEngine<P, R, Size, StagedTransit> engine(std::move(payoffs), std::move(rates), delays,
                                                   initial, lambda, rng);
     return f(engine);
@@ -350,6 +357,7 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
                                  const CountVector& initial, Count population,
                                  const std::vector<double>& lambda, Engine& rng, F&& f) {
   const Layout layout = problem.layout();
+  const bool stages = counted_stages_fit(problem, delays);
   bool uniform = true, two_by_three = layout.populations() == 2;
   for (int q = 0; q < layout.populations(); ++q) {
     const auto& model = problem.populations[static_cast<std::size_t>(q)].protocol.model();
@@ -371,18 +379,19 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
           if (two_by_three) {
             using R = UniformBlockRates<Kernel, 3>;
             return run_exact_engine<P, R, 6>(payoffs, R(layout, std::move(kernels), lambda), delays,
-                                             initial, 1.0, rng, f);
+                                             stages, initial, 1.0, rng, f);
           }
           using R = UniformBlockRates<Kernel>;
           return run_exact_engine<P, R>(payoffs, R(layout, std::move(kernels), lambda), delays,
-                                        initial, 1.0, rng, f);
+                                        stages, initial, 1.0, rng, f);
         }
         std::vector<AnyKernel> kernels;
         for (int q = 0; q < layout.populations(); ++q)
           kernels.emplace_back(problem.populations[static_cast<std::size_t>(q)].protocol,
                                layout.block(q).size);
-        return run_exact_engine<P, BlockRates>(
-            payoffs, BlockRates(layout, std::move(kernels), lambda), delays, initial, 1.0, rng, f);
+        return run_exact_engine<P, BlockRates>(payoffs,
+                                               BlockRates(layout, std::move(kernels), lambda),
+                                               delays, stages, initial, 1.0, rng, f);
       },
       game.model(), problem.populations.front().protocol.model());
 }
@@ -432,6 +441,7 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
                                  F&& f) {
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
+  const bool stages = counted_stages_fit(problem, delays);
   if (problem.population_count() > 1)
     return with_block_engine(problem, game, delays, initial, population, lambda, rng,
                              std::forward<F>(f));
@@ -447,12 +457,15 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
             auto sparse = exact_detail::incremental_payoffs(g, population);
             auto tree = make_gain_tree_rates(protocol, game.size());
             return run_exact_engine<decltype(sparse), decltype(tree)>(
-                std::move(sparse), std::move(tree), delays, initial, lambda.front(), rng, f);
+                std::move(sparse), std::move(tree), delays, stages, initial, lambda.front(), rng,
+                f);
           }
         }
         if (game.size() == 3)
-          return run_exact_engine<P, R, 3>(payoffs, rates, delays, initial, lambda.front(), rng, f);
-        return run_exact_engine<P, R>(payoffs, rates, delays, initial, lambda.front(), rng, f);
+          return run_exact_engine<P, R, 3>(payoffs, rates, delays, stages, initial, lambda.front(),
+                                           rng, f);
+        return run_exact_engine<P, R>(payoffs, rates, delays, stages, initial, lambda.front(), rng,
+                                      f);
       },
       game.model(), problem.populations.front().protocol.model());
 }
