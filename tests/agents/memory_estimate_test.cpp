@@ -56,6 +56,30 @@ TEST(MemoryEstimate, CountedStagesHoldTheirCellsWhateverN) {
   EXPECT_EQ(simulation_memory(s, s.agents).transit, measured);
 }
 
+TEST(MemoryEstimate, TheHeapOfRandomTransitTimesIsAnUpperBound) {
+  // Lognormal trips (the heap, 16 bytes per agent in transit), and Erlang trips that take the
+  // heap instead of counted stages because travellers are to arrive at given times (this
+  // measurement starts everyone in the game; the store is what is measured): at or above the
+  // heap's capacity at the end of the run (its peak), and within a factor 20 (about a quarter
+  // of the agents travel at once, the bound counts all of them, twice for the doubling).
+  Scenario lognormal = testing::paper_scenario(1.0, 10.0);
+  lognormal.populations[0].delays.law = TransitLaw::lognormal(0.5);
+  Scenario erlang = testing::paper_scenario(1.0, 10.0);
+  erlang.populations[0].delays.law = TransitLaw::erlang(4);
+  erlang.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.1);
+  erlang.populations[0].y0 = Eigen::Vector3d(0.05, 0.05, 0.05);
+  erlang.populations[0].y_arrival = Eigen::Vector3d(1.5, 0.5, 1.0);
+  for (Scenario* s : {&lognormal, &erlang}) {
+    s->agents.N = 200000;
+    const double measured = measured_transit_bytes(*s);
+    const double estimate = simulation_memory(*s, s->agents).transit;
+    EXPECT_GE(measured, 0.05 * 16.0 * 200000)
+        << "the heap held its 5 % and more, not the stages' few cells";
+    EXPECT_GE(estimate, measured);
+    EXPECT_LE(estimate, 20.0 * measured);
+  }
+}
+
 TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
   // lambda d_max = 0.01 * 2: at most 2% of the agents can be in transit.
   Scenario s = testing::paper_scenario(0.01, 30.0);

@@ -19,10 +19,10 @@ struct SimulationMemory {
 // Bytes of one run. Exact: 8 bytes per agent in transit in 1 KiB blocks of 127, the pool grown
 // by a quarter at a time, for a share in transit of at most lambda_max d_max (an agent leaves
 // at most at rate lambda, since admissible switch probabilities sum to at most 1, and arrives
-// within d_max), capped at 1; policies that may raise lambda count every agent (the heap of
-// random transit times holds 16 bytes per agent: not modelled). Exponential and Erlang laws in
-// counted stages: their cells, whatever N. Tau-leap: its
-// bucket slots, whatever N.
+// within d_max), capped at 1; policies that may raise lambda count every agent. Random transit
+// times on the heap: 16 bytes per agent in transit, twice that for the vector's doubling.
+// Exponential and Erlang laws in counted stages (counted_stages_fit): their cells, whatever N.
+// Tau-leap: its bucket slots, whatever N.
 SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agents);
 
 }  // namespace popsim

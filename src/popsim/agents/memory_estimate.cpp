@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "popsim/agents/detail/arrival_queue.hpp"
+#include "popsim/agents/detail/random_transit.hpp"
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
@@ -64,12 +65,17 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
     return memory;
   }
   const Delays delays = flat_delays(problem);
-  if (!delays.all_fixed() && StagedTransit::fits(delays)) {  // counts per stage, whatever N
+  if (counted_stages_fit(problem, delays)) {  // counts per stage, whatever N
     memory.transit = static_cast<double>(StagedTransit::bytes_for(delays));
     return memory;
   }
   const double share = transit_share_bound(problem);
   if (!(share > 0.0)) return memory;
+  if (!delays.all_fixed()) {  // the heap: a vector that doubles, so at most twice its peak
+    memory.transit = 2.0 * share * static_cast<double>(agents.N) *
+                     static_cast<double>(RandomTransit::bytes_per_agent());
+    return memory;
+  }
   const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
   const double pairs = static_cast<double>(n * (n - 1));
   memory.transit =

@@ -31,6 +31,10 @@ bool StagedTransit::fits(const Delays& delays) {
   return !rates.empty() && rates.size() <= static_cast<std::size_t>(kMaxRates);
 }
 
+bool counted_stages_fit(const Problem& problem, const Delays& delays) {
+  return StagedTransit::fits(delays) && !(flat_initial_arrival(problem).array() > 0.0).any();
+}
+
 StagedTransit::StagedTransit(const Delays& delays, Engine& rng)
     : n_(delays.size()), residual_(exponential1(rng)), rng_(&rng) {
   queue_of_.assign(static_cast<std::size_t>(n_ * n_), kNoQueue);

@@ -322,13 +322,6 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
-// Counted stages hold no arrival times, so agents that arrive at given times
-// (initial.y_arrival) put the engine on the heap even when every law is phase-type.
-inline bool counted_stages_fit(const Problem& problem, const Delays& delays) {
-  return !delays.all_fixed() && StagedTransit::fits(delays) &&
-         !(flat_initial_arrival(problem).array() > 0.0).any();
-}
-
 // Builds the engine with the transit store its delays need and calls f(engine): fixed delays
 // the FIFOs, exponential and Erlang ones counted stages when `counted_stages`
 // (counted_stages_fit), other random ones the heap.

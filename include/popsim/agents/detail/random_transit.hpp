@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -59,6 +60,7 @@ class RandomTransit {
   Count size(int queue) const { return count_[static_cast<std::size_t>(queue)]; }
   void in_transit_to(CountVector& out) const;
   std::uint64_t storage_bytes() const { return heap_.capacity() * sizeof(Arrival); }
+  static constexpr std::size_t bytes_per_agent() { return sizeof(Arrival); }
 
  private:
   struct Arrival {

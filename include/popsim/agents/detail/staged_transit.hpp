@@ -29,6 +29,7 @@
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
+#include "popsim/model/problem.hpp"
 
 namespace popsim {
 
@@ -124,5 +125,10 @@ class StagedTransit {
   std::uint64_t stage_steps_ = 0;
   Engine* rng_;
 };
+
+// Whether the exact engine of `problem` (its flat `delays`) keeps its travellers in counted
+// stages: StagedTransit::fits, and nobody arrives at a given time (initial.y_arrival), since the
+// stages hold no arrival times; otherwise random laws take the heap (RandomTransit).
+bool counted_stages_fit(const Problem& problem, const Delays& delays);
 
 }  // namespace popsim
