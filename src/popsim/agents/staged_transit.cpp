@@ -7,11 +7,6 @@ namespace popsim {
 
 namespace {
 
-// The allowed moves that take time: j != i, allowed, d(j, i) > 0.
-bool takes_time(const Delays& delays, Index from, Index to) {
-  return from != to && delays.allowed(from, to) && delays.d(from, to) > 0.0;
-}
-
 double stage_rate(const TransitLaw& law, double mean) {
   return law.stages() / mean;
 }
@@ -19,15 +14,14 @@ double stage_rate(const TransitLaw& law, double mean) {
 }  // namespace
 
 bool StagedTransit::fits(const Delays& delays) {
+  const TransitPairs pairs(delays);
   std::vector<double> rates;
-  for (Index from = 0; from < delays.size(); ++from)
-    for (Index to = 0; to < delays.size(); ++to) {
-      if (!takes_time(delays, from, to)) continue;
-      const TransitLaw& law = delays.law_of(from, to);
-      if (!law.is_chain() || law.stages() > kMaxStages) return false;
-      const double rate = stage_rate(law, delays.d(from, to));
-      if (std::find(rates.begin(), rates.end(), rate) == rates.end()) rates.push_back(rate);
-    }
+  for (int q = 0; q < pairs.queues(); ++q) {
+    const TransitLaw& law = delays.law_of(pairs.from(q), pairs.to(q));
+    if (!law.is_chain() || law.stages() > kMaxStages) return false;
+    const double rate = stage_rate(law, delays.d(pairs.from(q), pairs.to(q)));
+    if (std::find(rates.begin(), rates.end(), rate) == rates.end()) rates.push_back(rate);
+  }
   return !rates.empty() && rates.size() <= static_cast<std::size_t>(kMaxRates);
 }
 
@@ -36,23 +30,16 @@ bool counted_stages_fit(const Problem& problem, const Delays& delays) {
 }
 
 StagedTransit::StagedTransit(const Delays& delays, Engine& rng)
-    : n_(delays.size()), residual_(exponential1(rng)), rng_(&rng) {
-  queue_of_.assign(static_cast<std::size_t>(n_ * n_), kNoQueue);
-  for (Index from = 0; from < n_; ++from)
-    for (Index to = 0; to < n_; ++to) {
-      if (from != to && !delays.allowed(from, to)) queue_of_[from * n_ + to] = kForbidden;
-      if (!takes_time(delays, from, to)) continue;
-      const TransitLaw& law = delays.law_of(from, to);
-      assert(law.is_chain() && law.stages() <= kMaxStages);
-      queue_of_[from * n_ + to] = queues();
-      from_.push_back(from);
-      to_.push_back(to);
-      stages_.push_back(law.stages());
-      const double rate = stage_rate(law, delays.d(from, to));
-      const auto known = std::find(class_rate_.begin(), class_rate_.end(), rate);
-      class_of_.push_back(static_cast<int>(known - class_rate_.begin()));
-      if (known == class_rate_.end()) class_rate_.push_back(rate);
-    }
+    : TransitPairs(delays), residual_(exponential1(rng)), rng_(&rng) {
+  for (int q = 0; q < queues(); ++q) {
+    const TransitLaw& law = delays.law_of(from(q), to(q));
+    assert(law.is_chain() && law.stages() <= kMaxStages);
+    stages_.push_back(law.stages());
+    const double rate = stage_rate(law, delays.d(from(q), to(q)));
+    const auto known = std::find(class_rate_.begin(), class_rate_.end(), rate);
+    class_of_.push_back(static_cast<int>(known - class_rate_.begin()));
+    if (known == class_rate_.end()) class_rate_.push_back(rate);
+  }
   // Slots by class: a class's agents are one run of slots, hence of the tree's prefix sums.
   slot_of_.assign(stages_.size(), 0);
   for (std::size_t c = 0; c < class_rate_.size(); ++c)
@@ -72,9 +59,7 @@ StagedTransit::StagedTransit(const Delays& delays, Engine& rng)
 }
 
 std::uint64_t StagedTransit::bytes_for(const Delays& delays) {
-  std::size_t pairs = 0;
-  for (Index from = 0; from < delays.size(); ++from)
-    for (Index to = 0; to < delays.size(); ++to) pairs += takes_time(delays, from, to) ? 1 : 0;
+  const auto pairs = static_cast<std::size_t>(TransitPairs(delays).queues());
   return (std::bit_ceil(std::max<std::size_t>(pairs, 1)) + 1 + pairs * kMaxStages) * sizeof(Count);
 }
 
@@ -169,8 +154,7 @@ int StagedTransit::complete_stage() {
 }
 
 void StagedTransit::in_transit_to(CountVector& out) const {
-  out.setZero(n_);
-  for (int q = 0; q < queues(); ++q) out[to_[q]] += size(q);
+  sum_by_destination(out, [this](int q) { return size(q); });
 }
 
 }  // namespace popsim

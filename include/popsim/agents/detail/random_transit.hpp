@@ -13,24 +13,17 @@
 #include <limits>
 #include <vector>
 
+#include "popsim/agents/detail/transit_pairs.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
 
 namespace popsim {
 
-class RandomTransit {
+class RandomTransit : public TransitPairs {
  public:
-  static constexpr int kNoQueue = -1;
-  static constexpr int kForbidden = -2;
-
   // One pair per allowed ordered pair (j, i), j != i, with d(j, i) > 0; delays drawn from rng.
   RandomTransit(const Delays& delays, Engine& rng);
-
-  int queue_of(Index from, Index to) const { return queue_of_[from * n_ + to]; }
-  Index from(int queue) const { return from_[queue]; }
-  Index to(int queue) const { return to_[queue]; }
-  int queues() const { return static_cast<int>(to_.size()); }
 
   double next_time() const {
     return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
@@ -78,9 +71,6 @@ class RandomTransit {
     double mean;
   };
 
-  Index n_;
-  std::vector<int> queue_of_;
-  std::vector<Index> from_, to_;
   std::vector<Pair> pairs_;
   std::vector<Count> count_;
   std::vector<Arrival> heap_;

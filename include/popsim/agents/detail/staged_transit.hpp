@@ -26,6 +26,7 @@
 #include <limits>
 #include <vector>
 
+#include "popsim/agents/detail/transit_pairs.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
@@ -33,10 +34,8 @@
 
 namespace popsim {
 
-class StagedTransit {
+class StagedTransit : public TransitPairs {
  public:
-  static constexpr int kNoQueue = -1;
-  static constexpr int kForbidden = -2;
   // Beyond this many stages the heap is cheaper: a trip costs k stage events here against one
   // heap push and pop plus k exponentials there (bench/RESULTS.md, issue 17).
   static constexpr int kMaxStages = 8;
@@ -50,11 +49,6 @@ class StagedTransit {
 
   // One pair per allowed ordered pair (j, i), j != i, with d(j, i) > 0; draws from rng.
   StagedTransit(const Delays& delays, Engine& rng);
-
-  int queue_of(Index from, Index to) const { return queue_of_[from * n_ + to]; }
-  Index from(int queue) const { return from_[queue]; }
-  Index to(int queue) const { return to_[queue]; }
-  int queues() const { return static_cast<int>(to_.size()); }
 
   // The time of the next stage completion, +infinity when nobody is in transit.
   double next_time() const { return next_; }
@@ -102,9 +96,6 @@ class StagedTransit {
   // The class of the agent that completes a stage (u uniform on [0, S)) and u's place in it.
   std::size_t pick_class(double u, double& below, Count& agents_before) const;
 
-  Index n_;
-  std::vector<int> queue_of_;
-  std::vector<Index> from_, to_;
   // Per pair (queue): its stage count k, class, slot in the tree; agents in it.
   std::vector<int> stages_, class_of_;
   std::vector<std::size_t> slot_of_;

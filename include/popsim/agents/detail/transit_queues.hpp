@@ -11,29 +11,21 @@
 
 #include "popsim/agents/detail/arrival_queue.hpp"
 #include "popsim/agents/detail/earliest_front.hpp"
+#include "popsim/agents/detail/transit_pairs.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/delays.hpp"
 
 namespace popsim {
 
-class TransitQueues {
+class TransitQueues : public TransitPairs {
  public:
   // One queue per ordered pair (j, i), j != i, with d(j, i) > 0.
   explicit TransitQueues(const Delays& delays);
   // The interface of RandomTransit's (fixed delays draw nothing).
   TransitQueues(const Delays& delays, Engine& /*rng*/) : TransitQueues(delays) {}
 
-  static constexpr int kNoQueue = -1;
-  // A forbidden move (no road from j to i): the protocol's switch is not made, the agent stays.
-  static constexpr int kForbidden = -2;
-  // The queue of switches j -> i, kNoQueue when d(j, i) == 0 (the agent joins at once), or
-  // kForbidden.
-  int queue_of(Index from, Index to) const { return queue_of_[from * n_ + to]; }
-  Index from(int queue) const { return from_[queue]; }
-  Index to(int queue) const { return to_[queue]; }
   double delay(int queue) const { return delay_[queue]; }
-  int queues() const { return static_cast<int>(fifos_.size()); }
 
   // Earliest pending arrival, +infinity when nobody is in transit.
   double next_time() const { return earliest_.time(); }
@@ -77,9 +69,6 @@ class TransitQueues {
   std::uint64_t storage_bytes() const { return pool_.bytes(); }
 
  private:
-  Index n_;
-  std::vector<int> queue_of_;
-  std::vector<Index> from_, to_;
   std::vector<double> delay_;
   BlockPool pool_;  // before fifos_: they hand their blocks back to it
   std::vector<ArrivalQueue> fifos_;
