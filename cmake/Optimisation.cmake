@@ -6,6 +6,7 @@
 #                        build on the cluster they run on. Never on in CI or for reference
 #                        outputs: the binary may not run elsewhere, and another instruction set
 #                        (fused multiply-add) may change the last bits of floating-point results.
+#                        Measured slower on our AVX-512 machine for n = 3 (bench/RESULTS.md).
 #   -DPOPSIM_LTO=ON      link-time optimisation (CMAKE_INTERPROCEDURAL_OPTIMIZATION).
 #   Profile-guided optimisation is not offered: it was not measured to the end on this project
 #   (bench/RESULTS.md says why).
