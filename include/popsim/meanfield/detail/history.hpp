@@ -12,6 +12,7 @@
 // rate changed, and those jumps are step boundaries.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "popsim/core/types.hpp"
@@ -102,5 +103,59 @@ class FluxHistoryView final : public TransitView {
   const FluxHistory& history_;
   Time now_ = 0.0;
 };
+
+// The lookups of every stage, inline: the solver's inner loop calls them per pair.
+inline HistoryPoint FluxHistory::locate(Time u, Side side, HistoryPoint from) const {
+  if (count_ == base_) return {};
+  const Time origin = begin(std::max(base_, from.step));
+  if (from.step < 0 &&
+      (u < origin - tolerance_ || (u <= origin + tolerance_ && side == Side::left)))
+    return {};
+  Index q = std::max(from.step, base_);
+  const Index last = steps() - 1;
+  while (q < last && (u > end(q) + tolerance_ || (side == Side::right && u >= end(q) - tolerance_)))
+    ++q;
+  const Time t0 = begin(q), t1 = end(q);
+  double theta = (u - t0) / (t1 - t0);
+  if (u <= t0 + tolerance_) theta = 0.0;
+  if (u >= t1 - tolerance_) theta = 1.0;
+  return {q, std::clamp(theta, 0.0, 1.0)};
+}
+
+inline double FluxHistory::cumulative(Index step, Index pair, double theta) const {
+  const double* c = profile(step, pair);
+  if (theta <= 0.0) return 0.0;
+  if (theta >= 1.0) return c[5];  // exactly the departed mass: every bit arrives once
+  const double h = end(step) - begin(step);
+  const double t = theta;
+  return h * t * (c[0] + t * (c[1] / 2.0 + t * (c[2] / 3.0 + t * (c[3] / 4.0 + t * c[4] / 5.0))));
+}
+
+inline void FluxHistory::rates(Index group, HistoryPoint at, double* out) const {
+  for (Index k = pairs_.group_begin(group); k < pairs_.group_end(group); ++k) out[k] = rate(k, at);
+}
+
+inline double FluxHistory::rate(Index pair, HistoryPoint at) const {
+  if (at.step < 0) return 0.0;
+  const double t = at.theta;
+  const double* c = profile(at.step, pair);
+  return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
+}
+
+inline void FluxHistory::delivered(Index group, HistoryPoint from, HistoryPoint to,
+                                   double* out) const {
+  for (Index k = pairs_.group_begin(group); k < pairs_.group_end(group); ++k)
+    out[k] = delivered(k, from, to);
+}
+
+inline double FluxHistory::delivered(Index pair, HistoryPoint from, HistoryPoint to) const {
+  if (to.step < 0) return 0.0;
+  if (from.step < 0) from = {0, 0.0};  // steps are only forgotten once every reader is past them
+  if (from.step == to.step)
+    return cumulative(to.step, pair, to.theta) - cumulative(from.step, pair, from.theta);
+  double mass = profile(from.step, pair)[5] - cumulative(from.step, pair, from.theta);
+  for (Index q = from.step + 1; q < to.step; ++q) mass += profile(q, pair)[5];
+  return mass + cumulative(to.step, pair, to.theta);
+}
 
 }  // namespace popsim
