@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
@@ -145,6 +146,13 @@ MeanfieldStats integrate_meanfield(const Problem& problem, RateControl& rates,
         [&](const auto& g, const auto& p) {
           using GameT = std::decay_t<decltype(g)>;
           using ProtocolT = std::decay_t<decltype(p)>;
+          // The paper's case (a 3-strategy matrix game under Smith) with its size fixed.
+          if constexpr (std::is_same_v<GameT, LinearGame> && std::is_same_v<ProtocolT, Smith>)
+            if (game.size() == 3) {
+              meanfield_detail::Kernel<GameT, ProtocolT, 3> kernel(g, p, setup, x0, rates, options,
+                                                                   observer, before, y0, y_arrival);
+              return kernel.run();
+            }
           meanfield_detail::Kernel<GameT, ProtocolT> kernel(g, p, setup, x0, rates, options,
                                                             observer, before, y0, y_arrival);
           return kernel.run();

@@ -58,6 +58,14 @@ TransitPairs::TransitPairs(const Delays& delays, const TransitPlan& plan)
   each_allowed(Handling::kInstant, [&](Index j, Index i) { pairs_.push_back({j, i, 0.0, -1}); });
   for (Index k = 0; k < size(); ++k)
     index_[static_cast<std::size_t>(pairs_[k].from * n_ + pairs_[k].to)] = k;
+  ends_begin_.push_back(0);
+  for (Index i = 0; i < n_; ++i) {
+    for (Index k = 0; k < size(); ++k) {
+      if (pairs_[k].from == i) ends_.push_back(2 * k);
+      if (pairs_[k].to == i) ends_.push_back(2 * k + 1);
+    }
+    ends_begin_.push_back(static_cast<Index>(ends_.size()));
+  }
 }
 
 Index TransitPairs::index(Index from, Index to) const {

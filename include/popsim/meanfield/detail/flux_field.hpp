@@ -3,6 +3,7 @@
 // the concrete game and protocol so that the solver's inner loop has no dispatch.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -29,9 +30,17 @@ struct FluxEvaluation {
     R.resize(n, n);
     q.resize(pairs);
   }
+  // The buffers change hands, nothing is copied (the solver swaps two evaluations every step).
+  friend void swap(FluxEvaluation& a, FluxEvaluation& b) noexcept {
+    a.x.swap(b.x);
+    a.p.swap(b.p);
+    a.R.swap(b.R);
+    a.q.swap(b.q);
+  }
 };
 
-template <class GameT, class ProtocolT>
+// Size > 0: the number of strategies, fixed at compile time (see Kernel); -1: any.
+template <class GameT, class ProtocolT, int Size = -1>
 class FluxField {
  public:
   FluxField(const GameT& game, const ProtocolT& protocol, const TransitPairs& pairs)
@@ -43,10 +52,11 @@ class FluxField {
     if constexpr (requires { protocol_.pair_flux(0.0, e.p, Index{0}, Index{1}); }) {
       // Protocols whose rho_ij depends on p_i and p_j only (Smith, the paper's) give the flux
       // per pair: no n x n probability matrix in the loop.
-      for (Index k = 0; k < pairs_.size(); ++k) {
-        const TransitPair& pair = pairs_[k];
-        e.q[k] = protocol_.pair_flux(e.x[pair.from], e.p, pair.from, pair.to);
-      }
+      const TransitPair* pair = pairs_.data();
+      const double* x = e.x.data();
+      double* q = e.q.data();
+      for (Index k = 0, pairs = pairs_.size(); k < pairs; ++k, ++pair)
+        q[k] = protocol_.pair_flux(x[pair->from], e.p, pair->from, pair->to);
     } else {
       protocol_.switch_probabilities(e.x, e.p, e.R);
       for (Index k = 0; k < pairs_.size(); ++k) {
@@ -57,13 +67,14 @@ class FluxField {
   }
 
   void payoff(const Vector& x, Vector& p, Time t) const {
+    const Index n = strategies(x);
     if constexpr (std::is_same_v<GameT, LinearGame>)
-      p.noalias() = game_.A.lazyProduct(x) + game_.c;  // coefficient-wise: no GEMV set-up
+      linear_payoff(x.data(), p.data(), n);
     else
       game_.payoff(x, p);
     // One test for all entries: a NaN or an infinity anywhere makes the sum non-finite.
     double sum = 0.0;
-    for (Index i = 0; i < p.size(); ++i) sum += p[i];
+    for (Index i = 0; i < n; ++i) sum += p[i];
     if (!std::isfinite(sum)) fail(x, t);
   }
 
@@ -72,17 +83,34 @@ class FluxField {
   // departure).
   void derivative(const FluxEvaluation& e, const Vector& rate, const double* arrivals,
                   Vector& dx) const {
-    dx.setZero();
-    const Index delayed = pairs_.delayed();
-    for (Index k = 0; k < pairs_.size(); ++k) {
-      const TransitPair& pair = pairs_[k];
-      const double out = rate[k] * e.q[k];
-      dx[pair.from] -= out;
-      dx[pair.to] += k < delayed ? arrivals[k] : out;
-    }
+    const double* q = e.q.data();
+    const double* r = rate.data();
+    double* out = departures_.data();
+    for (Index k = 0, pairs = pairs_.size(); k < pairs; ++k) out[k] = r[k] * q[k];
+    pairs_.balance(nullptr, out, arrivals, dx.data());
   }
 
  private:
+  static Index strategies(const Vector& x) {
+    if constexpr (Size > 0)
+      return Size;
+    else
+      return x.size();
+  }
+
+  // p = A x + c, each entry summed over k in increasing order and c added last: the order of
+  // Eigen's coefficient-wise (lazy) product, whose results the outputs were made with, without
+  // its run-time dispatch on the size (which costs more than the arithmetic at n = 3).
+  void linear_payoff(const double* x, double* p, Index n) const {
+    const double* a = game_.A.data();  // column-major
+    const double* c = game_.c.data();
+    for (Index i = 0; i < n; ++i) {
+      double sum = a[i] * x[0];
+      for (Index k = 1; k < n; ++k) sum += a[i + k * n] * x[k];
+      p[i] = sum + c[i];
+    }
+  }
+
   [[noreturn]] static void fail(const Vector& x, Time t) {
     std::string state;
     for (Index i = 0; i < x.size(); ++i) state += fmt::format("{}{}", i ? ", " : "", x[i]);
@@ -93,6 +121,7 @@ class FluxField {
   const GameT& game_;
   const ProtocolT& protocol_;
   const TransitPairs& pairs_;
+  mutable Vector departures_ = Vector::Zero(pairs_.size());  // derivative()'s per pair
 };
 
 }  // namespace popsim

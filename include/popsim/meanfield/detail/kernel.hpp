@@ -54,7 +54,9 @@ struct HermiteWeights {
         d(t * t * t - t * t) {}
 };
 
-template <class GameT, class ProtocolT>
+// Size > 0 fixes the number of strategies at compile time (the loops over strategies unroll;
+// the arithmetic and its order are those of Size = -1, any n).
+template <class GameT, class ProtocolT, int Size = -1>
 class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
@@ -102,7 +104,14 @@ class Kernel {
   // game, and restarts the flux there (it jumps: a breakpoint, and its echoes).
   void deliver_point_arrivals(Time t);
 
-  FluxField<GameT, ProtocolT> field_;
+  Index n() const {
+    if constexpr (Size > 0)
+      return Size;
+    else
+      return x_.size();
+  }
+
+  FluxField<GameT, ProtocolT, Size> field_;
   const KernelSetup& setup_;
   const TransitPairs& pairs_;
   RateControl& rates_;

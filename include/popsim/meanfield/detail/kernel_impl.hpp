@@ -17,12 +17,12 @@ inline int sign(double v, double band) {
   return (v > band) - (v < -band);
 }
 
-template <class GameT, class ProtocolT>
-Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
-                                 const KernelSetup& setup, const Vector& x0, RateControl& rates,
-                                 const MeanfieldOptions& options, SampleSink sink,
-                                 const TransitHistory* before, const Vector& y0,
-                                 const Vector& y_arrival)
+template <class GameT, class ProtocolT, int Size>
+Kernel<GameT, ProtocolT, Size>::Kernel(const GameT& game, const ProtocolT& protocol,
+                                       const KernelSetup& setup, const Vector& x0,
+                                       RateControl& rates, const MeanfieldOptions& options,
+                                       SampleSink sink, const TransitHistory* before,
+                                       const Vector& y0, const Vector& y_arrival)
     : field_(game, protocol, setup.pairs),
       setup_(setup),
       pairs_(setup.pairs),
@@ -77,8 +77,8 @@ Kernel<GameT, ProtocolT>::Kernel(const GameT& game, const ProtocolT& protocol,
   }
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::deliver_point_arrivals(Time t) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::deliver_point_arrivals(Time t) {
   const std::vector<InitialArrivals::Point>& points = initial_.points();
   if (next_point_ == points.size() || points[next_point_].time > t + setup_.tol.merge) return;
   for (; next_point_ < points.size() && points[next_point_].time <= t + setup_.tol.merge;
@@ -102,8 +102,8 @@ void Kernel<GameT, ProtocolT>::deliver_point_arrivals(Time t) {
   register_offsets(t, setup_.jump_offsets);
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::start_in_transit(const TransitHistory& before) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::start_in_transit(const TransitHistory& before) {
   history_.append_before_start(before);
   for (Index g = 0; g < pairs_.groups(); ++g) {
     const auto gi = static_cast<std::size_t>(g);
@@ -113,8 +113,8 @@ void Kernel<GameT, ProtocolT>::start_in_transit(const TransitHistory& before) {
   }
 }
 
-template <class GameT, class ProtocolT>
-MeanfieldStats Kernel<GameT, ProtocolT>::run() {
+template <class GameT, class ProtocolT, int Size>
+MeanfieldStats Kernel<GameT, ProtocolT, Size>::run() {
   cur_.x = x_;
   field_.evaluate(cur_, 0.0);
   switching(cur_, g_cur_);
@@ -139,8 +139,8 @@ MeanfieldStats Kernel<GameT, ProtocolT>::run() {
 // Attempts the step [t0, planned]; when a switching function changes sign inside, redoes it
 // ending at the estimated kink. Returns the end of the attempt to accept; `kink` is the
 // function whose kink the step ends on, or -1.
-template <class GameT, class ProtocolT>
-Time Kernel<GameT, ProtocolT>::step_from(Time t0, Time planned, Index& kink) {
+template <class GameT, class ProtocolT, int Size>
+Time Kernel<GameT, ProtocolT, Size>::step_from(Time t0, Time planned, Index& kink) {
   constexpr int kMaxRedos = 8;
   Time t1 = planned;
   for (int redo = 0;; ++redo) {
@@ -160,17 +160,21 @@ Time Kernel<GameT, ProtocolT>::step_from(Time t0, Time planned, Index& kink) {
   }
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::stage(const Vector& slope, double fraction, double h,
-                                     FluxEvaluation& e, Time t) {
-  e.x = x_ + (fraction * h) * slope;
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::stage(const Vector& slope, double fraction, double h,
+                                           FluxEvaluation& e, Time t) {
+  const double step = fraction * h;
+  const double* x = x_.data();
+  const double* k = slope.data();
+  double* out = e.x.data();
+  for (Index i = 0; i < n(); ++i) out[i] = x[i] + step * k[i];
   field_.evaluate(e, t);
 }
 
 // Arrival rates at the stage times of [t0, t1] for every delayed pair (r1_: start, right limit;
 // r2_: midpoint; r4_: end, left limit), and where each group's delivery will end (target_).
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::read_arrival_rates(Time t0, Time mid, Time t1) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::read_arrival_rates(Time t0, Time mid, Time t1) {
   for (Index g = 0; g < pairs_.groups(); ++g) {
     const double d = pairs_.group_delay(g);
     const auto gi = static_cast<std::size_t>(g);
@@ -199,8 +203,8 @@ void Kernel<GameT, ProtocolT>::read_arrival_rates(Time t0, Time mid, Time t1) {
   }
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::chain_arrivals(const Vector& z, Vector& r) const {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::chain_arrivals(const Vector& z, Vector& r) const {
   for (const TransitChain& c : pairs_.chains()) r[c.pair] = c.rate * z[c.first + c.stages - 1];
 }
 
@@ -210,8 +214,8 @@ void Kernel<GameT, ProtocolT>::chain_arrivals(const Vector& z, Vector& r) const 
 // z_4 = E(h) z + h E(h/2) e_1 phi_3, so the coupled step of x and w is the classical fourth-order
 // one. The step's end is the exact solution for the departure flux that the step's departed
 // mass integrates (the quadratic through phi_1, (phi_2 + phi_3) / 2, phi_4).
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::chain_stage(int s, double h, const FluxEvaluation& e) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::chain_stage(int s, double h, const FluxEvaluation& e) {
   const std::vector<TransitChain>& chains = pairs_.chains();
   for (std::size_t ci = 0; ci < chains.size(); ++ci) {
     const TransitChain& c = chains[ci];
@@ -241,8 +245,8 @@ void Kernel<GameT, ProtocolT>::chain_stage(int s, double h, const FluxEvaluation
 
 // One RK4 step [t0, t1] from the current state, not yet committed: fills x_new_, mass_,
 // arrived_, end_ (the evaluation at x_new_) and k_end_ (dx/dt there, left limit).
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::attempt(Time t0, Time t1) {
   const double h = t1 - t0;
   const Time mid = t0 + 0.5 * h;
   read_arrival_rates(t0, mid, t1);
@@ -286,13 +290,7 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   if (!initial_.empty()) initial_.add_delivered(t0, t1, arrived_.data());
   if (chains) chain_stage(4, h, s4_);  // after mass_: it delivers by balance
   // The update moves exactly the departed and the delivered masses.
-  x_new_ = x_;
-  const Index delayed = pairs_.delayed();
-  for (Index k = 0; k < pairs_.size(); ++k) {
-    const TransitPair& pair = pairs_[k];
-    x_new_[pair.from] -= mass_[k];
-    x_new_[pair.to] += k < delayed ? arrived_[k] : mass_[k];
-  }
+  pairs_.balance(x_.data(), mass_.data(), arrived_.data(), x_new_.data());
   end_.x = x_new_;
   field_.evaluate(end_, t1);
   if (chains) {
@@ -310,16 +308,21 @@ void Kernel<GameT, ProtocolT>::attempt(Time t0, Time t1) {
   field_.evaluate(two_thirds_, t0 + 2.0 * h / 3.0);
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::dense_state(double theta, double h, Vector& out) const {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::dense_state(double theta, double h, Vector& out) const {
   const HermiteWeights w(theta);
-  out = w.a * x_ + (w.b * h) * k1_ + w.c * x_new_ + (w.d * h) * k_end_;
+  const double wb = w.b * h, wd = w.d * h;
+  const double *x0 = x_.data(), *k0 = k1_.data(), *x1 = x_new_.data(), *k1 = k_end_.data();
+  double* o = out.data();
+  // Summed left to right, as Eigen evaluates the expression w.a x0 + ... (the outputs' bytes).
+  for (Index i = 0; i < n(); ++i) o[i] = ((w.a * x0[i] + wb * k0[i]) + w.c * x1[i]) + wd * k1[i];
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::block_averages(const Vector& x, const Vector& p,
-                                              std::vector<double>& out) const {
-  out.assign(lambda_.size(), 0.0);
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::block_averages(const Vector& x, const Vector& p,
+                                                    std::vector<double>& out) const {
+  // Without an average no switching function reads `out`; with one every entry is written.
+  if (out.size() != lambda_.size()) out.assign(lambda_.size(), 0.0);
   if (!setup_.uses_average) return;
   if (lambda_.size() == 1) {
     out[0] = in_game_average(x, p);
@@ -332,8 +335,8 @@ void Kernel<GameT, ProtocolT>::block_averages(const Vector& x, const Vector& p,
   }
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::switching(const FluxEvaluation& e, Vector& g) const {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::switching(const FluxEvaluation& e, Vector& g) const {
   block_averages(e.x, e.p, averages_);
   for (std::size_t m = 0; m < setup_.switches.size(); ++m) {
     const SwitchingFunction& f = setup_.switches[m];
@@ -342,16 +345,16 @@ void Kernel<GameT, ProtocolT>::switching(const FluxEvaluation& e, Vector& g) con
   }
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::set_pair_rates() {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::set_pair_rates() {
   pair_rate_.resize(pairs_.size());
   for (Index k = 0; k < pairs_.size(); ++k)
     pair_rate_[k] =
         lambda_[static_cast<std::size_t>(setup_.pair_population[static_cast<std::size_t>(k)])];
 }
 
-template <class GameT, class ProtocolT>
-double Kernel<GameT, ProtocolT>::transit_of_population(int population) const {
+template <class GameT, class ProtocolT, int Size>
+double Kernel<GameT, ProtocolT, Size>::transit_of_population(int population) const {
   double sum = 0.0;
   for (Index k = 0; k < pairs_.delayed(); ++k)
     if (setup_.pair_population[static_cast<std::size_t>(k)] == population) sum += y_[k];
@@ -362,9 +365,9 @@ double Kernel<GameT, ProtocolT>::transit_of_population(int population) const {
 // theta = 0, 1/3, 2/3, 1 against the function's last sign outside the rounding band (a value
 // that only enters the band is no crossing: at an equilibrium p_j - p_i is rounding noise).
 // Crossings within the kink tolerance of t0 are kinks already landed on: noted, not redone.
-template <class GameT, class ProtocolT>
-typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_crossing(Time t0,
-                                                                                        Time t1) {
+template <class GameT, class ProtocolT, int Size>
+typename Kernel<GameT, ProtocolT, Size>::Crossing Kernel<GameT, ProtocolT, Size>::earliest_crossing(
+    Time t0, Time t1) {
   switching(end_, g_end_);
   switching(third_, g_third_);
   switching(two_thirds_, g_two_thirds_);
@@ -390,8 +393,8 @@ typename Kernel<GameT, ProtocolT>::Crossing Kernel<GameT, ProtocolT>::earliest_c
 }
 
 // After an accepted step: each function's last sign outside the band.
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::remember_signs() {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::remember_signs() {
   for (Index m = 0; m < g_end_.size(); ++m)
     for (const Vector* g : {&g_cur_, &g_third_, &g_two_thirds_, &g_end_}) {
       const int s = sign((*g)[m], band_);
@@ -401,9 +404,9 @@ void Kernel<GameT, ProtocolT>::remember_signs() {
 
 // Illinois regula falsi for g_m along the dense output of the attempted step, on [lo, hi]
 // where g_m changes sign.
-template <class GameT, class ProtocolT>
-double Kernel<GameT, ProtocolT>::crossing_theta(Index m, double lo, double g_lo, double hi,
-                                                double g_hi, double h) {
+template <class GameT, class ProtocolT, int Size>
+double Kernel<GameT, ProtocolT, Size>::crossing_theta(Index m, double lo, double g_lo, double hi,
+                                                      double g_hi, double h) {
   const SwitchingFunction& f = setup_.switches[static_cast<std::size_t>(m)];
   double theta = hi;
   int side = 0;
@@ -430,8 +433,8 @@ double Kernel<GameT, ProtocolT>::crossing_theta(Index m, double lo, double g_lo,
   return theta;
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::accept(Time t0, Time t1) {
   if (pairs_.in_history() > 0) store_history(t0, t1);
   for (std::size_t g = 0; g < cursor_.size(); ++g) cursor_[g] = target_[g];
   reader_cursor_ = reader_target_;
@@ -445,12 +448,12 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
   }
   // A chain's transit (the balance above) is its stages' mass (and its point masses of
   // initial.y_arrival not yet delivered).
-  if (!pairs_.chains().empty()) std::swap(z_, z_new_);  // every attempt writes all of z_new_
-  x_ = x_new_;
-  std::swap(cur_, end_);
+  if (!pairs_.chains().empty()) z_.swap(z_new_);  // every attempt writes all of z_new_
+  x_.swap(x_new_);                                // every attempt writes all of x_new_
+  swap(cur_, end_);
   if (options_.locate_kinks) {
     remember_signs();
-    std::swap(g_cur_, g_end_);
+    g_cur_.swap(g_end_);
     band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
   }
   Index oldest = history_.steps();
@@ -463,15 +466,15 @@ void Kernel<GameT, ProtocolT>::accept(Time t0, Time t1) {
 
 // The departure profile of the accepted step: fluxes at theta = 0, 1/3, 2/3, 1 and the
 // departed masses.
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::store_history(Time t0, Time t1) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::store_history(Time t0, Time t1) {
   history_.append(t0, t1,
                   StepFluxes{cur_.q.data(), third_.q.data(), two_thirds_.q.data(), end_.q.data(),
                              mass_.data(), pair_rate_.data()});
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::after_step(Time t1, Index kink) {
   check_state(t1);
   Time output_time = 0.0;
   const bool output = planner_.advance(t1, output_time);
@@ -496,9 +499,18 @@ void Kernel<GameT, ProtocolT>::after_step(Time t1, Index kink) {
 // step is far beyond 1 it is unstable and the shares swing to large negative values or
 // overflow, without any other sign. Rounding alone leaves shares above -1e-12 (observed
 // minimum -2e-18), so -1e-6 separates the two with room on both sides.
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::check_state(Time t) const {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::check_state(Time t) const {
   constexpr double kLowestShare = -1e-6;
+  // Every entry at least kLowestShare (false for a NaN) and none +infinity: the common case
+  // in one pass, without Eigen's reductions' set-up for a few entries.
+  bool fine = true;
+  for (const Vector* v : {&x_, &y_})
+    for (Index i = 0; i < v->size(); ++i) {
+      const double s = (*v)[i];
+      fine = fine && s >= kLowestShare && s < std::numeric_limits<double>::infinity();
+    }
+  if (fine) return;
   const bool finite = x_.allFinite() && y_.allFinite();
   const double lowest = std::min(x_.minCoeff(), y_.size() > 0 ? y_.minCoeff() : 0.0);
   if (finite && lowest >= kLowestShare) return;
@@ -516,8 +528,8 @@ void Kernel<GameT, ProtocolT>::check_state(Time t) const {
 
 // A kink of switching function m at t: its delayed echoes become breakpoints (once, however
 // many steps see it).
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::note_kink(Index m, Time t) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::note_kink(Index m, Time t) {
   Time& last = last_kink_[static_cast<std::size_t>(m)];
   if (std::abs(t - last) <= 2.0 * setup_.tol.kink) return;
   last = t;
@@ -525,13 +537,13 @@ void Kernel<GameT, ProtocolT>::note_kink(Index m, Time t) {
   register_offsets(t, setup_.kink_offsets[static_cast<std::size_t>(m)]);
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::register_offsets(Time t, const std::vector<double>& offsets) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::register_offsets(Time t, const std::vector<double>& offsets) {
   for (double d : offsets) planner_.add_breakpoint(t + d);
 }
 
-template <class GameT, class ProtocolT>
-void Kernel<GameT, ProtocolT>::emit(Time t) {
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::emit(Time t) {
   y_to_.setZero();
   for (Index k = 0; k < pairs_.delayed(); ++k) y_to_[pairs_[k].to] += y_[k];
   sink_(MeanfieldSample{t, x_, y_to_, lambda_});

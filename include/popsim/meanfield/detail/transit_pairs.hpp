@@ -65,9 +65,30 @@ class TransitPairs {
   Index group_begin(Index g) const { return group_begin_[static_cast<std::size_t>(g)]; }
   Index group_end(Index g) const { return group_begin_[static_cast<std::size_t>(g) + 1]; }
   const TransitPair& operator[](Index k) const { return pairs_[static_cast<std::size_t>(k)]; }
+  const TransitPair* data() const { return pairs_.data(); }  // all pairs in order, for loops
   const std::vector<TransitReader>& readers() const { return readers_; }
   const std::vector<TransitChain>& chains() const { return chains_; }
   Index chain_stages() const { return chain_stages_; }
+  // out[i] = start[i] (0 when start is null) less departed[k] for every pair k from i, plus
+  // arrived[k] (delayed pairs) or departed[k] (instant pairs) for every pair k to i, taken in
+  // the order of k: the bytes of one loop over the pairs that updates both ends in memory, with
+  // each strategy's sum kept in a register instead (that loop is a chain of stores and reloads).
+  void balance(const double* start, const double* departed, const double* arrived,
+               double* out) const {
+    const Index* end = ends_.data();
+    for (Index i = 0; i < n_; ++i) {
+      double sum = start != nullptr ? start[i] : 0.0;
+      for (const Index* stop = ends_.data() + ends_begin_[static_cast<std::size_t>(i) + 1];
+           end != stop; ++end) {
+        const Index k = *end >> 1;
+        if ((*end & 1) == 0)
+          sum -= departed[k];
+        else
+          sum += k < delayed_ ? arrived[k] : departed[k];
+      }
+      out[i] = sum;
+    }
+  }
   // Index of the pair j -> i; -1 when the move is not allowed.
   Index index(Index from, Index to) const;
   // The smallest positive fixed delay; +infinity when there is none.
@@ -92,6 +113,9 @@ class TransitPairs {
   std::vector<TransitChain> chains_;
   Index chain_stages_ = 0;
   std::vector<Index> index_;  // n * n, -1 on the diagonal
+  // Per strategy i, ends_[ends_begin_[i] .. ends_begin_[i + 1]) are the pairs that start or end
+  // at i in pair order, as 2 k (departs from i) or 2 k + 1 (arrives at i).
+  std::vector<Index> ends_begin_, ends_;
 };
 
 }  // namespace popsim
