@@ -21,12 +21,15 @@ StepPlanner::StepPlanner(double step, double output_step, Time horizon, double m
     throw InputError(InputLocation{"", 0, "time.horizon"}, "must be a non-negative number");
   // The relative slack lets a horizon of 30 with output step 0.1 have its row at t = 30.
   last_output_ = static_cast<long>(std::floor(horizon / output_step * (1.0 + 1e-12) + 1e-9));
+  next_grid_time_ = step_grid_(next_grid_);
+  next_output_time_ = output_grid_(next_output_);
+  end_time_ = output_grid_(last_output_);
 }
 
 Time StepPlanner::planned_end() {
   while (!breakpoints_.empty() && breakpoints_.top() <= now_ + tolerance_) breakpoints_.pop();
-  const Time output = output_grid_(next_output_);
-  const Time grid = step_grid_(next_grid_);
+  const Time output = next_output_time_;
+  const Time grid = next_grid_time_;
   const Time breakpoint =
       breakpoints_.empty() ? std::numeric_limits<Time>::infinity() : breakpoints_.top();
   const Time earliest = std::min({output, grid, breakpoint});
@@ -37,12 +40,12 @@ Time StepPlanner::planned_end() {
 
 bool StepPlanner::advance(Time t, Time& output_time) {
   now_ = t;
-  while (step_grid_(next_grid_) <= now_ + tolerance_) ++next_grid_;
+  while (next_grid_time_ <= now_ + tolerance_) next_grid_time_ = step_grid_(++next_grid_);
   while (!breakpoints_.empty() && breakpoints_.top() <= now_ + tolerance_) breakpoints_.pop();
-  const Time output = output_grid_(next_output_);
+  const Time output = next_output_time_;
   if (next_output_ <= last_output_ && std::abs(output - now_) <= tolerance_) {
     output_time = output;
-    ++next_output_;
+    next_output_time_ = output_grid_(++next_output_);
     return true;
   }
   return false;

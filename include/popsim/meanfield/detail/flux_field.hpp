@@ -67,14 +67,14 @@ class FluxField {
   }
 
   void payoff(const Vector& x, Vector& p, Time t) const {
-    const Index n = strategies(x);
-    if constexpr (std::is_same_v<GameT, LinearGame>)
-      linear_payoff(x.data(), p.data(), n);
-    else
-      game_.payoff(x, p);
     // One test for all entries: a NaN or an infinity anywhere makes the sum non-finite.
     double sum = 0.0;
-    for (Index i = 0; i < n; ++i) sum += p[i];
+    if constexpr (std::is_same_v<GameT, LinearGame>) {
+      sum = linear_payoff(x.data(), p.data(), strategies(x));
+    } else {
+      game_.payoff(x, p);
+      for (Index i = 0; i < p.size(); ++i) sum += p[i];
+    }
     if (!std::isfinite(sum)) fail(x, t);
   }
 
@@ -101,14 +101,18 @@ class FluxField {
   // p = A x + c, each entry summed over k in increasing order and c added last: the order of
   // Eigen's coefficient-wise (lazy) product, whose results the outputs were made with, without
   // its run-time dispatch on the size (which costs more than the arithmetic at n = 3).
-  void linear_payoff(const double* x, double* p, Index n) const {
+  // Returns the sum of the payoffs (for the finiteness test), from registers.
+  double linear_payoff(const double* x, double* p, Index n) const {
     const double* a = game_.A.data();  // column-major
     const double* c = game_.c.data();
+    double total = 0.0;
     for (Index i = 0; i < n; ++i) {
       double sum = a[i] * x[0];
       for (Index k = 1; k < n; ++k) sum += a[i + k * n] * x[k];
       p[i] = sum + c[i];
+      total += sum + c[i];
     }
+    return total;
   }
 
   [[noreturn]] static void fail(const Vector& x, Time t) {

@@ -84,6 +84,7 @@ class Kernel {
   void remember_signs();
   double crossing_theta(Index m, double lo, double g_lo, double hi, double g_hi, double h);
   void dense_state(double theta, double h, Vector& out) const;
+  double switching_band(const Vector& p) const;
   void switching(const FluxEvaluation& e, Vector& g) const;
   // The in-game average payoffs of every block (population) at e, for the switching functions.
   void block_averages(const Vector& x, const Vector& p, std::vector<double>& out) const;

@@ -17,6 +17,14 @@ inline int sign(double v, double band) {
   return (v > band) - (v < -band);
 }
 
+// The rounding band of the switching functions at payoffs p (finite: the field checks them).
+template <class GameT, class ProtocolT, int Size>
+double Kernel<GameT, ProtocolT, Size>::switching_band(const Vector& p) const {
+  double largest = 0.0;
+  for (Index i = 0; i < n(); ++i) largest = std::max(largest, std::abs(p[i]));
+  return kSwitchingBand * largest;
+}
+
 template <class GameT, class ProtocolT, int Size>
 Kernel<GameT, ProtocolT, Size>::Kernel(const GameT& game, const ProtocolT& protocol,
                                        const KernelSetup& setup, const Vector& x0,
@@ -93,7 +101,7 @@ void Kernel<GameT, ProtocolT, Size>::deliver_point_arrivals(Time t) {
   field_.evaluate(cur_, t);
   if (options_.locate_kinks) {
     switching(cur_, g_cur_);
-    band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+    band_ = switching_band(cur_.p);
     for (Index m = 0; m < g_cur_.size(); ++m) {
       const int s = sign(g_cur_[m], band_);
       if (s != 0) sign_[static_cast<std::size_t>(m)] = s;
@@ -118,7 +126,7 @@ MeanfieldStats Kernel<GameT, ProtocolT, Size>::run() {
   cur_.x = x_;
   field_.evaluate(cur_, 0.0);
   switching(cur_, g_cur_);
-  band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+  band_ = switching_band(cur_.p);
   sign_.assign(setup_.switches.size(), 0);
   for (Index m = 0; m < g_cur_.size(); ++m)
     sign_[static_cast<std::size_t>(m)] = sign(g_cur_[m], band_);
@@ -291,7 +299,7 @@ void Kernel<GameT, ProtocolT, Size>::attempt(Time t0, Time t1) {
   if (chains) chain_stage(4, h, s4_);  // after mass_: it delivers by balance
   // The update moves exactly the departed and the delivered masses.
   pairs_.balance(x_.data(), mass_.data(), arrived_.data(), x_new_.data());
-  end_.x = x_new_;
+  std::copy_n(x_new_.data(), n(), end_.x.data());
   field_.evaluate(end_, t1);
   if (chains) {
     r_end_ = r4_;
@@ -454,7 +462,7 @@ void Kernel<GameT, ProtocolT, Size>::accept(Time t0, Time t1) {
   if (options_.locate_kinks) {
     remember_signs();
     g_cur_.swap(g_end_);
-    band_ = kSwitchingBand * cur_.p.cwiseAbs().maxCoeff();
+    band_ = switching_band(cur_.p);
   }
   Index oldest = history_.steps();
   for (const HistoryPoint& c : cursor_) oldest = std::min(oldest, std::max<Index>(c.step, 0));

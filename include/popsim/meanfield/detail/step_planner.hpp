@@ -40,7 +40,7 @@ class StepPlanner {
   StepPlanner(double step, double output_step, Time horizon, double merge_tolerance);
 
   Time now() const { return now_; }
-  Time end_time() const { return output_grid_(last_output_); }
+  Time end_time() const { return end_time_; }
   bool finished() const { return next_output_ > last_output_; }
   long outputs() const { return last_output_ + 1; }
   double merge_tolerance() const { return tolerance_; }
@@ -60,6 +60,11 @@ class StepPlanner {
   long last_output_;
   long next_grid_ = 1;
   long next_output_ = 1;
+  // step_grid_(next_grid_), output_grid_(next_output_) and output_grid_(last_output_), kept
+  // (each is a division, and the planner asks for them every step).
+  Time next_grid_time_ = 0.0;
+  Time next_output_time_ = 0.0;
+  Time end_time_ = 0.0;
   Time now_ = 0.0;
   std::priority_queue<Time, std::vector<Time>, std::greater<>> breakpoints_;
 };
