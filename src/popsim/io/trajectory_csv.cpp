@@ -1,5 +1,6 @@
 #include "popsim/io/trajectory_csv.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -13,10 +14,11 @@ std::string format_number(double value) {
 
 namespace {
 
-// format_number(value) appended to `out` in place, without a string (an allocation) per number:
-// the same bytes, in less of a small run's time.
+// format_number(value) appended to `out` in place, without a string (an allocation) per number,
+// the format compiled (no parse of "{}" per number) and written through fmt's own appender
+// (not a character at a time): the same bytes, in less of a small run's time.
 void append_number(fmt::memory_buffer& out, double value) {
-  if (!std::isnan(value)) fmt::format_to(std::back_inserter(out), "{}", value);
+  if (!std::isnan(value)) fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), value);
 }
 
 }  // namespace
