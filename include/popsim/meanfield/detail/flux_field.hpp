@@ -115,7 +115,7 @@ class FluxField {
     return total;
   }
 
-  [[noreturn]] static void fail(const Vector& x, Time t) {
+  [[noreturn, gnu::noinline]] static void fail(const Vector& x, Time t) {
     std::string state;
     for (Index i = 0; i < x.size(); ++i) state += fmt::format("{}{}", i ? ", " : "", x[i]);
     throw RuntimeFailure(

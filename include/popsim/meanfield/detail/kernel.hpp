@@ -71,6 +71,11 @@ class Kernel {
     double theta = 1.0;
   };
 
+  MeanfieldStats integrate();
+  // integrate() with the step's field, history and balances inlined into one loop (as the exact
+  // engine's advance), for the fixed sizes only (it adds about 35 kB of code per
+  // instantiation); the arithmetic is the same, the error paths stay out of line.
+  [[gnu::flatten]] MeanfieldStats run_flattened();
   Time step_from(Time t0, Time planned, Index& kink);
   void read_arrival_rates(Time t0, Time mid, Time t1);
   // The chains' arrival rates (k/d) z_k at chain state z, into r.
@@ -95,6 +100,8 @@ class Kernel {
   void store_history(Time t0, Time t1);
   void after_step(Time t1, Index kink);
   void check_state(Time t) const;  // RuntimeFailure when the solution left the state space
+  // check_state's error, out of line (the flattened step does not inline the formatting).
+  [[gnu::noinline]] void left_state_space(Time t) const;
   void note_kink(Index m, Time t);
   void register_offsets(Time t, const std::vector<double>& offsets);
   void emit(Time t);

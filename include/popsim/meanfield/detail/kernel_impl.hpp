@@ -123,6 +123,19 @@ void Kernel<GameT, ProtocolT, Size>::start_in_transit(const TransitHistory& befo
 
 template <class GameT, class ProtocolT, int Size>
 MeanfieldStats Kernel<GameT, ProtocolT, Size>::run() {
+  if constexpr (Size > 0)
+    return run_flattened();
+  else
+    return integrate();
+}
+
+template <class GameT, class ProtocolT, int Size>
+MeanfieldStats Kernel<GameT, ProtocolT, Size>::run_flattened() {
+  return integrate();
+}
+
+template <class GameT, class ProtocolT, int Size>
+MeanfieldStats Kernel<GameT, ProtocolT, Size>::integrate() {
   cur_.x = x_;
   field_.evaluate(cur_, 0.0);
   switching(cur_, g_cur_);
@@ -518,7 +531,12 @@ void Kernel<GameT, ProtocolT, Size>::check_state(Time t) const {
       const double s = (*v)[i];
       fine = fine && s >= kLowestShare && s < std::numeric_limits<double>::infinity();
     }
-  if (fine) return;
+  if (!fine) left_state_space(t);
+}
+
+template <class GameT, class ProtocolT, int Size>
+void Kernel<GameT, ProtocolT, Size>::left_state_space(Time t) const {
+  constexpr double kLowestShare = -1e-6;
   const bool finite = x_.allFinite() && y_.allFinite();
   const double lowest = std::min(x_.minCoeff(), y_.size() > 0 ? y_.minCoeff() : 0.0);
   if (finite && lowest >= kLowestShare) return;
