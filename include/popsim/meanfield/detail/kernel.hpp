@@ -54,7 +54,9 @@ struct HermiteWeights {
         d(t * t * t - t * t) {}
 };
 
-template <class GameT, class ProtocolT>
+// Size > 0 fixes the number of strategies at compile time (the loops over strategies unroll;
+// the arithmetic and its order are those of Size = -1, any n).
+template <class GameT, class ProtocolT, int Size = -1>
 class Kernel {
  public:
   Kernel(const GameT& game, const ProtocolT& protocol, const KernelSetup& setup, const Vector& x0,
@@ -69,6 +71,11 @@ class Kernel {
     double theta = 1.0;
   };
 
+  MeanfieldStats integrate();
+  // integrate() with the step's field, history and balances inlined into one loop (as the exact
+  // engine's advance), for the fixed sizes only (it adds about 35 kB of code per
+  // instantiation); the arithmetic is the same, the error paths stay out of line.
+  [[gnu::flatten]] MeanfieldStats run_flattened();
   Time step_from(Time t0, Time planned, Index& kink);
   void read_arrival_rates(Time t0, Time mid, Time t1);
   // The chains' arrival rates (k/d) z_k at chain state z, into r.
@@ -82,6 +89,7 @@ class Kernel {
   void remember_signs();
   double crossing_theta(Index m, double lo, double g_lo, double hi, double g_hi, double h);
   void dense_state(double theta, double h, Vector& out) const;
+  double switching_band(const Vector& p) const;
   void switching(const FluxEvaluation& e, Vector& g) const;
   // The in-game average payoffs of every block (population) at e, for the switching functions.
   void block_averages(const Vector& x, const Vector& p, std::vector<double>& out) const;
@@ -92,6 +100,8 @@ class Kernel {
   void store_history(Time t0, Time t1);
   void after_step(Time t1, Index kink);
   void check_state(Time t) const;  // RuntimeFailure when the solution left the state space
+  // check_state's error, out of line (the flattened step does not inline the formatting).
+  [[gnu::noinline]] void left_state_space(Time t) const;
   void note_kink(Index m, Time t);
   void register_offsets(Time t, const std::vector<double>& offsets);
   void emit(Time t);
@@ -102,7 +112,14 @@ class Kernel {
   // game, and restarts the flux there (it jumps: a breakpoint, and its echoes).
   void deliver_point_arrivals(Time t);
 
-  FluxField<GameT, ProtocolT> field_;
+  Index n() const {
+    if constexpr (Size > 0)
+      return Size;
+    else
+      return x_.size();
+  }
+
+  FluxField<GameT, ProtocolT, Size> field_;
   const KernelSetup& setup_;
   const TransitPairs& pairs_;
   RateControl& rates_;
