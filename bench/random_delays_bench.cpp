@@ -1,10 +1,11 @@
 // Random transit times (issue 17's targets), each measured against the fixed delays of the same
 // means in the same run (the machine is shared: only ratios within one run mean anything):
 //   BM_Fig1ExactLaw/<law>    the exact simulator on fig1, N = 10^6, T = 10: events/s with law
-//                            0 fixed (the FIFOs), 1 exponential, 2 Erlang k = 4 (counted
-//                            stages), 3 lognormal cv 0.5 (the heap of arrival times). Target:
-//                            exponential or Erlang >= 50% of fixed, lognormal >= 35%. `events`
-//                            are switches and arrivals, not stage completions.
+//                            0 fixed (the FIFOs), 1 exponential (counted stages), 2 Erlang
+//                            k = 4, 3 lognormal cv 0.5, 4 Erlang k = 2 (the calendar queue of
+//                            arrival times; transit_store.hpp chooses). Target: exponential or
+//                            Erlang >= 50% of fixed, lognormal >= 35%. `events` are switches and
+//                            arrivals, not stage completions.
 //   BM_MeanfieldFig1Law/<law>/<k> the mean field on fig1, T = 100, step 0.01 / 2^k: law 0 fixed,
 //                            2 Erlang k = 4 (chain trick); counter `error`, the sup distance of
 //                            x to the same law at step 0.00125 (the accuracy the time buys).
@@ -31,6 +32,8 @@ TransitLaw law_number(std::int64_t k) {
       return TransitLaw::erlang(4);
     case 3:
       return TransitLaw::lognormal(0.5);
+    case 4:
+      return TransitLaw::erlang(2);
     default:
       return TransitLaw::fixed();
   }
@@ -56,6 +59,7 @@ BENCHMARK(BM_Fig1ExactLaw)
     ->Arg(1)
     ->Arg(2)
     ->Arg(3)
+    ->Arg(4)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

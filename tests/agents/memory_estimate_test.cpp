@@ -44,10 +44,10 @@ TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
 }
 
 TEST(MemoryEstimate, CountedStagesHoldTheirCellsWhateverN) {
-  // Erlang k = 4 on fig1's 6 moves: a tree of 8 + 1 slots and 6 x 8 stage counts, the same for
-  // 10^5 agents as for 10^12.
+  // Exponential trips on fig1's 6 moves: a tree of 8 + 1 slots and 6 x 8 stage counts, the same
+  // for 10^5 agents as for 10^12.
   Scenario s = testing::paper_scenario(1.0, 5.0);
-  s.populations[0].delays.law = TransitLaw::erlang(4);
+  s.populations[0].delays.law = TransitLaw::exponential();
   s.agents.N = 100000;
   const double measured = measured_transit_bytes(s);
   EXPECT_EQ(simulation_memory(s, s.agents).transit, measured);
@@ -56,25 +56,29 @@ TEST(MemoryEstimate, CountedStagesHoldTheirCellsWhateverN) {
   EXPECT_EQ(simulation_memory(s, s.agents).transit, measured);
 }
 
-TEST(MemoryEstimate, TheHeapOfRandomTransitTimesIsAnUpperBound) {
-  // Lognormal trips (the heap, 16 bytes per agent in transit), and Erlang trips that take the
-  // heap instead of counted stages because travellers are to arrive at given times (this
-  // measurement starts everyone in the game; the store is what is measured): at or above the
-  // heap's capacity at the end of the run (its peak), and within a factor 20 (about a quarter
-  // of the agents travel at once, the bound counts all of them, twice for the doubling).
+TEST(MemoryEstimate, TheCalendarOfRandomTransitTimesIsAnUpperBound) {
+  // Lognormal trips and Erlang ones (the calendar queue: a 16-byte node per agent in transit,
+  // about a 4-byte ring slot each, and the indices it sorts), and exponential trips that take
+  // the calendar instead of counted stages because travellers are to arrive at given times
+  // (this measurement starts everyone in the game; the store is what is measured): at or above
+  // the calendar's capacities at the end of the run (its peak), and within a factor 20 (about a
+  // quarter of the agents travel at once, the bound counts all of them, at 64 bytes each: every
+  // vector twice its peak, current_ and far_ each able to hold all).
   Scenario lognormal = testing::paper_scenario(1.0, 10.0);
   lognormal.populations[0].delays.law = TransitLaw::lognormal(0.5);
   Scenario erlang = testing::paper_scenario(1.0, 10.0);
   erlang.populations[0].delays.law = TransitLaw::erlang(4);
-  erlang.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.1);
-  erlang.populations[0].y0 = Eigen::Vector3d(0.05, 0.05, 0.05);
-  erlang.populations[0].y_arrival = Eigen::Vector3d(1.5, 0.5, 1.0);
-  for (Scenario* s : {&lognormal, &erlang}) {
+  Scenario exponential = testing::paper_scenario(1.0, 10.0);
+  exponential.populations[0].delays.law = TransitLaw::exponential();
+  exponential.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.1);
+  exponential.populations[0].y0 = Eigen::Vector3d(0.05, 0.05, 0.05);
+  exponential.populations[0].y_arrival = Eigen::Vector3d(1.5, 0.5, 1.0);
+  for (Scenario* s : {&lognormal, &erlang, &exponential}) {
     s->agents.N = 200000;
     const double measured = measured_transit_bytes(*s);
     const double estimate = simulation_memory(*s, s->agents).transit;
     EXPECT_GE(measured, 0.05 * 16.0 * 200000)
-        << "the heap held its 5 % and more, not the stages' few cells";
+        << "the calendar held its 5 % and more, not the stages' few cells";
     EXPECT_GE(estimate, measured);
     EXPECT_LE(estimate, 20.0 * measured);
   }

@@ -10,6 +10,7 @@
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
+#include "popsim/agents/detail/transit_store.hpp"
 
 namespace popsim {
 namespace {
@@ -65,15 +66,15 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
     return memory;
   }
   const Delays delays = flat_delays(problem);
-  if (counted_stages_fit(problem, delays)) {  // counts per stage, whatever N
+  const TransitStore store = transit_store_for(problem, delays);
+  if (store == TransitStore::kStages) {  // counts per stage, whatever N
     memory.transit = static_cast<double>(StagedTransit::bytes_for(delays));
     return memory;
   }
   const double share = transit_share_bound(problem);
   if (!(share > 0.0)) return memory;
-  if (!delays.all_fixed()) {  // the heap: a vector that doubles, so at most twice its peak
-    memory.transit = 2.0 * share * static_cast<double>(agents.N) *
-                     static_cast<double>(RandomTransit::bytes_per_agent());
+  if (store == TransitStore::kCalendar) {  // the calendar queue: its bound at the peak
+    memory.transit = RandomTransit::bytes_bound(share * static_cast<double>(agents.N));
     return memory;
   }
   const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);

@@ -39,6 +39,7 @@
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/agents/detail/transit_store.hpp"
 #include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
 #include "popsim/core/random.hpp"
@@ -322,18 +323,18 @@ class ExactEngine {
   Index last_to_ = -1;
 };
 
-// Builds the engine with the transit store its delays need and calls f(engine): fixed delays
-// the FIFOs, exponential and Erlang ones counted stages when `counted_stages`
-// (counted_stages_fit), other random ones the heap.
+// Builds the engine with the transit store chosen for its delays (transit_store_for) and calls
+// f(engine): fixed delays the FIFOs, exponential ones counted stages, other random ones the
+// calendar queue.
 template <class P, class R, int Size = -1, class F>
-decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays, bool counted_stages,
+decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays, TransitStore store,
                                 const CountVector& initial, double lambda, Engine& rng, F&& f) {
-  if (counted_stages) {
+  if (store == TransitStore::kStages) {
     ExactEngine<P, R, Size, StagedTransit> engine(std::move(payoffs), std::move(rates), delays,
                                                   initial, lambda, rng);
     return f(engine);
   }
-  if (!delays.all_fixed()) {
+  if (store == TransitStore::kCalendar) {
     ExactEngine<P, R, Size, RandomTransit> engine(std::move(payoffs), std::move(rates), delays,
                                                   initial, lambda, rng);
     return f(engine);
@@ -350,7 +351,7 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
                                  const CountVector& initial, Count population,
                                  const std::vector<double>& lambda, Engine& rng, F&& f) {
   const Layout layout = problem.layout();
-  const bool stages = counted_stages_fit(problem, delays);
+  const TransitStore store = transit_store_for(problem, delays);
   bool uniform = true, two_by_three = layout.populations() == 2;
   for (int q = 0; q < layout.populations(); ++q) {
     const auto& model = problem.populations[static_cast<std::size_t>(q)].protocol.model();
@@ -372,11 +373,11 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
           if (two_by_three) {
             using R = UniformBlockRates<Kernel, 3>;
             return run_exact_engine<P, R, 6>(payoffs, R(layout, std::move(kernels), lambda), delays,
-                                             stages, initial, 1.0, rng, f);
+                                             store, initial, 1.0, rng, f);
           }
           using R = UniformBlockRates<Kernel>;
           return run_exact_engine<P, R>(payoffs, R(layout, std::move(kernels), lambda), delays,
-                                        stages, initial, 1.0, rng, f);
+                                        store, initial, 1.0, rng, f);
         }
         std::vector<AnyKernel> kernels;
         for (int q = 0; q < layout.populations(); ++q)
@@ -384,7 +385,7 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
                                layout.block(q).size);
         return run_exact_engine<P, BlockRates>(payoffs,
                                                BlockRates(layout, std::move(kernels), lambda),
-                                               delays, stages, initial, 1.0, rng, f);
+                                               delays, store, initial, 1.0, rng, f);
       },
       game.model(), problem.populations.front().protocol.model());
 }
@@ -434,7 +435,7 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
                                  F&& f) {
   const Game game = flat_game(problem);
   const Delays delays = flat_delays(problem);
-  const bool stages = counted_stages_fit(problem, delays);
+  const TransitStore store = transit_store_for(problem, delays);
   if (problem.population_count() > 1)
     return with_block_engine(problem, game, delays, initial, population, lambda, rng,
                              std::forward<F>(f));
@@ -450,14 +451,13 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
             auto sparse = exact_detail::incremental_payoffs(g, population);
             auto tree = make_gain_tree_rates(protocol, game.size());
             return run_exact_engine<decltype(sparse), decltype(tree)>(
-                std::move(sparse), std::move(tree), delays, stages, initial, lambda.front(), rng,
-                f);
+                std::move(sparse), std::move(tree), delays, store, initial, lambda.front(), rng, f);
           }
         }
         if (game.size() == 3)
-          return run_exact_engine<P, R, 3>(payoffs, rates, delays, stages, initial, lambda.front(),
+          return run_exact_engine<P, R, 3>(payoffs, rates, delays, store, initial, lambda.front(),
                                            rng, f);
-        return run_exact_engine<P, R>(payoffs, rates, delays, stages, initial, lambda.front(), rng,
+        return run_exact_engine<P, R>(payoffs, rates, delays, store, initial, lambda.front(), rng,
                                       f);
       },
       game.model(), problem.populations.front().protocol.model());

@@ -1,18 +1,18 @@
 // The agents in transit when transit times are random: arrivals no longer leave a pair in
-// departure order, so one binary heap of (arrival time, pair) over every agent in transit
-// (16 bytes each, O(log m) per departure and arrival for m in transit) replaces the FIFOs of
-// transit_queues.hpp. The exact engine takes this store only when some allowed pair's law is
-// not fixed (with_exact_engine); fixed delays keep the FIFOs. A fixed pair in a store with
-// random ones simply draws its delay d_ji.
+// departure order, so one calendar queue of (arrival time, pair) over every agent in transit
+// (arrival_calendar.hpp: O(1) per departure and arrival whatever the number m in transit, in
+// the order of a binary heap of (time, pair), which it replaced: that cost O(log m)) takes the
+// place of the FIFOs of transit_queues.hpp. The exact engine takes this store only when some
+// allowed pair's law is not fixed (with_exact_engine); fixed delays keep the FIFOs. A fixed pair in
+// a store with random ones simply draws its delay d_ji.
 #pragma once
 
-#include <algorithm>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
+#include "popsim/agents/detail/arrival_calendar.hpp"
 #include "popsim/agents/detail/transit_pairs.hpp"
 #include "popsim/core/random.hpp"
 #include "popsim/core/types.hpp"
@@ -25,55 +25,55 @@ class RandomTransit : public TransitPairs {
   // One pair per allowed ordered pair (j, i), j != i, with d(j, i) > 0; delays drawn from rng.
   RandomTransit(const Delays& delays, Engine& rng);
 
-  double next_time() const {
-    return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
-  }
-  // A departure on `queue` at time t: arrives after a draw of the pair's law.
+  double next_time() const { return calendar_.next_time(); }
+  // A departure on `queue` at time t: arrives after a draw of the pair's law. Exponential and
+  // Erlang trips of few stages are summed here, without TransitLaw::sample's dispatch: the
+  // same draws and arithmetic, so the same times (random_transit_test.cpp).
   void depart(int queue, double t) {
     const Pair& pair = pairs_[static_cast<std::size_t>(queue)];
-    arrive_at(queue, t + pair.law.sample(pair.mean, *rng_));
+    if (pair.stages > 0) {
+      double sum = 0.0;
+      for (int k = 0; k < pair.stages; ++k) sum += exponential1(*rng_);
+      arrive_at(queue, t + pair.stage_mean * sum);
+    } else {
+      arrive_at(queue, t + pair.law.sample(pair.mean, *rng_));
+    }
   }
   // An agent on `queue` that arrives at `arrival` (any order).
   void arrive_at(int queue, double arrival) {
-    heap_.push_back({arrival, queue});
-    std::push_heap(heap_.begin(), heap_.end(), Later{});
+    calendar_.push(arrival, queue);
     ++count_[static_cast<std::size_t>(queue)];
   }
-  // Removes the earliest arrival and returns its pair; only when someone is in transit.
+  // Removes the earliest arrival (the lower pair on equal times) and returns its pair; only
+  // when someone is in transit.
   int arrive() {
-    assert(!heap_.empty());
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    const int queue = heap_.back().queue;
-    heap_.pop_back();
+    assert(!calendar_.empty());
+    const int queue = calendar_.pop();
     --count_[static_cast<std::size_t>(queue)];
     return queue;
   }
 
-  Count total() const { return static_cast<Count>(heap_.size()); }
+  Count total() const { return static_cast<Count>(calendar_.size()); }
   Count size(int queue) const { return count_[static_cast<std::size_t>(queue)]; }
   void in_transit_to(CountVector& out) const;
-  std::uint64_t storage_bytes() const { return heap_.capacity() * sizeof(Arrival); }
-  static constexpr std::size_t bytes_per_agent() { return sizeof(Arrival); }
+  std::uint64_t storage_bytes() const { return calendar_.storage_bytes(); }
+  // At most this for m agents in transit at the peak (memory_estimate).
+  static double bytes_bound(double peak) {
+    return static_cast<double>(ArrivalCalendar::kFixedBytes) +
+           peak * static_cast<double>(ArrivalCalendar::kBytesPerItemBound);
+  }
 
  private:
-  struct Arrival {
-    double time;
-    int queue;
-  };
-  // A max-heap of "later": the earliest arrival on top; ties to the lower pair.
-  struct Later {
-    bool operator()(const Arrival& a, const Arrival& b) const {
-      return a.time > b.time || (a.time == b.time && a.queue > b.queue);
-    }
-  };
   struct Pair {
     TransitLaw law;
     double mean;
+    int stages;         // exponential or Erlang summed in depart: k; else 0 (law.sample)
+    double stage_mean;  // mean / k
   };
 
   std::vector<Pair> pairs_;
   std::vector<Count> count_;
-  std::vector<Arrival> heap_;
+  ArrivalCalendar calendar_;
   Engine* rng_;
 };
 

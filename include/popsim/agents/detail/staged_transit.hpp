@@ -7,17 +7,18 @@
 // exponential time of rate S. The store keeps that time as a residual unit exponential, as the
 // exact engine keeps its revision clock: a departure at time t consumes S (t - last change) of
 // it and raises S; by memorylessness this is exact. Each trip is therefore exactly Erlang
-// (exponential for k = 1), the law the heap of random_transit.hpp samples, with other draws.
+// (exponential for k = 1), the law the calendar of random_transit.hpp samples, with other draws.
 //
 // Per stage completion: one exponential, one uniform, a scan of the distinct stage rates k / mean
 // (the classes), a Fenwick-tree descent over the pairs (grouped by class) and a scan of the
 // pair's k stage counts, all without data-dependent branches (which agent completes is random:
 // a branch per step would be mispredicted about half the time, which is what this store costs
-// per event otherwise); per departure and arrival also a Fenwick update. Against the heap it
-// keeps no arrival times to order (O(log m) for m agents in transit, cache misses at m ~ 10^5)
-// but has k events per trip, hence kMaxStages; and a scan per event over the classes, hence
-// kMaxRates. with_exact_engine takes this store when fits(delays), the heap otherwise (a fixed
-// pair among random ones included).
+// per event otherwise); per departure and arrival also a Fenwick update. It keeps no arrival
+// times, but has k events per trip, hence kMaxStages; and a scan per event over the classes,
+// hence kMaxRates. Which store an engine takes is chosen in transit_store.hpp only: these
+// counted stages for exponential trips (measured faster than the calendar of arrival times for
+// k = 1, slower from k = 2 on), when they fit; the calendar otherwise (a fixed pair among
+// random ones included).
 #pragma once
 
 #include <algorithm>
@@ -36,8 +37,9 @@ namespace popsim {
 
 class StagedTransit : public TransitPairs {
  public:
-  // Beyond this many stages the heap is cheaper: a trip costs k stage events here against one
-  // heap push and pop plus k exponentials there (bench/RESULTS.md, issue 17).
+  // The most stages a pair can hold (its stage counts are kMaxStages wide). Which laws take
+  // this store is chosen by transit_store_for: a trip costs k stage events here against one
+  // push and pop of the calendar plus k exponentials there (bench/RESULTS.md, issue 17).
   static constexpr int kMaxStages = 8;
   // Distinct stage rates k / mean: each stage event scans them.
   static constexpr int kMaxRates = 16;
@@ -117,9 +119,9 @@ class StagedTransit : public TransitPairs {
   Engine* rng_;
 };
 
-// Whether the exact engine of `problem` (its flat `delays`) keeps its travellers in counted
-// stages: StagedTransit::fits, and nobody arrives at a given time (initial.y_arrival), since the
-// stages hold no arrival times; otherwise random laws take the heap (RandomTransit).
+// Whether counted stages can hold the travellers of the exact engine of `problem` (its flat
+// `delays`): StagedTransit::fits, and nobody arrives at a given time (initial.y_arrival), since
+// the stages hold no arrival times. transit_store_for decides whether they take them.
 bool counted_stages_fit(const Problem& problem, const Delays& delays);
 
 }  // namespace popsim
