@@ -13,6 +13,9 @@
 // the next arrival; no allocation once the transit storage has grown to its peak. Rates with
 // kIncremental (GainTreeRates: Smith and pairwise on games whose count changes move few
 // payoffs) instead update a tree per changed payoff and draw the pair from it: O(log n).
+// Rates with kFromPayoffs (GapRates: Smith and pairwise from 14 strategies) recompute their
+// total from the payoffs in rank order per event, without a chain through the strategies, and
+// draw the pair themselves: O(n) with a small constant.
 // With counted stages (StagedTransit) the store's next event may be a stage completion inside
 // transit: advance() then goes on to the next one; the completion changes no count and is no
 // event.
@@ -33,6 +36,7 @@
 #include "popsim/agents/detail/block_rates.hpp"
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/gain_tree_rates.hpp"
+#include "popsim/agents/detail/gap_rates.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
 #include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/agents/detail/random_transit.hpp"
@@ -136,7 +140,7 @@ class ExactEngine {
   void resync() {
     for (Index k = 0; k < n(); ++k) shares_[k] = share_of(k);
     payoffs_.reset(n(), counts_.data());
-    if constexpr (kIncremental) rates_.rebuild(counts_, shares_, payoffs_.p());
+    if constexpr (kIncremental || kFromPayoffs) rates_.rebuild(counts_, shares_, payoffs_.p());
     refresh_rates();
     if (!std::isfinite(total_weight_) || !std::isfinite(rates_.scale()))
       throw RuntimeFailure("agent simulation: the switch rates are not finite at t = " +
@@ -176,6 +180,9 @@ class ExactEngine {
  private:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   static constexpr bool kIncremental = requires { Rates::kIncremental; };
+  // The rates recompute their total from the payoffs per event and draw the pair themselves
+  // (GapRates).
+  static constexpr bool kFromPayoffs = requires { Rates::kFromPayoffs; };
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
@@ -199,6 +206,7 @@ class ExactEngine {
       rates_.count_changed(k, counts_[k], shares_[k]);
     } else {
       payoffs_.change(n(), k, counts_[k], delta);
+      if constexpr (kFromPayoffs) rates_.count_changed(k, counts_[k]);
     }
   }
 
@@ -206,6 +214,8 @@ class ExactEngine {
     if constexpr (kIncremental) {
       rates_.commit();
       total_weight_ = rates_.total();
+    } else if constexpr (kFromPayoffs) {
+      total_weight_ = rates_.update(payoffs_.p());
     } else {
       recompute_weights();
     }
@@ -245,7 +255,7 @@ class ExactEngine {
   // about half the time.
   bool switch_one() {
     const double u = uniform01(*rng_) * total_weight_;
-    if constexpr (kIncremental) {
+    if constexpr (kIncremental || kFromPayoffs) {
       const auto [from, to] = rates_.sample(u);
       return move(from, to);
     } else {
@@ -391,7 +401,8 @@ decltype(auto) with_block_engine(const Problem& problem, const Game& game, const
 
 namespace exact_detail {
 
-// Games and protocols with incremental rates (GainTreeRates).
+// Games and protocols with incremental rates (GainTreeRates) and rates in payoff order
+// (GapRates): Smith and pairwise on linear and congestion games.
 template <class Game, class Protocol>
 inline constexpr bool kHasGainTree =
     (std::is_same_v<Game, LinearGame> ||
@@ -400,8 +411,13 @@ inline constexpr bool kHasGainTree =
 
 // From this many strategies the incremental rates beat recomputing all weights per event
 // (BM_ExactEvent, cyclic RPS: 1.6-2x slower at n = 10, ~1.1x slower at 30, 1.5-2x faster at
-// 100; bench/RESULTS.md).
+// 100, against the kernels' sort; bench/RESULTS.md).
 inline constexpr Index kGainTreeMinimum = 48;
+
+// From this many strategies the rates in payoff order (GapRates) beat the kernels' loops
+// (sorting and sums strategy by strategy); the gain tree, where it is taken, comes first
+// (bench/RESULTS.md).
+inline constexpr Index kGapRatesMinimum = 14;
 
 // Whether to take the incremental rates: many strategies, and a count change moves few
 // payoffs (a quarter of them at most: each costs O(log n) tree updates).
@@ -452,6 +468,11 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
             return run_exact_engine<decltype(sparse), decltype(tree)>(
                 std::move(sparse), std::move(tree), delays, stages, initial, lambda.front(), rng,
                 f);
+          }
+          if (game.size() >= exact_detail::kGapRatesMinimum) {
+            auto gaps = make_gap_rates(protocol, game.size());
+            return run_exact_engine<P, decltype(gaps)>(payoffs, std::move(gaps), delays, stages,
+                                                       initial, lambda.front(), rng, f);
           }
         }
         if (game.size() == 3)
