@@ -1,6 +1,7 @@
 // Benchmarks of the agent simulators:
 //   BM_RandomFloor            one exponential1 + one uniform01: what a switch must draw
 //   BM_ExactEvent/n           one event of the exact simulator, n = 3, 10, 30, 100 strategies
+//   BM_ExactRates/method/n    the same with the rates' method forced (kernels, GapRates, tree)
 //   BM_ExactEventPopulations/P   one event, P = 1 or 2 populations of 3 strategies sharing the
 //                             game of BM_ExactEvent/3 (masses 1/P, the same rate)
 //   BM_Fig1Exact, BM_Fig1Reference   paper fig1, N = 10^6, T = 10, both simulators
@@ -80,6 +81,37 @@ void BM_ExactEvent(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ExactEvent)->Arg(3)->Arg(10)->Arg(30)->Arg(100);
+
+// BM_ExactEvent's engine with the method of computing the rates forced, whatever
+// with_exact_engine would choose: where each one wins (bench/RESULTS.md, session 7).
+template <class P, class R>
+void time_events(benchmark::State& state, P payoffs, R rates, const Scenario& s) {
+  Engine rng = stream(1, 0);
+  ExactEngine<P, R> sim(std::move(payoffs), std::move(rates), s.populations[0].delays,
+                        initial_counts(s.populations[0].x0, s.agents.N), 1.0, rng);
+  while (sim.advance(5.0) != AgentEvent::kNone) {
+  }  // warm up, as BM_ExactEvent
+  const double forever = std::numeric_limits<double>::infinity();
+  for (auto _ : state) benchmark::DoNotOptimize(sim.advance(forever));
+  state.SetItemsProcessed(state.iterations());
+}
+
+// method 0: the protocol's kernel (every weight recomputed), 1: GapRates, 2: the gain tree.
+void BM_ExactRates(benchmark::State& state) {
+  const Index n = state.range(1);
+  const Scenario s = cyclic(n, 1000000);
+  const auto& game = std::get<LinearGame>(s.game.model());
+  const auto& smith = std::get<Smith>(s.populations[0].protocol.model());
+  if (state.range(0) == 0)
+    time_events(state, LinearPayoffs(game, s.agents.N), Smith::Kernel(smith, n), s);
+  else if (state.range(0) == 1)
+    time_events(state, LinearPayoffs(game, s.agents.N), make_gap_rates(smith, n), s);
+  else
+    time_events(state, SparseLinearPayoffs(game, s.agents.N), make_gain_tree_rates(smith, n), s);
+}
+BENCHMARK(BM_ExactRates)
+    ->ArgNames({"method", "n"})
+    ->ArgsProduct({{0, 1, 2}, {10, 14, 20, 30, 48, 64, 100}});
 
 // cyclic(3) played by P classes of equal mass that share the game (P = 1: cyclic(3) itself).
 Scenario cyclic_classes(int classes, Count population) {
