@@ -87,8 +87,8 @@ TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
-// Random transit times: the exact simulator's heap of arrival times against the reference,
-// where every agent draws its own delay.
+// Random transit times: the exact simulator's calendar queue of arrival times against the
+// reference, where every agent draws its own delay.
 TEST(AgentsSameLaw, Fig1WithUniformTransitTimes) {
   Scenario s = testing::paper_fig1(60, 6.0);
   s.name = "uniform-delays";
@@ -96,13 +96,24 @@ TEST(AgentsSameLaw, Fig1WithUniformTransitTimes) {
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
-// Exponential and Erlang laws: the exact simulator's counted stages (StagedTransit: no arrival
-// times, k exponential stage completions per trip) against the reference's per-agent draws.
-TEST(AgentsSameLaw, Fig1WithErlangTransitTimesInCountedStages) {
+// Exponential laws: the exact simulator's counted stages (StagedTransit: no arrival times, one
+// exponential completion per trip) against the reference's per-agent draws.
+TEST(AgentsSameLaw, Fig1WithExponentialTransitTimesInCountedStages) {
   Scenario s = testing::paper_fig1(60, 6.0);
-  s.name = "erlang-stages";
+  s.name = "exponential-stages";
+  s.populations[0].delays.law = TransitLaw::exponential();
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kStages);
+  expect_same_law(s, {5, 15, 30, 60}, 3000);
+}
+
+// Erlang laws (an exponential pair among them): each trip drawn at departure as the sum of k
+// exponentials into the calendar queue (RandomTransit).
+TEST(AgentsSameLaw, Fig1WithErlangTransitTimesDrawnPerTrip) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = "erlang-calendar";
   s.populations[0].delays.law = TransitLaw::erlang(4);
   s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::exponential()});
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kCalendar);
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
@@ -115,7 +126,7 @@ TEST(AgentsSameLaw, Fig3WithLognormalTransitTimes) {
 }
 
 // Agents already on the road at t = 0 (initial.y, 15% of them): the exact simulator's FIFOs
-// (fixed delays: the initial arrivals are placed in time order before any departure) and heap
+// (fixed delays: the initial arrivals are placed in time order before any departure) and calendar
 // (uniform and lognormal laws: the residuals drawn from size-biased trips) against the
 // reference, which gives each such agent its own arrival time the same way.
 Scenario started_on_the_road(const std::string& name, const TransitLaw& law) {
@@ -137,16 +148,25 @@ TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithRandomTransitTimes) {
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 
-// Counted stages: each agent on the road starts in a stage drawn uniformly (the renewal residual
-// of an Erlang trip); the reference draws its remaining time.
+// Counted stages: each agent on the road is counted on its move (the renewal residual of an
+// exponential trip is the same exponential); the reference draws its remaining time.
 TEST(AgentsSameLaw, Fig1StartedOnTheRoadInCountedStages) {
-  Scenario s = started_on_the_road("road-stages", TransitLaw::erlang(3));
+  Scenario s = started_on_the_road("road-stages", TransitLaw::exponential());
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kStages);
+  expect_same_law(s, {3, 10, 20, 60}, 3000);
+}
+
+// Erlang trips on the calendar: each agent on the road draws its residual from a size-biased
+// trip, as the reference does.
+TEST(AgentsSameLaw, Fig1StartedOnTheRoadWithErlangTransitTimes) {
+  Scenario s = started_on_the_road("road-erlang", TransitLaw::erlang(3));
   s.populations[0].delays.pair_laws.push_back({2, 0, TransitLaw::exponential()});
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kCalendar);
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 
 // The same travellers all arriving at given times (initial.y_arrival): the FIFOs receive them
-// before any departure (each time within the moves it travels on), the heap likewise; the
+// before any departure (each time within the moves it travels on), the calendar likewise; the
 // arrivals at 0.5 and 1.5 fall between the sampled rows 0.3, 1.0 and 2.0.
 TEST(AgentsSameLaw, Fig1StartedOnTheRoadArrivingAtGivenTimes) {
   Scenario s = started_on_the_road("road-arrival-fixed", TransitLaw::fixed());
@@ -158,13 +178,13 @@ TEST(AgentsSameLaw, Fig1StartedOnTheRoadArrivingAtGivenTimes) {
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 
-// Erlang and exponential laws alone would take counted stages, which hold no arrival times:
-// travellers arriving at given times put the engine on the heap instead (counted_stages_fit).
-TEST(AgentsSameLaw, Fig1ArrivingAtGivenTimesWithErlangTransitTimes) {
-  Scenario s = started_on_the_road("road-arrival-erlang", TransitLaw::erlang(3));
-  EXPECT_TRUE(counted_stages_fit(s, flat_delays(s)));
+// Exponential laws alone take counted stages, which hold no arrival times: travellers arriving
+// at given times put the engine on the calendar instead (counted_stages_fit).
+TEST(AgentsSameLaw, Fig1ArrivingAtGivenTimesWithExponentialTransitTimes) {
+  Scenario s = started_on_the_road("road-arrival-exponential", TransitLaw::exponential());
+  EXPECT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kStages);
   s.populations[0].y_arrival = Eigen::Vector3d(1.5, 0.5, 1.0);
-  EXPECT_FALSE(counted_stages_fit(s, flat_delays(s)));
+  EXPECT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kCalendar);
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 

@@ -55,7 +55,8 @@ namespace popsim {
 
 // Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n. Transit:
 // TransitQueues (FIFOs per pair) for fixed delays, StagedTransit (counts per stage) for
-// exponential and Erlang ones, RandomTransit (a heap) for the other random ones.
+// exponential ones, RandomTransit (a calendar queue of arrival times) for the other random
+// ones; transit_store_for (transit_store.hpp) chooses.
 template <class Payoffs, class Rates, int Size = -1, class Transit = TransitQueues>
 class ExactEngine {
  public:

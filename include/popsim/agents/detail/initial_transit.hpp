@@ -53,7 +53,7 @@ void start_in_transit(Simulator& sim, const Delays& delays, const CountVector& i
           sim.start_in_transit(j, i, split[k]);
       } else if constexpr (requires { sim.start_in_transit(j, i, split[k]); }) {
         // Counted stages: each agent in a stage of its own; they hold no arrival times, and
-        // with_exact_engine takes the heap when some are given (counted_stages_fit).
+        // transit_store_for takes the calendar when some are given (counted_stages_fit).
         if (at > 0.0)
           throw std::logic_error("counted stages cannot hold agents arriving at given times");
         sim.start_in_transit(j, i, split[k]);
