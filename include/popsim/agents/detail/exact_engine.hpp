@@ -472,7 +472,7 @@ decltype(auto) with_exact_engine(const Problem& problem, const CountVector& init
           }
           if (game.size() >= exact_detail::kGapRatesMinimum) {
             auto gaps = make_gap_rates(protocol, game.size());
-            return run_exact_engine<P, decltype(gaps)>(payoffs, std::move(gaps), delays, stages,
+            return run_exact_engine<P, decltype(gaps)>(payoffs, std::move(gaps), delays, store,
                                                        initial, lambda.front(), rng, f);
           }
         }
