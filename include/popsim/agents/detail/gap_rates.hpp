@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "popsim/core/nearly_sorted.hpp"
 #include "popsim/core/types.hpp"
 #include "popsim/model/protocols/pairwise.hpp"
 #include "popsim/model/protocols/smith.hpp"
@@ -185,19 +186,10 @@ class GapRates {
     return (total[0] + total[1]) + (total[2] + total[3]);
   }
 
-  // Insertion sort on the previous order (nearly sorted: O(n) plus the swaps). The kernels'
-  // sort_by_payoff is the same loop, but an internal header of the model layer.
+  // Insertion sort on the previous order (nearly sorted: O(n) plus the swaps).
   template <class P>
   void repair_order(const P& p) {
-    for (std::size_t k = 1; k < n_; ++k) {
-      const Index moving = order_[k];
-      std::size_t m = k;
-      while (m > 0 && p[order_[m - 1]] > p[moving]) {
-        order_[m] = order_[m - 1];
-        --m;
-      }
-      order_[m] = moving;
-    }
+    sort_nearly_sorted(order_, p);
     ranks_changed();
   }
 

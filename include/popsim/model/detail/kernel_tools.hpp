@@ -4,26 +4,13 @@
 
 #include <vector>
 
+#include "popsim/core/nearly_sorted.hpp"
 #include "popsim/core/types.hpp"
 
 namespace popsim::kernel_detail {
 
 // Up to this many strategies the O(n^2) double loop beats sorting.
 inline constexpr Index kDirectLimit = 8;
-
-// Keeps `order` sorted by ascending p; nearly sorted input costs O(n).
-template <class Payoffs>
-void sort_by_payoff(std::vector<Index>& order, const Payoffs& p) {
-  for (std::size_t k = 1; k < order.size(); ++k) {
-    const Index moving = order[k];
-    std::size_t m = k;
-    while (m > 0 && p[order[m - 1]] > p[moving]) {
-      order[m] = order[m - 1];
-      --m;
-    }
-    order[m] = moving;
-  }
-}
 
 // w[i] = sum over the j ranked above i in `order` (p ascending) of weight(j) (p_j - p_i). Each
 // sum comes from the one ranked just above: for i below i' (p_i <= p_i'),

@@ -64,7 +64,7 @@ struct Pairwise : RevisionScale {
         }
         return;
       }
-      kernel_detail::sort_by_payoff(order_, p);
+      sort_nearly_sorted(order_, p);
       kernel_detail::gains_from_above(
           order_, p, [&](Index j) { return x[j]; }, w);
     }

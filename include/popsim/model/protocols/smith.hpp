@@ -72,7 +72,7 @@ struct Smith : RevisionScale {
         }
         return;
       }
-      kernel_detail::sort_by_payoff(order_, p);
+      sort_nearly_sorted(order_, p);
       kernel_detail::gains_from_above(
           order_, p, [](Index) { return 1.0; }, w);
     }
