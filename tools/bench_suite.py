@@ -492,10 +492,11 @@ def make_rows(plan: Plan, clock: str, mpi: bool = False, python: bool = False) -
 
 # BM_Fig1ExactLaw/<law>: 0 fixed, 1 exponential, 2 Erlang k = 4, 3 lognormal cv 0.5.
 RANDOM_LAWS = (0, 1, 2, 3)
-RANDOM_LAWS_MEANFIELD = ("0/0", "2/0", "2/2")  # law / k: step 0.01 / 2^k
+RANDOM_LAWS_MEANFIELD = ("0/0", "2/0", "2/1", "2/2")  # law / k: step 0.01 / 2^k
+ERLANG_STEPS = ("2/0", "2/1", "2/2")  # coarsest first
 LAW_NAMES = {0: "fixed", 1: "exponential", 2: "Erlang k = 4", 3: "lognormal cv 0.5",
              "0/0": "fixed, step 0.01", "2/0": "Erlang k = 4, step 0.01",
-             "2/2": "Erlang k = 4, step 0.0025"}
+             "2/1": "Erlang k = 4, step 0.005", "2/2": "Erlang k = 4, step 0.0025"}
 
 
 def random_delay_rows(bench_time) -> list:
@@ -513,10 +514,21 @@ def random_delay_rows(bench_time) -> list:
                         1e-3, lambda v, law=law: bench_time(v[f"law-meanfield/{law}"])))
         rows.append(Row(section, f"mean field, {LAW_NAMES[law]}: sup error against step 0.00125",
                         "1", 1.0, lambda v, law=law: v[f"law-meanfield/{law}"]["error"]))
-    rows.append(Row(section, "mean field time at the same accuracy (1e-12), Erlang k = 4 over "
-                    "fixed", "x", 1.0, lambda v: bench_time(v["law-meanfield/2/2"])
-                    / bench_time(v["law-meanfield/0/0"]), Target("<=", 3.0, "<= 3")))
+    rows.append(Row(section, "mean field time at the same accuracy, Erlang k = 4 (its coarsest "
+                    "step at most as far from its fine solution as fixed at 0.01) over fixed",
+                    "x", 1.0, lambda v: erlang_time_at_fixed_accuracy(v, bench_time),
+                    Target("<=", 3.0, "<= 3")))
     return rows
+
+
+def erlang_time_at_fixed_accuracy(v, bench_time) -> float:
+    """Erlang's solve time over fixed's, Erlang at the coarsest measured step whose error is at
+    most fixed's at step 0.01 (the finest step if none is): the accuracy is measured in the same
+    repetition, not assumed."""
+    fixed = v["law-meanfield/0/0"]
+    chosen = next((key for key in ERLANG_STEPS
+                   if v[f"law-meanfield/{key}"]["error"] <= fixed["error"]), ERLANG_STEPS[-1])
+    return bench_time(v[f"law-meanfield/{chosen}"]) / bench_time(fixed)
 
 
 TAU_LEAP_EXPONENTS = (6, 8, 9, 10, 12)  # N = 10^k; BM_TauLeapFig1/k
