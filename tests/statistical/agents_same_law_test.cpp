@@ -87,21 +87,25 @@ TEST(AgentsSameLaw, SmithPowerWithSquaredGaps) {
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
 
+// Fig1 at N = 60 with every pair's transit time drawn from `law` (the same means).
+Scenario fig1_with_transit_law(const std::string& name, const TransitLaw& law) {
+  Scenario s = testing::paper_fig1(60, 6.0);
+  s.name = name;
+  s.populations[0].delays.law = law;
+  return s;
+}
+
 // Random transit times: the exact simulator's calendar queue of arrival times against the
 // reference, where every agent draws its own delay.
 TEST(AgentsSameLaw, Fig1WithUniformTransitTimes) {
-  Scenario s = testing::paper_fig1(60, 6.0);
-  s.name = "uniform-delays";
-  s.populations[0].delays.law = TransitLaw::uniform(0.8);
-  expect_same_law(s, {5, 15, 30, 60}, 3000);
+  expect_same_law(fig1_with_transit_law("uniform-delays", TransitLaw::uniform(0.8)),
+                  {5, 15, 30, 60}, 3000);
 }
 
 // Exponential laws: the exact simulator's counted stages (StagedTransit: no arrival times, one
 // exponential completion per trip) against the reference's per-agent draws.
 TEST(AgentsSameLaw, Fig1WithExponentialTransitTimesInCountedStages) {
-  Scenario s = testing::paper_fig1(60, 6.0);
-  s.name = "exponential-stages";
-  s.populations[0].delays.law = TransitLaw::exponential();
+  const Scenario s = fig1_with_transit_law("exponential-stages", TransitLaw::exponential());
   ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kStages);
   expect_same_law(s, {5, 15, 30, 60}, 3000);
 }
@@ -109,9 +113,7 @@ TEST(AgentsSameLaw, Fig1WithExponentialTransitTimesInCountedStages) {
 // Erlang laws (an exponential pair among them): each trip drawn at departure as the sum of k
 // exponentials into the calendar queue (RandomTransit).
 TEST(AgentsSameLaw, Fig1WithErlangTransitTimesDrawnPerTrip) {
-  Scenario s = testing::paper_fig1(60, 6.0);
-  s.name = "erlang-calendar";
-  s.populations[0].delays.law = TransitLaw::erlang(4);
+  Scenario s = fig1_with_transit_law("erlang-calendar", TransitLaw::erlang(4));
   s.populations[0].delays.pair_laws.push_back({0, 2, TransitLaw::exponential()});
   ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kCalendar);
   expect_same_law(s, {5, 15, 30, 60}, 3000);
@@ -130,9 +132,7 @@ TEST(AgentsSameLaw, Fig3WithLognormalTransitTimes) {
 // (uniform and lognormal laws: the residuals drawn from size-biased trips) against the
 // reference, which gives each such agent its own arrival time the same way.
 Scenario started_on_the_road(const std::string& name, const TransitLaw& law) {
-  Scenario s = testing::paper_fig1(60, 6.0);
-  s.name = name;
-  s.populations[0].delays.law = law;
+  Scenario s = fig1_with_transit_law(name, law);
   s.populations[0].x0 = Eigen::Vector3d(0.5, 0.25, 0.1);
   s.populations[0].y0 = Eigen::Vector3d(0.05, 0.05, 0.05);
   return s;

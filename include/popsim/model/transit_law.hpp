@@ -86,6 +86,15 @@ struct TransitLaw {
   std::string describe() const;
 };
 
+// An Erlang trip (exponential for one stage) drawn as `stages` unit exponentials times the
+// stage mean: cheaper than the gamma sampler for few stages. Inline because the exact engine's
+// calendar store draws one per departure; TransitLaw::sample draws the same way.
+inline double sum_of_exponential_stages(int stages, double stage_mean, Engine& rng) {
+  double sum = 0.0;
+  for (int k = 0; k < stages; ++k) sum += exponential1(rng);
+  return stage_mean * sum;
+}
+
 // What is wrong with a law's parameters, keyed `prefix` + "shape" (or "cv", "spread").
 void check_transit_law(const TransitLaw& law, const std::string& prefix, Violations& out);
 

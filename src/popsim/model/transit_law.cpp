@@ -269,11 +269,7 @@ double TransitLaw::sample(double mean, Engine& rng) const {
       return mean * exponential1(rng);
     case TransitFamily::kErlang:
       // A sum of k ziggurat exponentials is cheaper than the gamma sampler for few stages.
-      if (shape <= 32.0) {
-        double sum = 0.0;
-        for (int k = 0; k < stages(); ++k) sum += exponential1(rng);
-        return mean / shape * sum;
-      }
+      if (shape <= 32.0) return sum_of_exponential_stages(stages(), mean / shape, rng);
       [[fallthrough]];
     case TransitFamily::kGamma: {
       boost::random::gamma_distribution<double> gamma(shape, mean / shape);

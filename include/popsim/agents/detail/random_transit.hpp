@@ -27,14 +27,12 @@ class RandomTransit : public TransitPairs {
 
   double next_time() const { return calendar_.next_time(); }
   // A departure on `queue` at time t: arrives after a draw of the pair's law. Exponential and
-  // Erlang trips of few stages are summed here, without TransitLaw::sample's dispatch: the
-  // same draws and arithmetic, so the same times (random_transit_test.cpp).
+  // Erlang trips of few stages are drawn here without TransitLaw::sample's dispatch, by the
+  // same function it calls, so the same times (transit_store_test.cpp).
   void depart(int queue, double t) {
     const Pair& pair = pairs_[static_cast<std::size_t>(queue)];
     if (pair.stages > 0) {
-      double sum = 0.0;
-      for (int k = 0; k < pair.stages; ++k) sum += exponential1(*rng_);
-      arrive_at(queue, t + pair.stage_mean * sum);
+      arrive_at(queue, t + sum_of_exponential_stages(pair.stages, pair.stage_mean, *rng_));
     } else {
       arrive_at(queue, t + pair.law.sample(pair.mean, *rng_));
     }
