@@ -86,6 +86,7 @@ class ExactEngine {
   // (E against R times the time to the next arrival or limit) so that no division sits on the
   // path of arrivals.
   [[gnu::flatten]] AgentEvent advance(Time limit) {
+    if constexpr (kDrawAhead) return advance_drawn_ahead(limit);
     for (;;) {  // loops only past stage completions inside transit (counted stages)
       const double rate = lambda_ * rates_.scale() * total_weight_;
       const Time t_arrival = queues_.next_time();
@@ -103,6 +104,44 @@ class ExactEngine {
       if (!arrival_due) return AgentEvent::kNone;
       if (arrive()) return AgentEvent::kArrival;
     }
+  }
+
+  // advance() of the fixed-size engine with fixed delays (the paper's case). The next switch's
+  // exponential and uniform are drawn right after the previous switch (the first pair at the
+  // first call, after start_in_transit's draws), so the engine's stream keeps its order
+  // E0 E1 U1 E2 U2 ... (nothing else draws from it between switches: fixed delays draw
+  // nothing, nor do arrivals, the driver or the policies); only one pair more is drawn at the
+  // end. Then the switch's time and the switching strategy (branch-free) are computed before
+  // the switch-or-arrival decision, whose branch is unpredictable, and no draw waits for it;
+  // the destination, whose scan branches, stays after it (computed before, it cost more:
+  // bench/RESULTS.md, session 8). The same draws and the same arithmetic as the loop above:
+  // the same events, bit for bit (tests/agents/draw_ahead_test.cpp).
+  AgentEvent advance_drawn_ahead(Time limit) {
+    if (!drawn_) draw_next_switch();
+    const double rate = lambda_ * rates_.scale() * total_weight_;
+    const Time t_arrival = queues_.next_time();
+    const bool arrival_due = t_arrival <= limit;
+    const Time until = arrival_due ? t_arrival : limit;
+    const double hazard = rate * (until - t_);  // NaN when rate = 0 and until = infinity
+    // The switch's time and strategy whichever way the decision goes (unused for an arrival;
+    // with rate 0 they may be infinite or NaN, harmlessly).
+    const Time t_switch = std::min(t_ + residual_ / rate, until);
+    double within = 0.0;
+    const Index from = switching_strategy(next_uniform_ * total_weight_, within);
+    if (residual_ < hazard) {
+      t_ = t_switch;
+      const Index to = rates_.destination(n(), from, within, shares_, payoffs_.p());
+      residual_ = next_exponential_;
+      const bool moved = move(from, to);
+      draw_next_switch();
+      return moved ? AgentEvent::kSwitch : AgentEvent::kNullRevision;
+    }
+    if (!(until < kInfinity)) return AgentEvent::kNone;  // nothing will ever happen
+    residual_ = std::max(0.0, residual_ - hazard);
+    t_ = until;
+    if (!arrival_due) return AgentEvent::kNone;
+    arrive();  // fixed delays: the store's next event is an arrival
+    return AgentEvent::kArrival;
   }
 
   // Agents on the move from -> to at t = 0, arriving at these times (increasing), before the
@@ -185,6 +224,10 @@ class ExactEngine {
   // The rates recompute their total from the payoffs per event and draw the pair themselves
   // (GapRates).
   static constexpr bool kFromPayoffs = requires { Rates::kFromPayoffs; };
+  // The paper's case, three strategies with fixed delays and the protocols' kernels: draws the
+  // next switch's variates ahead (advance_drawn_ahead).
+  static constexpr bool kDrawAhead =
+      Size == 3 && std::same_as<Transit, TransitQueues> && !kIncremental && !kFromPayoffs;
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
@@ -304,6 +347,14 @@ class ExactEngine {
     return true;
   }
 
+  // The next switch's residual exponential and selection uniform, in the order switch_one
+  // draws them.
+  void draw_next_switch() {
+    next_exponential_ = exponential1(*rng_);
+    next_uniform_ = uniform01(*rng_);
+    drawn_ = true;
+  }
+
   // The last strategy with a positive weight, and the cumulative weight before it.
   Index last_positive_weight(double& below) const {
     Index last = 0;
@@ -328,6 +379,10 @@ class ExactEngine {
   double lambda_;
   Time t_ = 0.0;
   double residual_;  // unit exponential still to run before the next switch
+  // Drawn ahead (kDrawAhead): the next switch's exponential and uniform, once drawn_.
+  double next_exponential_ = 0.0;
+  double next_uniform_ = 0.0;
+  bool drawn_ = false;
   std::uint64_t switches_ = 0;
   std::uint64_t arrivals_ = 0;
   Index last_from_ = -1;
