@@ -16,35 +16,32 @@
 namespace popsim {
 
 // Pairwise = false: Smith, rho_ij = rho [p_j - p_i]_+ (destination weights 1). Pairwise = true:
-// rho_ij = rho (x_j / s) [p_j - p_i]_+ (weights x_j; s = sum x_j folded into the scale).
+// rho_ij = rho (x_j / s) [p_j - p_i]_+ = rho (c_j / C) [p_j - p_i]_+ (weights c_j; C = s N, the
+// agents in the game, folded into the scale), as GapRates does.
 template <bool Pairwise>
 class GainTreeRates {
  public:
-  static constexpr bool kUsesShares = Pairwise;
+  static constexpr bool kUsesShares = false;
   static constexpr bool kIncremental = true;
 
   GainTreeRates(double rho, Index n) : rho_(rho), tree_(n) {}
 
   double scale() const {
     if constexpr (Pairwise) {
-      const double s = tree_.total_weight();
-      return s > 0.0 ? rho_ / s : 0.0;
+      const double in_game = tree_.total_weight();
+      return in_game > 0.0 ? rho_ / in_game : 0.0;
     } else {
       return rho_;
     }
   }
-  // Everything from the counts, shares x and payoffs p.
+  // Everything from the counts and payoffs p (x: unused; the interface of the kernels).
   template <class C, class X, class P>
-  void rebuild(const C& counts, const X& x, const P& p) {
-    if constexpr (Pairwise)
-      tree_.rebuild(counts, x, p);
-    else
-      tree_.rebuild(counts, Ones{}, p);
+  void rebuild(const C& counts, const X& /*x*/, const P& p) {
+    tree_.rebuild(counts, p);
   }
   void payoff_changed(Index i, double payoff) { tree_.set_payoff(i, payoff); }
-  void count_changed(Index i, Count count, double share) {
+  void count_changed(Index i, Count count, double /*share*/) {
     tree_.set_count(i, static_cast<double>(count));
-    if constexpr (Pairwise) tree_.set_weight(i, share);
   }
   void commit() { tree_.commit(); }
   // sum_i c_i r_i at scale 1.
@@ -52,11 +49,8 @@ class GainTreeRates {
   std::pair<Index, Index> sample(double u) const { return tree_.sample(u); }
 
  private:
-  struct Ones {
-    double operator[](Index) const { return 1.0; }
-  };
   double rho_;
-  GainTree tree_;
+  GainTree<Pairwise> tree_;
 };
 
 inline GainTreeRates<false> make_gain_tree_rates(const Smith& smith, Index n) {
