@@ -190,8 +190,8 @@ TEST(AgentsSameLaw, Fig1ArrivingAtGivenTimesWithExponentialTransitTimes) {
 
 // Many strategies on games whose count changes move few payoffs: the exact simulator takes
 // its incremental rates (GainTreeRates, O(log n) per event), the reference does not.
-Scenario cyclic48(const std::string& name, Protocol protocol) {
-  const Index n = 48;
+Scenario cyclic56(const std::string& name, Protocol protocol) {
+  const Index n = 56;
   Matrix A = Matrix::Zero(n, n);
   for (Index i = 0; i < n; ++i) {
     A(i, (i + 1) % n) = -1.0;
@@ -211,39 +211,39 @@ Scenario cyclic48(const std::string& name, Protocol protocol) {
   return s;
 }
 
-// rho at the admissible bounds' order: 1 / 48 for Smith (a row sum reaches n at a vertex),
+// rho at the admissible bounds' order: 1 / 56 for Smith (a row sum reaches n at a vertex),
 // 1 / 3 for pairwise (x-weighted gains at most 3).
-TEST(AgentsSameLaw, SmithOn48StrategiesIncremental) {
+TEST(AgentsSameLaw, SmithOn56StrategiesIncremental) {
 #ifdef POPSIM_UNDER_ASAN
-  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+  GTEST_SKIP() << "3000 replicates of 56 strategies: half a minute in release, many under ASan "
                   "(the tree's memory use is covered there by gain_tree_test)";
 #endif
-  expect_same_law(cyclic48("smith-48", Protocol{Smith{0.02}}), {20, 80, 200}, 3000);
+  expect_same_law(cyclic56("smith-56", Protocol{Smith{0.017}}), {20, 80, 200}, 3000);
 }
 
-TEST(AgentsSameLaw, PairwiseOn48StrategiesIncremental) {
+TEST(AgentsSameLaw, PairwiseOn56StrategiesIncremental) {
 #ifdef POPSIM_UNDER_ASAN
-  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+  GTEST_SKIP() << "3000 replicates of 56 strategies: half a minute in release, many under ASan "
                   "(the tree's memory use is covered there by gain_tree_test)";
 #endif
-  expect_same_law(cyclic48("pairwise-48", Protocol{Pairwise{0.3}}), {20, 80, 200}, 3000);
+  expect_same_law(cyclic56("pairwise-56", Protocol{Pairwise{0.3}}), {20, 80, 200}, 3000);
 }
 
-TEST(AgentsSameLaw, SmithOnA48TaskCongestionGameIncremental) {
+TEST(AgentsSameLaw, SmithOnA56TaskCongestionGameIncremental) {
 #ifdef POPSIM_UNDER_ASAN
-  GTEST_SKIP() << "3000 replicates of 48 strategies: half a minute in release, many under ASan "
+  GTEST_SKIP() << "3000 replicates of 56 strategies: half a minute in release, many under ASan "
                   "(the tree's memory use is covered there by gain_tree_test)";
 #endif
-  const Index n = 48;
+  const Index n = 56;
   Scenario s = testing::paper_fig1(60, 20.0);
-  s.name = "congestion-48";
+  s.name = "congestion-56";
   Vector alpha(n), beta(n);
   for (Index i = 0; i < n; ++i) {
     alpha[i] = 0.01 * static_cast<double>(i);
     beta[i] = 1.0 + 0.2 * static_cast<double>(i % 3);
   }
   s.game = Game::congestion(alpha, beta, 2.0);
-  s.populations[0].protocol = Protocol{Smith{0.01}};  // gaps up to 1.87, 47 of them
+  s.populations[0].protocol = Protocol{Smith{0.009}};  // gaps up to 1.95, 55 of them
   s.populations[0].delays = Delays::abs_diff(n, 0.1);
   s.populations[0].x0 = Vector::Zero(n);
   s.populations[0].x0[0] = 0.7;

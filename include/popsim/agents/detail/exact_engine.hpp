@@ -411,10 +411,10 @@ inline constexpr bool kHasGainTree =
      std::is_same_v<Game, CongestionGame>)&&(std::is_same_v<Protocol, Smith> ||
                                              std::is_same_v<Protocol, Pairwise>);
 
-// From this many strategies the incremental rates beat recomputing all weights per event
-// (BM_ExactEvent, cyclic RPS: 1.6-2x slower at n = 10, ~1.1x slower at 30, 1.5-2x faster at
-// 100, against the kernels' sort; bench/RESULTS.md).
-inline constexpr Index kGainTreeMinimum = 48;
+// From this many strategies the incremental rates beat the rates in payoff order (GapRates):
+// BM_ExactRates on the cyclic game, session 8, even at 48 to 56 strategies (GapRates about 5 %
+// faster at 48), the tree 1.1x faster at 64 and 1.3x at 100 (bench/RESULTS.md).
+inline constexpr Index kGainTreeMinimum = 56;
 
 // From this many strategies the rates in payoff order (GapRates) beat the kernels' loops
 // (sorting and sums strategy by strategy); the gain tree, where it is taken, comes first

@@ -199,14 +199,15 @@ class GainTree {
       s = a;
       return;
     }
-    // Summed as trees, not chains: each level of a commit waits for the one below, so the
-    // depth of these sums is the commit's latency (four additions deep before, two now).
+    // Each level of a commit waits for the one below, so what sets its latency is how many
+    // steps a child's sum passes through: the children's A, B and totals enter last, two
+    // additions from the parent's (the cross sum's products meanwhile), not four.
     const double wb = weight(2 * k + 1);
     const double gap = b.lo - a.hi;
     const double above_lo = (a.above_lo + b.above_lo) + wb * (b.lo - a.lo);
     const double below_hi = (a.below_hi + b.below_hi) + a.count * (b.hi - a.hi);
     const double total =
-        ((a.total + b.total) + (wb * a.count) * gap) + (a.count * b.above_lo + wb * a.below_hi);
+        (a.total + b.total) + ((a.count * b.above_lo + wb * a.below_hi) + (wb * a.count) * gap);
     s.count = a.count + b.count;
     s.lo = a.lo;
     s.hi = b.hi;
