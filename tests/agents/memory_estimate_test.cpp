@@ -30,15 +30,16 @@ double measured_transit_bytes(const Scenario& s) {
 }
 
 TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
-  // fig1 (lambda = 1) and fig2 (lambda = 0.5): at most a quarter of the agents travel at once,
-  // the bound min(1, lambda d_max) = 1 counts all of them: within a factor 10 of the peak.
+  // fig1 (lambda = 1) and fig2 (lambda = 0.5): at most a quarter of the agents travel at once
+  // (fig2: 11 % at the peak), the bound min(1, lambda d_max) = 1 counts all of them, with a
+  // quarter spare for the pool's growth: within a factor 12 of the peak.
   for (double lambda : {1.0, 0.5}) {
     Scenario s = testing::paper_scenario(lambda, 30.0);
     s.agents.N = 200000;
     const double measured = measured_transit_bytes(s);
     const SimulationMemory estimate = simulation_memory(s, s.agents);
     EXPECT_GE(estimate.transit, measured) << lambda;
-    EXPECT_LE(estimate.transit, 10.0 * measured) << lambda;
+    EXPECT_LE(estimate.transit, 12.0 * measured) << lambda;
     EXPECT_EQ(estimate.path, 301.0 * 8 * sizeof(double));  // 301 rows of t, x, y, lambda
   }
 }
@@ -88,7 +89,7 @@ TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
   // lambda d_max = 0.01 * 2: at most 2% of the agents can be in transit.
   Scenario s = testing::paper_scenario(0.01, 30.0);
   s.agents.N = 1'000'000'000'000;
-  const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
+  const double per_agent = sizeof(ArrivalBlock) / static_cast<double>(kArrivalsPerBlock);
   EXPECT_NEAR(simulation_memory(s, s.agents).transit, 1.25 * 0.02 * 1e12 * per_agent, 1e9);
   s.agents.method = AgentMethod::kTauLeap;  // buckets only, whatever N
   EXPECT_EQ(simulation_memory(s, s.agents).transit,

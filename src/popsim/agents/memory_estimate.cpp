@@ -10,6 +10,7 @@
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
+#include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/agents/detail/transit_store.hpp"
 
 namespace popsim {
@@ -77,10 +78,13 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
     memory.transit = RandomTransit::bytes_bound(share * static_cast<double>(agents.N));
     return memory;
   }
-  const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
-  const double pairs = static_cast<double>(n * (n - 1));
-  memory.transit =
-      1.25 * (share * static_cast<double>(agents.N) * per_agent + 2.0 * pairs * sizeof(TimeBlock));
+  // The FIFOs that can be non-empty at once: one per distinct delay, and one per pair for the
+  // agents on the road at t = 0.
+  const double per_agent = sizeof(ArrivalBlock) / static_cast<double>(kArrivalsPerBlock);
+  double fifos = TransitQueues::delay_groups(delays);
+  if (starts_in_transit(problem)) fifos += static_cast<double>(n * (n - 1));
+  memory.transit = 1.25 * (share * static_cast<double>(agents.N) * per_agent +
+                           2.0 * fifos * sizeof(ArrivalBlock));
   return memory;
 }
 

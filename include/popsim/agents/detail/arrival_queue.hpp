@@ -1,42 +1,52 @@
-// FIFO queues of arrival times that share one pool of fixed-size blocks. A queue is a chain of
-// blocks: push writes at the tail block, pop reads at the head block, and a block goes back to
-// the pool's free list as soon as it is read out. So the memory is that of the agents in
-// transit, 8 bytes each, plus at most two partly used blocks per non-empty queue, whatever the
-// flows between the pairs do; and once the pool has grown to the peak, nothing is allocated.
+// FIFO queues of arrivals (time, transit queue) that share one pool of fixed-size blocks. A
+// queue is a chain of blocks: push writes at the tail block, pop reads at the head block, and a
+// block goes back to the pool's free list as soon as it is read out. So the memory is that of
+// the agents in transit, 12 bytes each, plus at most two partly used blocks per non-empty queue,
+// whatever the flows do; and once the pool has grown to the peak, nothing is allocated.
+//
+// A queue is kept in (time, transit queue) order, the order in which the exact engine's agents
+// arrive (ties in time: the lower transit queue first): pushes never go back in time, and one
+// that ties in time with the last ones but has a lower transit queue is moved before them (the
+// rare case of two departures whose arrival times round to the same number).
 #pragma once
 
+#include <cassert>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
 namespace popsim {
 
-inline constexpr std::uint32_t kTimesPerBlock = 127;  // a block is 1 KiB with its link
+inline constexpr std::uint32_t kArrivalsPerBlock = 84;  // a block is 1 KiB with its links
 
-struct TimeBlock {
-  double times[kTimesPerBlock];
-  TimeBlock* next;
+struct ArrivalBlock {
+  double times[kArrivalsPerBlock];
+  std::uint32_t queues[kArrivalsPerBlock];
+  ArrivalBlock* next;
+  ArrivalBlock* prev;  // only read to place a tie (ArrivalQueue::place_tied)
 };
+static_assert(sizeof(ArrivalBlock) == 1024);
 
 class BlockPool {
  public:
-  TimeBlock* take() {
+  ArrivalBlock* take() {
     if (free_ == nullptr) refill();
-    TimeBlock* block = free_;
+    ArrivalBlock* block = free_;
     free_ = block->next;
     return block;
   }
-  void give(TimeBlock* block) {
+  void give(ArrivalBlock* block) {
     block->next = free_;
     free_ = block;
   }
-  std::uint64_t bytes() const { return allocated_ * sizeof(TimeBlock); }
+  std::uint64_t bytes() const { return allocated_ * sizeof(ArrivalBlock); }
 
  private:
   void refill();  // allocates a chunk of blocks: a quarter of what exists, 4 to 256 of them
 
-  std::vector<std::unique_ptr<TimeBlock[]>> chunks_;
-  TimeBlock* free_ = nullptr;
+  std::vector<std::unique_ptr<ArrivalBlock[]>> chunks_;
+  ArrivalBlock* free_ = nullptr;
   std::uint64_t allocated_ = 0;
 };
 
@@ -44,43 +54,65 @@ class ArrivalQueue {
  public:
   bool empty() const { return count_ == 0; }
   std::uint64_t size() const { return count_; }
-  double front() const { return head_->times[head_index_]; }
-  // The last time pushed; only when not empty.
-  double back() const { return tail_->times[tail_index_ - 1]; }
+  // The earliest arrival; only when not empty.
+  double front_time() const { return head_->times[head_index_]; }
+  int front_queue() const { return static_cast<int>(head_->queues[head_index_]); }
+  // The last arrival pushed; only when not empty.
+  double back_time() const { return last_time_; }
+  int back_queue() const { return static_cast<int>(tail_->queues[tail_index_ - 1]); }
 
-  void push_back(double time, BlockPool& pool) {
-    if (tail_index_ == kTimesPerBlock) append_block(pool);  // also when empty
-    tail_->times[tail_index_++] = time;
-    ++count_;
+  // An arrival at `time` on transit queue `queue`, not before the last one. True when it is now
+  // the front (the queue was empty, or it tied with the whole queue and goes first).
+  bool push(double time, int queue, BlockPool& pool) {
+    assert(queue >= 0);
+    assert(time >= last_time_);
+    if (time == last_time_ && queue < back_queue()) [[unlikely]]
+      return place_tied(time, queue, pool);
+    append(time, static_cast<std::uint32_t>(queue), pool);
+    return count_ == 1;
   }
-  // f(time) for every time queued, earliest first.
+  // f(time, queue) for every arrival queued, earliest first.
   template <class F>
   void for_each(F&& f) const {
-    const TimeBlock* block = head_;
+    const ArrivalBlock* block = head_;
     std::uint32_t i = head_index_;
     for (std::uint64_t k = 0; k < count_; ++k, ++i) {
-      if (i == kTimesPerBlock) {
+      if (i == kArrivalsPerBlock) {
         block = block->next;
         i = 0;
       }
-      f(block->times[i]);
+      f(block->times[i], static_cast<int>(block->queues[i]));
     }
   }
   void pop_front(BlockPool& pool) {
     ++head_index_;
     --count_;
-    if (head_index_ == kTimesPerBlock || count_ == 0) release_head(pool);
+    if (head_index_ == kArrivalsPerBlock || count_ == 0) release_head(pool);
   }
 
  private:
+  void append(double time, std::uint32_t queue, BlockPool& pool) {
+    if (tail_index_ == kArrivalsPerBlock) append_block(pool);  // also when empty
+    tail_->times[tail_index_] = time;
+    tail_->queues[tail_index_] = queue;
+    ++tail_index_;
+    ++count_;
+    last_time_ = time;
+  }
+  // Appends, then moves the new arrival before the arrivals at the same time with higher
+  // queues (only their queue numbers move: their times are all `time`).
+  bool place_tied(double time, int queue, BlockPool& pool);
   void append_block(BlockPool& pool);
   void release_head(BlockPool& pool);
 
-  TimeBlock* head_ = nullptr;
-  TimeBlock* tail_ = nullptr;
+  ArrivalBlock* head_ = nullptr;
+  ArrivalBlock* tail_ = nullptr;
   std::uint32_t head_index_ = 0;
-  std::uint32_t tail_index_ = kTimesPerBlock;  // "tail block full": the next push appends
+  std::uint32_t tail_index_ = kArrivalsPerBlock;  // "tail block full": the next push appends
   std::uint64_t count_ = 0;
+  // The last time pushed, kept for the tie check of every push (no load through tail_); -infinity
+  // when empty, which no time equals.
+  double last_time_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace popsim

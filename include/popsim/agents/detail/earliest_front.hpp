@@ -1,10 +1,14 @@
-// Which transit queue holds the earliest arrival. Queues enter when they become non-empty and
-// only the earliest one changes afterwards (its front arrives), so two operations suffice:
-// insert a queue and advance the top. Up to kScanLimit queues (a 3-strategy game has 6) a
-// branch-free scan of the fronts is cheapest; beyond that, a binary heap over the non-empty
-// queues, O(log n^2) per operation. Ties go to the lower queue index in both cases.
+// Which of several sorted queues of arrivals holds the earliest one. Each slot is a queue whose
+// front is an arrival (time, key), key its transit queue; the earliest is the least time, ties
+// to the lower key (the exact engine's order of arrivals). Slots enter when they become
+// non-empty and mostly only the earliest one changes afterwards (its front arrives), so two
+// operations carry the load: insert a slot and advance the top; a slot's front that became
+// earlier (a rare tie, or agents placed in transit at t = 0) has its own, slower, operation.
+// Up to kScanLimit slots a branch-free scan of the fronts is cheapest; beyond that, a binary
+// heap over the non-empty slots, O(log slots) per operation.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -14,71 +18,96 @@ class EarliestFront {
  public:
   static constexpr int kScanLimit = 8;
 
-  explicit EarliestFront(int queues)
-      : scan_(queues <= kScanLimit), front_(static_cast<std::size_t>(queues), kNever) {
-    if (!scan_) heap_.reserve(static_cast<std::size_t>(queues));  // never reallocates
-  }
-
-  // Earliest front and its queue; +infinity (queue 0) when every queue is empty.
-  double time() const { return best_time_; }
-  int queue() const { return best_queue_; }
-
-  // `queue` was empty and now has `time` at its front.
-  void insert(int queue, double time) {
+  explicit EarliestFront(int slots) : scan_(slots <= kScanLimit) {
     if (scan_) {
-      front_[static_cast<std::size_t>(queue)] = time;  // only the scan reads the fronts
-      if (earlier(time, queue, best_time_, best_queue_)) set_best(time, queue);
+      time_.assign(static_cast<std::size_t>(slots), kNever);
+      key_.assign(static_cast<std::size_t>(slots), 0);
     } else {
-      heap_push({time, queue});
-      set_best(heap_.front().time, heap_.front().queue);
+      heap_.reserve(static_cast<std::size_t>(slots));  // never reallocates
     }
   }
-  // The earliest queue's front left; `next` is its new front, +infinity when it is now empty.
-  void advance_top(double next) {
+
+  // Earliest front, its key and its slot; +infinity (key and slot 0) when every slot is empty.
+  double time() const { return best_.time; }
+  int key() const { return best_.key; }
+  int slot() const { return best_.slot; }
+
+  // `slot` was empty and now has (time, key) at its front.
+  void insert(int slot, double time, int key) {
+    const Head head{time, key, slot};
     if (scan_) {
-      front_[static_cast<std::size_t>(best_queue_)] = next;
+      set_front(head);
+      scanned_ = std::max(scanned_, slot + 1);
+      if (earlier(head, best_)) best_ = head;
+    } else {
+      heap_push(head);
+      best_ = heap_.front();
+    }
+  }
+  // The earliest slot's front left; (time, key) is its new front, time +infinity when it is now
+  // empty.
+  void advance_top(double time, int key) {
+    const Head head{time, key, best_.slot};
+    if (scan_) {
+      set_front(head);
       rescan();
     } else {
-      if (next < kNever)
-        heap_replace_top({next, best_queue_});
+      if (time < kNever)
+        heap_replace_top(head);
       else
         heap_pop();
-      if (heap_.empty())
-        set_best(kNever, 0);
-      else
-        set_best(heap_.front().time, heap_.front().queue);
+      best_ = heap_.empty() ? Head{kNever, 0, 0} : heap_.front();
     }
+  }
+  // The front of non-empty `slot` became earlier: it is (time, key) now. O(slots) with the heap.
+  void advance_earlier(int slot, double time, int key) {
+    const Head head{time, key, slot};
+    if (scan_) {
+      set_front(head);
+    } else {
+      std::size_t k = 0;
+      while (heap_[k].slot != slot) ++k;
+      heap_sift_up(k, head);
+    }
+    if (earlier(head, best_)) best_ = head;
   }
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
   struct Head {
     double time;
-    int queue;
+    int key;
+    int slot;
   };
-  static bool earlier(double ta, int qa, double tb, int qb) {
-    return ta < tb || (ta == tb && qa < qb);
-  }
   static bool earlier(const Head& a, const Head& b) {
-    return earlier(a.time, a.queue, b.time, b.queue);
+    return a.time < b.time || (a.time == b.time && a.key < b.key);
   }
-  void set_best(double time, int queue) {
-    best_time_ = time;
-    best_queue_ = queue;
+  void set_front(const Head& head) {
+    time_[static_cast<std::size_t>(head.slot)] = head.time;
+    key_[static_cast<std::size_t>(head.slot)] = head.key;
   }
+  // Time, key and slot each chosen by a conditional move (a choice of the whole Head measured
+  // as a branch, mispredicted: which slot arrives next is random).
   void rescan() {
-    double time = front_[0];
-    int queue = 0;
-    for (std::size_t q = 1; q < front_.size(); ++q) {
-      const bool less = front_[q] < time;  // strict: ties keep the lower index
-      time = less ? front_[q] : time;
-      queue = less ? static_cast<int>(q) : queue;
+    const double* time = time_.data();
+    const int* key = key_.data();
+    double best_time = time[0];
+    int best_key = key[0], best_slot = 0;
+    for (int s = 1; s < scanned_; ++s) {
+      // strict: ties keep the lower key; & and | rather than && and ||: no branches
+      const bool less = (time[s] < best_time) | ((time[s] == best_time) & (key[s] < best_key));
+      best_time = less ? time[s] : best_time;
+      best_key = less ? key[s] : best_key;
+      best_slot = less ? s : best_slot;
     }
-    set_best(time, queue);
+    best_ = Head{best_time, best_key, best_slot};
   }
   void heap_push(Head head) {
-    std::size_t k = heap_.size();
     heap_.push_back(head);
+    heap_sift_up(heap_.size() - 1, head);
+  }
+  // Puts `head` at position k and moves it up to its place.
+  void heap_sift_up(std::size_t k, Head head) {
     while (k > 0) {
       const std::size_t parent = (k - 1) / 2;
       if (!earlier(head, heap_[parent])) break;
@@ -108,10 +137,13 @@ class EarliestFront {
   }
 
   bool scan_;
-  std::vector<double> front_;  // per queue, +infinity when empty (scan mode only)
-  std::vector<Head> heap_;     // the non-empty queues (heap mode only)
-  double best_time_ = kNever;
-  int best_queue_ = 0;
+  // The scan covers the slots up to the highest one inserted so far (a store's slot used only
+  // at the start, the last one, is not scanned when it never was).
+  int scanned_ = 1;
+  std::vector<double> time_;  // per slot, +infinity when empty (scan mode only)
+  std::vector<int> key_;      // per slot (scan mode only)
+  std::vector<Head> heap_;    // the non-empty slots (heap mode only)
+  Head best_{kNever, 0, 0};
 };
 
 }  // namespace popsim
