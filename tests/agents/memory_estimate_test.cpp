@@ -9,6 +9,8 @@
 #include "popsim/agents/detail/exact_engine_view.hpp"
 #include "popsim/agents/detail/run_setup.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
+#include "popsim/agents/detail/time_queue.hpp"
+#include "popsim/agents/detail/transit_store.hpp"
 #include "popsim/agents/memory_estimate.hpp"
 #include "popsim/ensemble/memory_estimate.hpp"
 #include "popsim/ensemble/replicate_store.hpp"
@@ -30,18 +32,41 @@ double measured_transit_bytes(const Scenario& s) {
 }
 
 TEST(MemoryEstimate, ExactTransitIsAnUpperBoundOfTheRightSize) {
-  // fig1 (lambda = 1) and fig2 (lambda = 0.5): at most a quarter of the agents travel at once
-  // (fig2: 11 % at the peak), the bound min(1, lambda d_max) = 1 counts all of them, with a
-  // quarter spare for the pool's growth: within a factor 12 of the peak.
+  // fig1 (lambda = 1) and fig2 (lambda = 0.5), the FIFOs per pair (8 bytes per agent): at most a
+  // quarter of the agents travel at once, the bound min(1, lambda d_max) = 1 counts all of them:
+  // within a factor 10 of the peak.
   for (double lambda : {1.0, 0.5}) {
     Scenario s = testing::paper_scenario(lambda, 30.0);
     s.agents.N = 200000;
+    ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kPairQueues);
     const double measured = measured_transit_bytes(s);
     const SimulationMemory estimate = simulation_memory(s, s.agents);
     EXPECT_GE(estimate.transit, measured) << lambda;
-    EXPECT_LE(estimate.transit, 12.0 * measured) << lambda;
+    EXPECT_LE(estimate.transit, 10.0 * measured) << lambda;
     EXPECT_EQ(estimate.path, 301.0 * 8 * sizeof(double));  // 301 rows of t, x, y, lambda
   }
+}
+
+TEST(MemoryEstimate, TheFifosPerDelayAreAnUpperBoundOfTheRightSize) {
+  // Four strategies (a rock-paper-scissors game with a fourth strategy, all of one population)
+  // take the FIFOs per distinct delay, 12 bytes per agent: the bound min(1, lambda d_max) = 1
+  // counts every agent, with a quarter spare for the pool's growth: within a factor 12 of the
+  // peak; and exactly the formula, three distinct delays and nobody on the road at t = 0.
+  Scenario s = testing::paper_scenario(1.0, 30.0);
+  Matrix a(4, 4);
+  a << 0, -2, 1, 0.5, 1, 0, -2, 0.5, -2, 1, 0, 0.5, -0.5, -0.5, -0.5, 0;
+  s.game = Game::matrix(a, Vector::Zero(4));
+  s.populations[0].delays = Delays::abs_diff(4, 1.0);
+  s.populations[0].x0 = (Vector(4) << 0.5, 0.3, 0.1, 0.1).finished();
+  s.populations[0].y0 = Vector::Zero(4);
+  s.agents.N = 200000;
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kDelayQueues);
+  const double measured = measured_transit_bytes(s);
+  const double estimate = simulation_memory(s, s.agents).transit;
+  EXPECT_GE(estimate, measured);
+  EXPECT_LE(estimate, 12.0 * measured);
+  const double per_agent = sizeof(ArrivalBlock) / static_cast<double>(kArrivalsPerBlock);
+  EXPECT_NEAR(estimate, 1.25 * (200000 * per_agent + 2.0 * 3 * sizeof(ArrivalBlock)), 1e-6);
 }
 
 TEST(MemoryEstimate, CountedStagesHoldTheirCellsWhateverN) {
@@ -89,7 +114,7 @@ TEST(MemoryEstimate, ASlowRateBoundsTheShareInTransit) {
   // lambda d_max = 0.01 * 2: at most 2% of the agents can be in transit.
   Scenario s = testing::paper_scenario(0.01, 30.0);
   s.agents.N = 1'000'000'000'000;
-  const double per_agent = sizeof(ArrivalBlock) / static_cast<double>(kArrivalsPerBlock);
+  const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
   EXPECT_NEAR(simulation_memory(s, s.agents).transit, 1.25 * 0.02 * 1e12 * per_agent, 1e9);
   s.agents.method = AgentMethod::kTauLeap;  // buckets only, whatever N
   EXPECT_EQ(simulation_memory(s, s.agents).transit,

@@ -20,7 +20,7 @@ TransitStore store_with(const TransitLaw& law, const TransitLaw* pair_law = null
 }
 
 TEST(TransitStore, FixedDelaysKeepTheFifosExponentialOnesTheStagesTheRestTheCalendar) {
-  EXPECT_EQ(store_with(TransitLaw::fixed()), TransitStore::kQueues);
+  EXPECT_EQ(store_with(TransitLaw::fixed()), TransitStore::kPairQueues);
   EXPECT_EQ(store_with(TransitLaw::exponential()), TransitStore::kStages);
   // Erlang trips: k store events per trip in stages, one push and pop in the calendar.
   EXPECT_EQ(store_with(TransitLaw::erlang(2)), TransitStore::kCalendar);
@@ -32,6 +32,22 @@ TEST(TransitStore, FixedDelaysKeepTheFifosExponentialOnesTheStagesTheRestTheCale
   const TransitLaw fixed = TransitLaw::fixed();
   EXPECT_EQ(store_with(TransitLaw::exponential(), &fixed), TransitStore::kCalendar)
       << "a fixed pair among random ones draws d_ji in the calendar";
+}
+
+TEST(TransitStore, FixedDelaysKeepFifosPerPairOnlyForThreeStrategiesOfOnePopulation) {
+  Scenario s = testing::paper_scenario(1.0, 5.0);
+  ASSERT_EQ(transit_store_for(s, flat_delays(s)), TransitStore::kPairQueues);
+  Scenario four = s;  // n = 4: the engine of any size, FIFOs per distinct delay
+  four.game = Game::matrix(Matrix::Identity(4, 4), Vector::Zero(4));
+  four.populations[0].delays = Delays::abs_diff(4, 1.0);
+  four.populations[0].x0 = Vector::Constant(4, 0.25);
+  four.populations[0].y0 = Vector::Zero(4);
+  EXPECT_EQ(transit_store_for(four, flat_delays(four)), TransitStore::kDelayQueues);
+  Scenario two = s;  // two populations of three (the Size == 6 engine): per delay too
+  two.populations.push_back(s.populations[0]);
+  two.populations[0].mass = two.populations[1].mass = 0.5;
+  two.game = Game::matrix(Matrix::Identity(6, 6), Vector::Zero(6));
+  EXPECT_EQ(transit_store_for(two, flat_delays(two)), TransitStore::kDelayQueues);
 }
 
 TEST(TransitStore, TravellersArrivingAtGivenTimesTakeTheCalendar) {

@@ -22,13 +22,13 @@ refused() {
   return 0
 }
 
-# 10^12 exact agents: up to 12 TB of arrival times, more than any test machine has.
+# 10^12 exact agents: up to 8 TB of arrival times, more than any test machine has.
 refused "key '--set agents.N': this simulation" "$popsim" simulate "$scenario" \
   --set agents.N=1e12 "${short[@]}"
-# A machine with 2 MB: 10^6 agents (up to 15.2 MB in transit: 12 bytes each, a quarter spare)
-# do not fit, for every command.
+# A machine with 2 MB: 10^6 agents (up to 10.1 MB in transit: three strategies of one population
+# keep FIFOs per pair, 8 bytes each, a quarter spare) do not fit, for every command.
 export POPSIM_MEMORY_LIMIT=2e6
-refused "this simulation would need an estimated 15.2 MB" "$popsim" simulate "$scenario" \
+refused "this simulation would need an estimated 10.1 MB" "$popsim" simulate "$scenario" \
   --set agents.N=1e6 "${short[@]}"
 refused "this ensemble" "$popsim" ensemble "$scenario" --set agents.N=1e6 "${short[@]}" \
   --replicates 4 --threads 1

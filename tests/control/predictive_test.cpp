@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 
+#include "popsim/agents/detail/delay_queues.hpp"
+#include "popsim/agents/detail/pair_queues.hpp"
 #include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/analysis/quantities.hpp"
 #include "popsim/analysis/rate_policy.hpp"
@@ -203,10 +205,12 @@ TEST(Predictive, PredictionEqualsTheRunItContinues) {
             << "; fast " << worst_fast << "\n";
 }
 
-TEST(Predictive, AgentsTransitViewBinsEveryAgentInTransit) {
+// Either fixed-delay store (FIFOs per pair, per delay) as the policy sees it.
+template <class Queues>
+void expect_transit_view_bins_every_agent() {
   // Three strategies, d = |i - j|: departures at t = 0.05 (0 -> 1, arrives 1.05), 0.95
   // (0 -> 2, arrives 2.95) and 1.5 (2 -> 1, arrives 2.5), seen at t = 1.7 by 10 agents.
-  TransitQueues queues(Delays::abs_diff(3, 1.0));
+  Queues queues(Delays::abs_diff(3, 1.0));
   queues.depart(queues.queue_of(0, 1), 0.05);
   queues.depart(queues.queue_of(0, 2), 0.95);
   queues.depart(queues.queue_of(2, 1), 1.5);
@@ -224,6 +228,11 @@ TEST(Predictive, AgentsTransitViewBinsEveryAgentInTransit) {
   double total = 0.0;
   for (const Matrix& m : h.mass) total += m.sum();
   EXPECT_DOUBLE_EQ(total, 0.2);
+}
+
+TEST(Predictive, AgentsTransitViewBinsEveryAgentInTransit) {
+  expect_transit_view_bins_every_agent<PairQueues>();
+  expect_transit_view_bins_every_agent<DelayQueues>();
 }
 
 }  // namespace

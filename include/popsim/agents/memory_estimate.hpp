@@ -16,9 +16,11 @@ struct SimulationMemory {
   double total() const { return transit + path; }
 };
 
-// Bytes of one run. Exact: 12 bytes per agent in transit in 1 KiB blocks of 84, at most two
-// partly used blocks per FIFO (one per distinct delay, one per pair for the agents on the road
-// at t = 0), the pool grown by a quarter at a time, for a share in transit of at most
+// Bytes of one run. Exact with fixed delays, per store (transit_store_for): three strategies of
+// one population 8 bytes per agent in transit in 1 KiB blocks of 127, at most two partly used
+// blocks per pair; every other game 12 bytes per agent in blocks of 84, at most two partly used
+// blocks per FIFO (one per distinct delay, one per pair for the agents on the road at t = 0);
+// both with the pool grown by a quarter at a time, for a share in transit of at most
 // lambda_max d_max (an agent leaves at most at rate lambda, since admissible switch
 // probabilities sum to at most 1, and arrives within d_max), capped at 1; policies that may
 // raise lambda count every agent. Random transit times on the heap: 16 bytes per agent in

@@ -1,18 +1,8 @@
 #include "popsim/agents/detail/arrival_queue.hpp"
 
-#include <algorithm>
-
 namespace popsim {
 
-void BlockPool::refill() {
-  const std::uint64_t count = std::clamp<std::uint64_t>(allocated_ / 4, 4, 256);
-  chunks_.push_back(std::make_unique_for_overwrite<ArrivalBlock[]>(count));  // no zeroing
-  ArrivalBlock* chunk = chunks_.back().get();
-  for (std::uint64_t k = 0; k < count; ++k) give(chunk + k);
-  allocated_ += count;
-}
-
-bool ArrivalQueue::place_tied(double time, int queue, BlockPool& pool) {
+bool ArrivalQueue::place_tied(double time, int queue, ArrivalBlockPool& pool) {
   const auto mine = static_cast<std::uint32_t>(queue);
   append(time, mine, pool);
   ArrivalBlock* block = tail_;
@@ -32,31 +22,6 @@ bool ArrivalQueue::place_tied(double time, int queue, BlockPool& pool) {
   }
   block->queues[i] = mine;
   return block == head_ && i == head_index_;
-}
-
-void ArrivalQueue::append_block(BlockPool& pool) {
-  ArrivalBlock* block = pool.take();
-  block->next = nullptr;
-  block->prev = tail_;
-  if (tail_ == nullptr)
-    head_ = block;
-  else
-    tail_->next = block;
-  tail_ = block;
-  tail_index_ = 0;
-}
-
-void ArrivalQueue::release_head(BlockPool& pool) {
-  ArrivalBlock* done = head_;
-  if (count_ == 0) {  // empty: back to the initial state
-    head_ = tail_ = nullptr;
-    tail_index_ = kArrivalsPerBlock;
-    last_time_ = -std::numeric_limits<double>::infinity();
-  } else {
-    head_ = done->next;
-  }
-  head_index_ = 0;
-  pool.give(done);
 }
 
 }  // namespace popsim

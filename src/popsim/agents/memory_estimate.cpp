@@ -6,11 +6,12 @@
 #include <variant>
 
 #include "popsim/agents/detail/arrival_queue.hpp"
+#include "popsim/agents/detail/delay_queues.hpp"
 #include "popsim/agents/detail/random_transit.hpp"
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/tau_leap_buckets.hpp"
 #include "popsim/agents/detail/time_grid.hpp"
-#include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/agents/detail/time_queue.hpp"
 #include "popsim/agents/detail/transit_store.hpp"
 
 namespace popsim {
@@ -78,13 +79,19 @@ SimulationMemory simulation_memory(const Problem& problem, const AgentSpec& agen
     memory.transit = RandomTransit::bytes_bound(share * static_cast<double>(agents.N));
     return memory;
   }
-  // The FIFOs that can be non-empty at once: one per distinct delay, and one per pair for the
-  // agents on the road at t = 0.
+  const double in_transit = share * static_cast<double>(agents.N);
+  if (store == TransitStore::kPairQueues) {  // 8 bytes per agent, one FIFO per pair
+    const double per_agent = sizeof(TimeBlock) / static_cast<double>(kTimesPerBlock);
+    const auto pairs = static_cast<double>(n * (n - 1));
+    memory.transit = 1.25 * (in_transit * per_agent + 2.0 * pairs * sizeof(TimeBlock));
+    return memory;
+  }
+  // 12 bytes per agent; the FIFOs that can be non-empty at once: one per distinct delay, and one
+  // per pair for the agents on the road at t = 0.
   const double per_agent = sizeof(ArrivalBlock) / static_cast<double>(kArrivalsPerBlock);
-  double fifos = TransitQueues::delay_groups(delays);
+  double fifos = DelayQueues::delay_groups(delays);
   if (starts_in_transit(problem)) fifos += static_cast<double>(n * (n - 1));
-  memory.transit = 1.25 * (share * static_cast<double>(agents.N) * per_agent +
-                           2.0 * fifos * sizeof(ArrivalBlock));
+  memory.transit = 1.25 * (in_transit * per_agent + 2.0 * fifos * sizeof(ArrivalBlock));
   return memory;
 }
 

@@ -14,7 +14,10 @@ constexpr int kStagesFasterUpTo = 1;
 }  // namespace
 
 TransitStore transit_store_for(const Problem& problem, const Delays& delays) {
-  if (delays.all_fixed()) return TransitStore::kQueues;
+  if (delays.all_fixed())
+    return problem.population_count() == 1 && problem.strategies() == 3
+               ? TransitStore::kPairQueues
+               : TransitStore::kDelayQueues;
   if (!counted_stages_fit(problem, delays)) return TransitStore::kCalendar;
   const TransitPairs pairs(delays);
   for (int q = 0; q < pairs.queues(); ++q)

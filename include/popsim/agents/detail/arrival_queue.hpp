@@ -1,7 +1,8 @@
-// FIFO queues of arrivals (time, transit queue) that share one pool of fixed-size blocks. A
-// queue is a chain of blocks: push writes at the tail block, pop reads at the head block, and a
-// block goes back to the pool's free list as soon as it is read out. So the memory is that of
-// the agents in transit, 12 bytes each, plus at most two partly used blocks per non-empty queue,
+// FIFO queues of arrivals (time, transit queue), one per distinct delay of DelayQueues
+// (delay_queues.hpp), in blocks of a shared BlockPool (block_pool.hpp). A queue is a chain of
+// blocks: push writes at the tail block, pop reads at the head block, and a block goes back to
+// the pool's free list as soon as it is read out. So the memory is that of the agents in
+// transit, 12 bytes each, plus at most two partly used blocks per non-empty queue,
 // whatever the flows do; and once the pool has grown to the peak, nothing is allocated.
 //
 // A queue is kept in (time, transit queue) order, the order in which the exact engine's agents
@@ -13,8 +14,8 @@
 #include <cassert>
 #include <cstdint>
 #include <limits>
-#include <memory>
-#include <vector>
+
+#include "popsim/agents/detail/block_pool.hpp"
 
 namespace popsim {
 
@@ -23,37 +24,15 @@ inline constexpr std::uint32_t kArrivalsPerBlock = 84;  // a block is 1 KiB with
 struct ArrivalBlock {
   double times[kArrivalsPerBlock];
   std::uint32_t queues[kArrivalsPerBlock];
-  ArrivalBlock* next;
+  ArrivalBlock* next;  // also the pool's free list
   ArrivalBlock* prev;  // only read to place a tie (ArrivalQueue::place_tied)
 };
 static_assert(sizeof(ArrivalBlock) == 1024);
 
-class BlockPool {
+using ArrivalBlockPool = BlockPool<ArrivalBlock>;
+
+class ArrivalQueue : public BlockChain<ArrivalBlock, kArrivalsPerBlock> {
  public:
-  ArrivalBlock* take() {
-    if (free_ == nullptr) refill();
-    ArrivalBlock* block = free_;
-    free_ = block->next;
-    return block;
-  }
-  void give(ArrivalBlock* block) {
-    block->next = free_;
-    free_ = block;
-  }
-  std::uint64_t bytes() const { return allocated_ * sizeof(ArrivalBlock); }
-
- private:
-  void refill();  // allocates a chunk of blocks: a quarter of what exists, 4 to 256 of them
-
-  std::vector<std::unique_ptr<ArrivalBlock[]>> chunks_;
-  ArrivalBlock* free_ = nullptr;
-  std::uint64_t allocated_ = 0;
-};
-
-class ArrivalQueue {
- public:
-  bool empty() const { return count_ == 0; }
-  std::uint64_t size() const { return count_; }
   // The earliest arrival; only when not empty.
   double front_time() const { return head_->times[head_index_]; }
   int front_queue() const { return static_cast<int>(head_->queues[head_index_]); }
@@ -63,7 +42,7 @@ class ArrivalQueue {
 
   // An arrival at `time` on transit queue `queue`, not before the last one. True when it is now
   // the front (the queue was empty, or it tied with the whole queue and goes first).
-  bool push(double time, int queue, BlockPool& pool) {
+  bool push(double time, int queue, ArrivalBlockPool& pool) {
     assert(queue >= 0);
     assert(time >= last_time_);
     if (time == last_time_ && queue < back_queue()) [[unlikely]]
@@ -84,32 +63,21 @@ class ArrivalQueue {
       f(block->times[i], static_cast<int>(block->queues[i]));
     }
   }
-  void pop_front(BlockPool& pool) {
-    ++head_index_;
-    --count_;
-    if (head_index_ == kArrivalsPerBlock || count_ == 0) release_head(pool);
+  void pop_front(ArrivalBlockPool& pool) {
+    drop_front(pool, [this] { last_time_ = -std::numeric_limits<double>::infinity(); });
   }
 
  private:
-  void append(double time, std::uint32_t queue, BlockPool& pool) {
-    if (tail_index_ == kArrivalsPerBlock) append_block(pool);  // also when empty
+  void append(double time, std::uint32_t queue, ArrivalBlockPool& pool) {
+    reserve_tail(pool);
     tail_->times[tail_index_] = time;
     tail_->queues[tail_index_] = queue;
-    ++tail_index_;
-    ++count_;
+    pushed();
     last_time_ = time;
   }
   // Appends, then moves the new arrival before the arrivals at the same time with higher
   // queues (only their queue numbers move: their times are all `time`).
-  bool place_tied(double time, int queue, BlockPool& pool);
-  void append_block(BlockPool& pool);
-  void release_head(BlockPool& pool);
-
-  ArrivalBlock* head_ = nullptr;
-  ArrivalBlock* tail_ = nullptr;
-  std::uint32_t head_index_ = 0;
-  std::uint32_t tail_index_ = kArrivalsPerBlock;  // "tail block full": the next push appends
-  std::uint64_t count_ = 0;
+  bool place_tied(double time, int queue, ArrivalBlockPool& pool);
   // The last time pushed, kept for the tie check of every push (no load through tail_); -infinity
   // when empty, which no time equals.
   double last_time_ = -std::numeric_limits<double>::infinity();

@@ -6,6 +6,12 @@
 // earlier (a rare tie, or agents placed in transit at t = 0) has its own, slower, operation.
 // Up to kScanLimit slots a branch-free scan of the fronts is cheapest; beyond that, a binary
 // heap over the non-empty slots, O(log slots) per operation.
+//
+// kKeyIsSlot: every slot's key is the slot itself (PairQueues: a FIFO per transit queue), so the
+// scan compares times only, strictly, in slot order, and keeps no keys: measured 3-4 ns per event
+// faster on the three-strategy engine than comparing (time, key) (bench/RESULTS.md, "Session 8:
+// two transit stores"). Otherwise (DelayQueues: a FIFO per delay holds many transit queues) the
+// key of each slot's front breaks ties.
 #pragma once
 
 #include <algorithm>
@@ -14,14 +20,15 @@
 
 namespace popsim {
 
-class EarliestFront {
+template <bool kKeyIsSlot>
+class BasicEarliestFront {
  public:
   static constexpr int kScanLimit = 8;
 
-  explicit EarliestFront(int slots) : scan_(slots <= kScanLimit) {
+  explicit BasicEarliestFront(int slots) : scan_(slots <= kScanLimit) {
     if (scan_) {
       time_.assign(static_cast<std::size_t>(slots), kNever);
-      key_.assign(static_cast<std::size_t>(slots), 0);
+      if constexpr (!kKeyIsSlot) key_.assign(static_cast<std::size_t>(slots), 0);
     } else {
       heap_.reserve(static_cast<std::size_t>(slots));  // never reallocates
     }
@@ -84,11 +91,15 @@ class EarliestFront {
   }
   void set_front(const Head& head) {
     time_[static_cast<std::size_t>(head.slot)] = head.time;
-    key_[static_cast<std::size_t>(head.slot)] = head.key;
+    if constexpr (!kKeyIsSlot) key_[static_cast<std::size_t>(head.slot)] = head.key;
   }
   // Time, key and slot each chosen by a conditional move (a choice of the whole Head measured
   // as a branch, mispredicted: which slot arrives next is random).
   void rescan() {
+    if constexpr (kKeyIsSlot) {
+      rescan_times();
+      return;
+    }
     const double* time = time_.data();
     const int* key = key_.data();
     double best_time = time[0];
@@ -101,6 +112,18 @@ class EarliestFront {
       best_slot = less ? s : best_slot;
     }
     best_ = Head{best_time, best_key, best_slot};
+  }
+  // The scan when each key is its slot: the earliest time, ties to the lower slot (strict <).
+  void rescan_times() {
+    const double* time = time_.data();
+    double best_time = time[0];
+    int best_slot = 0;
+    for (int s = 1; s < scanned_; ++s) {
+      const bool less = time[s] < best_time;
+      best_time = less ? time[s] : best_time;
+      best_slot = less ? s : best_slot;
+    }
+    best_ = Head{best_time, best_slot, best_slot};
   }
   void heap_push(Head head) {
     heap_.push_back(head);
@@ -141,9 +164,14 @@ class EarliestFront {
   // at the start, the last one, is not scanned when it never was).
   int scanned_ = 1;
   std::vector<double> time_;  // per slot, +infinity when empty (scan mode only)
-  std::vector<int> key_;      // per slot (scan mode only)
+  std::vector<int> key_;      // per slot (scan mode only, unless kKeyIsSlot)
   std::vector<Head> heap_;    // the non-empty slots (heap mode only)
   Head best_{kNever, 0, 0};
 };
+
+// Fronts keyed by their transit queue (DelayQueues), and fronts that are one transit queue each
+// (PairQueues).
+using EarliestFront = BasicEarliestFront<false>;
+using PairFront = BasicEarliestFront<true>;
 
 }  // namespace popsim

@@ -9,10 +9,11 @@
 // changes (after an arrival, or when the policy changes lambda), and it costs one exponential
 // per switch and none per arrival. Null revisions never need to be simulated.
 //
-// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log n^2) for
-// the next arrival; no allocation once the transit storage has grown to its peak. Rates with
-// kIncremental (GainTreeRates: Smith and pairwise on games whose count changes move few
-// payoffs) instead update a tree per changed payoff and draw the pair from it: O(log n).
+// Per event: O(n) payoff update, O(n) or O(n log n) rates, O(n) selection, O(log g) for the
+// next arrival with fixed delays (g FIFOs: the distinct delays, n - 1 for |i - j| d; the six
+// pairs of the three-strategy engine); no allocation once the transit storage has grown to its
+// peak. Rates with kIncremental (GainTreeRates: Smith and pairwise on games whose count changes
+// move few payoffs) instead update a tree per changed payoff and draw the pair from it: O(log n).
 // Rates with kFromPayoffs (GapRates: Smith and pairwise from 14 strategies) recompute their
 // total from the payoffs in rank order per event, without a chain through the strategies, and
 // draw the pair themselves: O(n) with a small constant.
@@ -34,15 +35,16 @@
 #include <vector>
 
 #include "popsim/agents/detail/block_rates.hpp"
+#include "popsim/agents/detail/delay_queues.hpp"
 #include "popsim/agents/detail/event.hpp"
 #include "popsim/agents/detail/gain_tree_rates.hpp"
 #include "popsim/agents/detail/gap_rates.hpp"
+#include "popsim/agents/detail/pair_queues.hpp"
 #include "popsim/agents/detail/payoff_kernels.hpp"
 #include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/agents/detail/random_transit.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/staged_transit.hpp"
-#include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/agents/detail/transit_store.hpp"
 #include "popsim/analysis/rate_control.hpp"
 #include "popsim/core/error.hpp"
@@ -53,16 +55,24 @@
 
 namespace popsim {
 
+// The fixed-delay store of the engine of `Size` strategies: FIFOs per pair for three (the
+// paper's case), per distinct delay for every other size (transit_store.hpp says why).
+template <int Size>
+using FixedDelayStore = std::conditional_t<Size == 3, PairQueues, DelayQueues>;
+
 // Size > 0 fixes the number of strategies at compile time (loops unroll); -1: any n. Transit:
-// TransitQueues (FIFOs per pair) for fixed delays, StagedTransit (counts per stage) for
-// exponential ones, RandomTransit (a calendar queue of arrival times) for the other random
-// ones; transit_store_for (transit_store.hpp) chooses.
-template <class Payoffs, class Rates, int Size = -1, class Transit = TransitQueues>
+// FixedDelayStore (FIFOs of arrivals per pair or per delay) for fixed delays, StagedTransit
+// (counts per stage) for exponential ones, RandomTransit (a calendar queue of arrival times)
+// for the other random ones; transit_store_for (transit_store.hpp) chooses.
+template <class Payoffs, class Rates, int Size = -1, class Transit = FixedDelayStore<Size>>
 class ExactEngine {
  public:
   using Counts = Eigen::Matrix<Count, Size, 1>;
   // The transit store counts agents per stage (exponential and Erlang laws).
   static constexpr bool kStaged = std::same_as<Transit, StagedTransit>;
+  // Fixed delays: the arrival times are known (FIFOs per pair or per delay).
+  static constexpr bool kFixedDelays =
+      std::same_as<Transit, PairQueues> || std::same_as<Transit, DelayQueues>;
 
   ExactEngine(Payoffs payoffs, Rates rates, const Delays& delays, const CountVector& initial,
               double lambda, Engine& rng)
@@ -197,7 +207,7 @@ class ExactEngine {
   // The agents in transit for a predicting policy, as of time `now` (the simulator's time).
   // Fixed delays only: a departure time is then the arrival time minus the pair's delay (the
   // predictive policy is refused with random transit times, analysis/problem_check.cpp).
-  QueueTransitView transit_view(Time now) const requires std::same_as<Transit, TransitQueues> {
+  QueueTransitView<Transit> transit_view(Time now) const requires kFixedDelays {
     return QueueTransitView(queues_, n(), static_cast<double>(population_), now);
   }
   const Vector& payoffs() const { return payoffs_.p(); }
@@ -227,7 +237,7 @@ class ExactEngine {
   // The paper's case, three strategies with fixed delays and the protocols' kernels: draws the
   // next switch's variates ahead (advance_drawn_ahead).
   static constexpr bool kDrawAhead =
-      Size == 3 && std::same_as<Transit, TransitQueues> && !kIncremental && !kFromPayoffs;
+      Size == 3 && std::same_as<Transit, PairQueues> && !kIncremental && !kFromPayoffs;
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
@@ -390,8 +400,9 @@ class ExactEngine {
 };
 
 // Builds the engine with the transit store chosen for its delays (transit_store_for) and calls
-// f(engine): fixed delays the FIFOs, exponential ones counted stages, other random ones the
-// calendar queue.
+// f(engine): fixed delays the FIFOs (per pair for Size == 3, per delay otherwise: transit_store_for
+// gives kPairQueues exactly to the three-strategy engine), exponential ones counted stages, other
+// random ones the calendar queue.
 template <class P, class R, int Size = -1, class F>
 decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays, TransitStore store,
                                 const CountVector& initial, double lambda, Engine& rng, F&& f) {
@@ -405,8 +416,9 @@ decltype(auto) run_exact_engine(P payoffs, R rates, const Delays& delays, Transi
                                                   initial, lambda, rng);
     return f(engine);
   }
-  ExactEngine<P, R, Size> engine(std::move(payoffs), std::move(rates), delays, initial, lambda,
-                                 rng);
+  assert(store == (Size == 3 ? TransitStore::kPairQueues : TransitStore::kDelayQueues));
+  ExactEngine<P, R, Size, FixedDelayStore<Size>> engine(std::move(payoffs), std::move(rates),
+                                                        delays, initial, lambda, rng);
   return f(engine);
 }
 

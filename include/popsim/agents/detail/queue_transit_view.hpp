@@ -1,21 +1,22 @@
 // The exact simulator's agents in transit as a policy sees them (model/rate/observation.hpp):
 // each agent's departure time is its arrival time minus its pair's delay, binned into
 // intervals of kBin time units (each interval's departures at a constant rate), masses 1 / N.
+// Queues: either fixed-delay store, PairQueues or DelayQueues (their for_each_arrival and delay).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
-#include "popsim/agents/detail/transit_queues.hpp"
 #include "popsim/model/rate/observation.hpp"
 
 namespace popsim {
 
+template <class Queues>
 class QueueTransitView final : public TransitView {
  public:
   static constexpr double kBin = 0.1;
 
-  QueueTransitView(const TransitQueues& queues, Index strategies, double population, Time now)
+  QueueTransitView(const Queues& queues, Index strategies, double population, Time now)
       : queues_(queues), n_(strategies), population_(population), now_(now) {}
 
   void history(double span, TransitHistory& out) const override {
@@ -40,7 +41,7 @@ class QueueTransitView final : public TransitView {
   }
 
  private:
-  const TransitQueues& queues_;
+  const Queues& queues_;
   Index n_;
   double population_;
   Time now_;

@@ -1,4 +1,4 @@
-#include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/agents/detail/delay_queues.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "fixed_delay_store_checks.hpp"
 #include "popsim/core/random.hpp"
 
 namespace popsim {
@@ -19,7 +20,7 @@ namespace {
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 TEST(ArrivalQueue, KeepsFifoOrderAcrossBlocks) {
-  BlockPool pool;
+  ArrivalBlockPool pool;
   ArrivalQueue a, b;
   std::deque<std::pair<double, int>> expected_a, expected_b;
   double next = 0.0;
@@ -60,7 +61,7 @@ TEST(ArrivalQueue, KeepsFifoOrderAcrossBlocks) {
 TEST(ArrivalQueue, MemoryFollowsThePeakOccupancy) {
   // 100 000 arrivals through one queue, at most 10 000 held at once: the pool holds about
   // 10 000 * 12 bytes (plus its last chunk), not 100 000.
-  BlockPool pool;
+  ArrivalBlockPool pool;
   ArrivalQueue q;
   for (int k = 0; k < 100000; ++k) {
     q.push(k, 3, pool);
@@ -79,7 +80,7 @@ TEST(ArrivalQueue, MemoryFollowsThePeakOccupancy) {
 TEST(ArrivalQueue, ATieInTimeGoesBeforeTheHigherQueues) {
   // 200 arrivals at time 1 on queues 300, 299, ..., 101 (across three blocks, the head part
   // read out on the way), then one on queue 50 at time 1 and 2: (time, queue) order.
-  BlockPool pool;
+  ArrivalBlockPool pool;
   ArrivalQueue q;
   EXPECT_TRUE(q.push(0.5, 7, pool));  // the front: the queue was empty
   EXPECT_FALSE(q.push(1.0, 300, pool));
@@ -108,105 +109,38 @@ TEST(ArrivalQueue, ATieInTimeGoesBeforeTheHigherQueues) {
   EXPECT_EQ(q.size(), 1u);
 }
 
-TEST(TransitQueues, OneQueuePerPairWithPositiveDelay) {
+TEST(DelayQueues, OneQueuePerPairWithPositiveDelay) {
   Delays delays = Delays::matrix(Matrix::Zero(3, 3));
   delays.d(0, 1) = 1.0;
   delays.d(2, 0) = 0.5;
   delays.d(1, 2) = 1.0;
-  const TransitQueues queues(delays);
+  const DelayQueues queues(delays);
   EXPECT_EQ(queues.queues(), 3);
-  EXPECT_EQ(TransitQueues::delay_groups(delays), 2);          // 1 and 0.5
-  EXPECT_EQ(queues.queue_of(0, 2), TransitQueues::kNoQueue);  // d = 0: no transit
-  EXPECT_EQ(queues.queue_of(1, 1), TransitQueues::kNoQueue);
+  EXPECT_EQ(DelayQueues::delay_groups(delays), 2);          // 1 and 0.5
+  EXPECT_EQ(queues.queue_of(0, 2), DelayQueues::kNoQueue);  // d = 0: no transit
+  EXPECT_EQ(queues.queue_of(1, 1), DelayQueues::kNoQueue);
   const int q = queues.queue_of(2, 0);
-  ASSERT_NE(q, TransitQueues::kNoQueue);
+  ASSERT_NE(q, DelayQueues::kNoQueue);
   EXPECT_EQ(queues.from(q), 2);
   EXPECT_EQ(queues.to(q), 0);
   EXPECT_EQ(queues.delay(q), 0.5);
-  EXPECT_EQ(TransitQueues::delay_groups(Delays::abs_diff(30, 0.1)), 29);
+  EXPECT_EQ(DelayQueues::delay_groups(Delays::abs_diff(30, 0.1)), 29);
 }
 
-// Departures on random pairs at increasing times must come out sorted by arrival time (ties
-// by queue index), whatever pair they are on.
-void expect_arrivals_in_time_order(Index strategies) {
-  TransitQueues queues(Delays::abs_diff(strategies, 0.7));
-  const int pairs = static_cast<int>(strategies * (strategies - 1));
-  ASSERT_EQ(queues.queues(), pairs);
-  Engine engine = stream(7, 0);
-  std::vector<std::pair<double, int>> expected;
-  double t = 0.0;
-  for (int k = 0; k < 5000; ++k) {
-    t += exponential1(engine) * 0.01;
-    const int q = static_cast<int>(uniform01(engine) * pairs);
-    queues.depart(q, t);
-    expected.emplace_back(t + queues.delay(q), q);
-  }
-  EXPECT_EQ(queues.total(), 5000);
-  std::sort(expected.begin(), expected.end());
-  for (const auto& [time, queue] : expected) {
-    ASSERT_EQ(queues.next_time(), time);
-    ASSERT_EQ(queues.next_queue(), queue);
-    ASSERT_EQ(queues.arrive(), queue);
-  }
-  EXPECT_EQ(queues.total(), 0);
-  EXPECT_TRUE(std::isinf(queues.next_time()));
+TEST(DelayQueues, ArrivalsInTimeOrderWithTheScanOfFewDelays) {
+  testing::expect_arrivals_in_time_order<DelayQueues>(
+      3);  // 2 delays and the slot of t = 0: the scan
 }
 
-TEST(TransitQueues, ArrivalsInTimeOrderWithTheScanOfFewDelays) {
-  expect_arrivals_in_time_order(3);  // 2 delays and the slot of t = 0: the scan
-}
-
-TEST(TransitQueues, ArrivalsInTimeOrderWithTheHeapOfManyDelays) {
+TEST(DelayQueues, ArrivalsInTimeOrderWithTheHeapOfManyDelays) {
   static_assert(12 > EarliestFront::kScanLimit);
-  expect_arrivals_in_time_order(12);  // 11 delays and the slot of t = 0: the heap
+  testing::expect_arrivals_in_time_order<DelayQueues>(
+      12);  // 11 delays and the slot of t = 0: the heap
 }
 
-// The store against a sorted set of (time, queue), with every kind of tie: agents on the road
-// at t = 0 on every pair (given in pair order, each pair's in time order), departures several
-// at a time on a grid of quarter time units (arrival times tie within one delay's FIFO and
-// across delays), and arrivals taken in between, as the engine does (every arrival due by the
-// next departure first).
-void expect_the_order_of_one_sorted_store(Index strategies) {
-  TransitQueues queues(Delays::abs_diff(strategies, 0.5));
-  const int pairs = queues.queues();
-  Engine engine = stream(11, 0);
-  std::multiset<std::pair<double, int>> pending;
-  for (int q = 0; q < pairs; ++q) {
-    std::vector<double> times(static_cast<std::size_t>(uniform01(engine) * 6.0));
-    for (double& t : times)  // on the grid in (0, d]: d itself ties with departures at t = 0
-      t = std::max(0.25, std::ceil(uniform01(engine) * queues.delay(q) * 4.0) / 4.0);
-    std::sort(times.begin(), times.end());
-    for (double t : times) {
-      queues.arrive_at(q, t);
-      pending.emplace(t, q);
-    }
-  }
-  const auto take_due = [&](double until) {
-    while (!pending.empty() && pending.begin()->first <= until) {
-      ASSERT_EQ(queues.next_time(), pending.begin()->first);
-      ASSERT_EQ(queues.next_queue(), pending.begin()->second);
-      ASSERT_EQ(queues.arrive(), pending.begin()->second);
-      pending.erase(pending.begin());
-    }
-    ASSERT_TRUE(pending.empty() ? std::isinf(queues.next_time())
-                                : queues.next_time() == pending.begin()->first);
-  };
-  double t = 0.0;
-  for (int step = 0; step < 3000; ++step) {
-    t += 0.25 * std::floor(uniform01(engine) * 2.0);  // 0 or a quarter: departures at one time
-    take_due(t);
-    const int q = static_cast<int>(uniform01(engine) * pairs);
-    queues.depart(q, t);
-    pending.emplace(t + queues.delay(q), q);
-    ASSERT_EQ(queues.total(), static_cast<Count>(pending.size()));
-  }
-  take_due(kNever);
-  EXPECT_EQ(queues.total(), 0);
-}
-
-TEST(TransitQueues, TiesLeaveInTheOrderOfOneSortedStore) {
-  expect_the_order_of_one_sorted_store(3);   // the scan
-  expect_the_order_of_one_sorted_store(12);  // the heap
+TEST(DelayQueues, TiesLeaveInTheOrderOfOneSortedStore) {
+  testing::expect_the_order_of_one_sorted_store<DelayQueues>(3);   // the scan
+  testing::expect_the_order_of_one_sorted_store<DelayQueues>(12);  // the heap
 }
 
 TEST(EarliestFront, SameOrderInBothModes) {
@@ -234,8 +168,8 @@ TEST(EarliestFront, SameOrderInBothModes) {
   }
 }
 
-TEST(TransitQueues, CountsInTransitPerDestination) {
-  TransitQueues queues(Delays::abs_diff(3, 1.0));
+TEST(DelayQueues, CountsInTransitPerDestination) {
+  DelayQueues queues(Delays::abs_diff(3, 1.0));
   queues.depart(queues.queue_of(0, 2), 0.0);
   queues.depart(queues.queue_of(1, 2), 0.1);
   queues.depart(queues.queue_of(2, 0), 0.2);
@@ -251,14 +185,14 @@ TEST(TransitQueues, CountsInTransitPerDestination) {
   EXPECT_EQ(queues.arrive(), queues.queue_of(0, 2));
 }
 
-TEST(TransitQueues, MemoryOfTheMemoryEstimate) {
+TEST(DelayQueues, MemoryOfTheMemoryEstimate) {
   // What memory_estimate assumes: 1024 / 84 bytes per agent in transit, at most two partly used
   // blocks per non-empty FIFO (one per distinct delay, one per pair for those on the road at
   // t = 0), a quarter spare for the pool's growth. 12 strategies, delays |i - j| / 4: 11 delays,
   // 132 pairs; 60 000 agents on the road at t = 0 (in pair order, as start_in_transit puts them),
   // then 60 000 departures over one time unit, none arrived yet.
   const Delays delays = Delays::abs_diff(12, 0.25);
-  TransitQueues queues(delays);
+  DelayQueues queues(delays);
   const int pairs = queues.queues();
   Engine engine = stream(3, 0);
   for (int q = 0; q < pairs; ++q) {
@@ -270,7 +204,7 @@ TEST(TransitQueues, MemoryOfTheMemoryEstimate) {
   for (int k = 0; k < 60000; ++k)
     queues.depart(static_cast<int>(uniform01(engine) * pairs), 0.25 + k / 60000.0 * 0.01);
   const double agents = static_cast<double>(queues.total());
-  const double fifos = TransitQueues::delay_groups(delays) + pairs;
+  const double fifos = DelayQueues::delay_groups(delays) + pairs;
   const double bytes = static_cast<double>(queues.storage_bytes());
   EXPECT_GE(bytes, agents * 12.0);
   EXPECT_LE(bytes, 1.25 * (agents * 1024.0 / kArrivalsPerBlock + 2.0 * fifos * 1024.0));
@@ -279,25 +213,25 @@ TEST(TransitQueues, MemoryOfTheMemoryEstimate) {
 #ifndef NDEBUG
 // What the FIFOs rely on, checked in debug builds (the sanitizer builds run these): arrival
 // times that never decrease per delay, and an arrival only when someone is in transit.
-TEST(TransitQueuesDeathTest, AssertTheirOrderAssumptions) {
+TEST(DelayQueuesDeathTest, AssertTheirOrderAssumptions) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(
       {
-        TransitQueues queues(Delays::abs_diff(3, 1.0));
+        DelayQueues queues(Delays::abs_diff(3, 1.0));
         queues.depart(queues.queue_of(0, 1), 0.5);
         queues.depart(queues.queue_of(1, 2), 0.25);  // the same delay, earlier than before
       },
       "time >= last_time_");
   EXPECT_DEATH(
       {
-        TransitQueues queues(Delays::abs_diff(3, 1.0));
+        DelayQueues queues(Delays::abs_diff(3, 1.0));
         queues.arrive_at(queues.queue_of(0, 1), 0.5);
         queues.arrive_at(queues.queue_of(0, 1), 0.25);  // one pair's, out of order
       },
       "arrival >= fifo.back_time");
   EXPECT_DEATH(
       {
-        TransitQueues queues(Delays::abs_diff(3, 1.0));
+        DelayQueues queues(Delays::abs_diff(3, 1.0));
         queues.arrive();
       },
       "total_ > 0");

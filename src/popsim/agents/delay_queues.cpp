@@ -1,4 +1,4 @@
-#include "popsim/agents/detail/transit_queues.hpp"
+#include "popsim/agents/detail/delay_queues.hpp"
 
 #include <map>
 
@@ -21,7 +21,7 @@ std::vector<int> groups_by_delay(const TransitPairs& pairs, const Delays& delays
 
 }  // namespace
 
-TransitQueues::TransitQueues(const Delays& delays)
+DelayQueues::DelayQueues(const Delays& delays)
     : TransitPairs(delays),
       group_of_(groups_by_delay(*this, delays, group_delay_)),
       groups_(group_delay_.size()),
@@ -31,13 +31,13 @@ TransitQueues::TransitQueues(const Delays& delays)
   for (int q = 0; q < queues(); ++q) delay_.push_back(delays.d(from(q), to(q)));
 }
 
-int TransitQueues::delay_groups(const Delays& delays) {
+int DelayQueues::delay_groups(const Delays& delays) {
   std::vector<double> group_delay;
   groups_by_delay(TransitPairs(delays), delays, group_delay);
   return static_cast<int>(group_delay.size());
 }
 
-void TransitQueues::arrive_at(int queue, double arrival) {
+void DelayQueues::arrive_at(int queue, double arrival) {
   if (!initial_) initial_ = std::make_unique<Initial>(queues());
   Initial& initial = *initial_;
   ArrivalQueue& fifo = initial.fifos[static_cast<std::size_t>(queue)];
@@ -55,7 +55,7 @@ void TransitQueues::arrive_at(int queue, double arrival) {
   ++to_count_[to(queue)];
 }
 
-int TransitQueues::arrive_initial() {
+int DelayQueues::arrive_initial() {
   Initial& initial = *initial_;
   const int queue = initial.front.key();
   ArrivalQueue& fifo = initial.fifos[static_cast<std::size_t>(queue)];

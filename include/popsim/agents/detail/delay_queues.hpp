@@ -6,6 +6,10 @@
 // in transit at t = 0 (arrive_at) are in no such order across pairs: they keep a FIFO per pair
 // with their own EarliestFront, one more slot of the delays' one. Every arrival leaves in the
 // order of a single sorted store: time, then the lower transit queue.
+// The store of every exact engine with fixed delays but the three-strategy one of a single
+// population (transit_store_for), which keeps PairQueues (pair_queues.hpp): with its six pairs
+// the 8-byte entries of FIFOs per pair cost less per trip than the 12-byte (time, pair) ones
+// (bench/RESULTS.md, "Session 8: the transit store, one FIFO per distinct delay").
 #pragma once
 
 #include <cassert>
@@ -23,12 +27,12 @@
 
 namespace popsim {
 
-class TransitQueues : public TransitPairs {
+class DelayQueues : public TransitPairs {
  public:
   // One transit queue per ordered pair (j, i), j != i, with d(j, i) > 0.
-  explicit TransitQueues(const Delays& delays);
+  explicit DelayQueues(const Delays& delays);
   // The interface of RandomTransit's (fixed delays draw nothing).
-  TransitQueues(const Delays& delays, Engine& /*rng*/) : TransitQueues(delays) {}
+  DelayQueues(const Delays& delays, Engine& /*rng*/) : DelayQueues(delays) {}
 
   // The distinct positive delays of the allowed moves: the FIFOs of departures.
   static int delay_groups(const Delays& delays);
@@ -104,7 +108,7 @@ class TransitQueues : public TransitPairs {
   std::vector<double> delay_;         // per transit queue
   std::vector<double> group_delay_;   // per FIFO (before group_of_: its initialiser fills it)
   std::vector<int> group_of_;         // per transit queue: its delay's FIFO
-  BlockPool pool_;                    // owns the FIFOs' blocks
+  ArrivalBlockPool pool_;             // owns the FIFOs' blocks
   std::vector<ArrivalQueue> groups_;  // one per distinct delay
   std::unique_ptr<Initial> initial_;  // made by the first arrive_at
   int initial_slot_;                  // after groups_' slots
