@@ -8,9 +8,9 @@
 // heap over the non-empty slots, O(log slots) per operation.
 //
 // kKeyIsSlot: every slot's key is the slot itself (PairQueues: a FIFO per transit queue), so the
-// scan compares times only, strictly, in slot order, and keeps no keys: measured 3-4 ns per event
-// faster on the three-strategy engine than comparing (time, key) (bench/RESULTS.md, "Session 8:
-// two transit stores"). Otherwise (DelayQueues: a FIFO per delay holds many transit queues) the
+// scan compares times only, strictly, in slot order, and keeps no keys: measured about 4 ns per
+// event faster on the three-strategy engine than comparing (time, key) (bench/RESULTS.md, "Session
+// 8: two transit stores"). Otherwise (DelayQueues: a FIFO per delay holds many transit queues) the
 // key of each slot's front breaks ties.
 #pragma once
 

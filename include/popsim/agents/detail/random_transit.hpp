@@ -2,9 +2,9 @@
 // departure order, so one calendar queue of (arrival time, pair) over every agent in transit
 // (arrival_calendar.hpp: O(1) per departure and arrival whatever the number m in transit, in
 // the order of a binary heap of (time, pair), which it replaced: that cost O(log m)) takes the
-// place of the FIFOs of pair_queues.hpp and delay_queues.hpp. The exact engine takes this store only when some
-// allowed pair's law is not fixed (with_exact_engine); fixed delays keep the FIFOs. A fixed pair in
-// a store with random ones simply draws its delay d_ji.
+// place of the FIFOs of pair_queues.hpp and delay_queues.hpp. The exact engine takes this store
+// only when some allowed pair's law is not fixed (with_exact_engine); fixed delays keep the FIFOs.
+// A fixed pair in a store with random ones simply draws its delay d_ji.
 #pragma once
 
 #include <cassert>

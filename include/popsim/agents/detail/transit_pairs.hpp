@@ -1,7 +1,7 @@
 // The moves an exact engine's transit store keeps agents on: one queue per allowed ordered pair
 // (j, i), j != i, with d(j, i) > 0, numbered row by row. The four stores (pair_queues.hpp,
-// delay_queues.hpp, random_transit.hpp, staged_transit.hpp) derive from it and keep their own per-queue state in
-// this numbering.
+// delay_queues.hpp, random_transit.hpp, staged_transit.hpp) derive from it and keep their own
+// per-queue state in this numbering.
 #pragma once
 
 #include <vector>
