@@ -43,10 +43,13 @@ TEST(TransitStore, FixedDelaysKeepFifosPerPairOnlyForThreeStrategiesOfOnePopulat
   four.populations[0].x0 = Vector::Constant(4, 0.25);
   four.populations[0].y0 = Vector::Zero(4);
   EXPECT_EQ(transit_store_for(four, flat_delays(four)), TransitStore::kDelayQueues);
-  Scenario two = s;  // two populations of three (the Size == 6 engine): per delay too
-  two.populations.push_back(s.populations[0]);
-  two.populations[0].mass = two.populations[1].mass = 0.5;
-  two.game = Game::matrix(Matrix::Identity(6, 6), Vector::Zero(6));
+  Scenario two = s;  // two classes of three sharing the game (the Size == 6 engine): per delay
+  two.coupling = Coupling::kShared;
+  Population one = s.populations.front();
+  one.mass = 0.5;
+  two.populations.assign(2, one);
+  two.populations[0].name = "class1";
+  two.populations[1].name = "class2";
   EXPECT_EQ(transit_store_for(two, flat_delays(two)), TransitStore::kDelayQueues);
 }
 
