@@ -1,7 +1,8 @@
-// The three-strategy exact engine with fixed delays draws each switch's exponential and uniform
-// ahead (ExactEngine::advance_drawn_ahead). It must produce the same events, bit for bit, as
-// the engine's general loop, which draws them at the switch: the same dynamic-size engine
-// (Size = -1) runs that loop on the same game from the same seed. Checked after every event,
+// The exact engines of fixed size with fixed delays (three strategies; two populations of three,
+// six) draw each switch's exponential and uniform ahead (ExactEngine::advance_drawn_ahead). They
+// must produce the same events, bit for bit, as the engine's general loop, which draws them at
+// the switch: the same dynamic-size engine (Size = -1) runs that loop on the same game from the
+// same seed. Checked after every event,
 // with agents in transit at t = 0 whose arrival times come from the engine's stream (so the
 // first pair must be drawn after them), checkpoints with resyncs, a change of lambda, a move
 // that joins at once and a forbidden one (null revisions). At the end the draw-ahead stream
@@ -14,6 +15,7 @@
 
 #include "../paper_scenarios.hpp"
 #include "popsim/agents/detail/exact_engine.hpp"
+#include "popsim/agents/simulate.hpp"
 
 namespace popsim {
 namespace {
@@ -27,6 +29,16 @@ using SmithEngine = ExactEngine<LinearPayoffs, Smith::Kernel, Size>;
 // stream after its construction, as simulate_exact does.
 constexpr Count kInTransit = 50;
 
+// Puts the agents in transit at t = 0 on the move 0 -> 2, arrival times drawn from the
+// engine's stream after its construction, as simulate_exact does.
+template <class E>
+void start_on_the_road(E& engine, Engine& rng) {
+  std::vector<double> arrivals(static_cast<std::size_t>(kInTransit));
+  for (double& t : arrivals) t = 2.0 * uniform01(rng);
+  std::sort(arrivals.begin(), arrivals.end());
+  engine.start_in_transit(0, 2, arrivals);
+}
+
 template <int Size>
 SmithEngine<Size> make_engine(const Scenario& s, Engine& rng) {
   const auto& game = std::get<LinearGame>(s.game.model());
@@ -34,19 +46,45 @@ SmithEngine<Size> make_engine(const Scenario& s, Engine& rng) {
   SmithEngine<Size> engine(LinearPayoffs(game, s.agents.N + kInTransit), Smith::Kernel(smith, 3),
                            s.populations[0].delays, initial_counts(s.populations[0].x0, s.agents.N),
                            1.0, rng);
-  std::vector<double> arrivals(static_cast<std::size_t>(kInTransit));
-  for (double& t : arrivals) t = 2.0 * uniform01(rng);
-  std::sort(arrivals.begin(), arrivals.end());
-  engine.start_in_transit(0, 2, arrivals);
+  start_on_the_road(engine, rng);
   return engine;
 }
 
-// Steps both engines to `horizon` through checkpoints every 0.05 (resync at each, lambda 0.4
-// from t = 2) and compares them after every event; returns the events seen.
-std::uint64_t expect_same_events(const Scenario& s, std::uint64_t seed, Time horizon) {
-  Engine rng_ahead = stream(seed, 0), rng_loop = stream(seed, 0);
-  SmithEngine<3> ahead = make_engine<3>(s, rng_ahead);
-  SmithEngine<-1> loop = make_engine<-1>(s, rng_loop);
+// Two classes of fig1's players sharing its game (masses 1/2), the rates of each class in its
+// block of three (the engine with_exact_engine runs for them has Size = 6).
+template <int Size>
+using ClassesEngine = ExactEngine<LinearPayoffs, UniformBlockRates<Smith::Kernel, 3>, Size>;
+
+Scenario two_classes(const Scenario& s) {
+  Scenario two = s;
+  two.coupling = Coupling::kShared;
+  Population one = s.populations.front();
+  one.mass = 0.5;
+  two.populations.assign(2, one);
+  two.populations[0].name = "class1";
+  two.populations[1].name = "class2";
+  return two;
+}
+
+template <int Size>
+ClassesEngine<Size> make_classes_engine(const Scenario& s, Engine& rng) {
+  const Layout layout = s.layout();
+  const auto& smith = std::get<Smith>(s.populations[0].protocol.model());
+  std::vector<Smith::Kernel> kernels(2, Smith::Kernel(smith, 3));
+  ClassesEngine<Size> engine(
+      LinearPayoffs(std::get<LinearGame>(flat_game(s).model()), s.agents.N + kInTransit),
+      UniformBlockRates<Smith::Kernel, 3>(layout, std::move(kernels), {1.0, 0.7}), flat_delays(s),
+      initial_population_counts(s, s.agents.N), 1.0, rng);
+  start_on_the_road(engine, rng);
+  return engine;
+}
+
+// Steps both engines (the draw-ahead one, of fixed size, and the loop, Size = -1, built alike
+// from generators in the same state) to `horizon` through checkpoints every 0.05 (resync at
+// each, lambda 0.4 from t = 2) and compares them after every event; returns the events seen.
+template <class Ahead, class Loop>
+std::uint64_t expect_same_events(Ahead& ahead, Loop& loop, Engine& rng_ahead, Engine& rng_loop,
+                                 Time horizon) {
   std::uint64_t events = 0;
   for (int k = 1; 0.05 * k <= horizon; ++k) {
     const Time limit = 0.05 * k;
@@ -84,6 +122,14 @@ std::uint64_t expect_same_events(const Scenario& s, std::uint64_t seed, Time hor
   return events;
 }
 
+// The three-strategy engine against the loop on scenario s.
+std::uint64_t expect_same_events(const Scenario& s, std::uint64_t seed, Time horizon) {
+  Engine rng_ahead = stream(seed, 0), rng_loop = stream(seed, 0);
+  SmithEngine<3> ahead = make_engine<3>(s, rng_ahead);
+  SmithEngine<-1> loop = make_engine<-1>(s, rng_loop);
+  return expect_same_events(ahead, loop, rng_ahead, rng_loop, horizon);
+}
+
 TEST(DrawAhead, SameEventsAsTheLoopThatDrawsAtTheSwitch) {
   const std::uint64_t events = expect_same_events(paper_fig1(20000), 5, 8.0);
   EXPECT_GT(events, 10000u);  // switches and arrivals in both directions
@@ -100,6 +146,16 @@ TEST(DrawAhead, SameEventsWithForbiddenMoves) {
   Scenario s = paper_fig1(20000);
   s.populations[0].delays.forbid(1, 2);  // revisions choosing 1 -> 2 are null
   EXPECT_GT(expect_same_events(s, 7, 8.0), 10000u);
+}
+
+TEST(DrawAhead, TwoPopulationsOfThreeSameEventsAsTheLoop) {
+  Scenario s = two_classes(paper_fig1(20000));
+  s.populations[1].delays.d(2, 1) = 0.0;  // class 2's move 2 -> 1 joins at once
+  s.populations[1].delays.forbid(0, 1);   // and its revisions choosing 0 -> 1 are null
+  Engine rng_ahead = stream(8, 0), rng_loop = stream(8, 0);
+  ClassesEngine<6> ahead = make_classes_engine<6>(s, rng_ahead);
+  ClassesEngine<-1> loop = make_classes_engine<-1>(s, rng_loop);
+  EXPECT_GT(expect_same_events(ahead, loop, rng_ahead, rng_loop, 8.0), 10000u);
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ class ExactEngine {
     }
   }
 
-  // advance() of the fixed-size engine with fixed delays (the paper's case). The next switch's
+  // advance() of the fixed-size engines with fixed delays (the paper's case). The next switch's
   // exponential and uniform are drawn right after the previous switch (the first pair at the
   // first call, after start_in_transit's draws), so the engine's stream keeps its order
   // E0 E1 U1 E2 U2 ... (nothing else draws from it between switches: fixed delays draw
@@ -234,10 +234,10 @@ class ExactEngine {
   // The rates recompute their total from the payoffs per event and draw the pair themselves
   // (GapRates).
   static constexpr bool kFromPayoffs = requires { Rates::kFromPayoffs; };
-  // The paper's case, three strategies with fixed delays and the protocols' kernels: draws the
-  // next switch's variates ahead (advance_drawn_ahead).
-  static constexpr bool kDrawAhead =
-      Size == 3 && std::same_as<Transit, PairQueues> && !kIncremental && !kFromPayoffs;
+  // The engines of fixed size with fixed delays and the protocols' kernels (the paper's three
+  // strategies; two populations of three, six): draws the next switch's variates ahead
+  // (advance_drawn_ahead).
+  static constexpr bool kDrawAhead = Size > 0 && kFixedDelays && !kIncremental && !kFromPayoffs;
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
