@@ -135,12 +135,12 @@ TEST(DelayQueues, ArrivalsInTimeOrderWithTheScanOfFewDelays) {
 TEST(DelayQueues, ArrivalsInTimeOrderWithTheHeapOfManyDelays) {
   static_assert(12 > EarliestFront::kScanLimit);
   testing::expect_arrivals_in_time_order<DelayQueues>(
-      12);  // 11 delays and the slot of t = 0: the heap
+      12);  // 11 delays and the slot of t = 0: the tree
 }
 
 TEST(DelayQueues, TiesLeaveInTheOrderOfOneSortedStore) {
   testing::expect_the_order_of_one_sorted_store<DelayQueues>(3);   // the scan
-  testing::expect_the_order_of_one_sorted_store<DelayQueues>(12);  // the heap
+  testing::expect_the_order_of_one_sorted_store<DelayQueues>(12);  // the tree
 }
 
 TEST(EarliestFront, SameOrderInBothModes) {

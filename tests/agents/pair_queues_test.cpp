@@ -95,12 +95,12 @@ TEST(PairQueues, ArrivalsInTimeOrderWithTheScanOfFewPairs) {
 
 TEST(PairQueues, ArrivalsInTimeOrderWithTheHeapOfManyPairs) {
   static_assert(20 > EarliestFront::kScanLimit);
-  testing::expect_arrivals_in_time_order<PairQueues>(5);  // 20 pairs: the heap
+  testing::expect_arrivals_in_time_order<PairQueues>(5);  // 20 pairs: the tree
 }
 
 TEST(PairQueues, TiesLeaveInTheOrderOfOneSortedStore) {
   testing::expect_the_order_of_one_sorted_store<PairQueues>(3);  // the scan
-  testing::expect_the_order_of_one_sorted_store<PairQueues>(5);  // the heap
+  testing::expect_the_order_of_one_sorted_store<PairQueues>(5);  // the tree
 }
 
 TEST(PairQueues, CountsInTransitPerDestination) {

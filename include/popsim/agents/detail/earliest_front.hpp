@@ -1,11 +1,17 @@
 // Which of several sorted queues of arrivals holds the earliest one. Each slot is a queue whose
 // front is an arrival (time, key), key its transit queue; the earliest is the least time, ties
-// to the lower key (the exact engine's order of arrivals). Slots enter when they become
-// non-empty and mostly only the earliest one changes afterwards (its front arrives), so two
-// operations carry the load: insert a slot and advance the top; a slot's front that became
-// earlier (a rare tie, or agents placed in transit at t = 0) has its own, slower, operation.
-// Up to kScanLimit slots a branch-free scan of the fronts is cheapest; beyond that, a binary
-// heap over the non-empty slots, O(log slots) per operation.
+// to the lower key (the exact engine's order of arrivals; when one key is at the front of two
+// slots, the slot of t = 0 and a delay's FIFO, the two arrivals are equal and either slot is
+// reported). Slots enter when they become non-empty and mostly only the earliest one changes
+// afterwards (its front arrives), so two operations carry the load: insert a slot and advance
+// the top; a slot's front that became earlier (a rare tie, or agents placed in transit at t = 0)
+// has its own operation.
+// Up to kScanLimit slots a scan of the fronts is cheapest; beyond that, a tournament (winner)
+// tree over the slots padded to a power of two: each inner node holds the earlier of its two
+// children, so a changed front recomputes its leaf's path to the root, log2(leaves) steps of one
+// comparison and two conditional moves each. It replaced a binary heap whose sift branches were
+// mispredicted (which FIFO arrives next is random): 9-12 % faster per event at n = 10 to 100
+// (bench/RESULTS.md, "Session 9: the earliest front as a tournament tree").
 //
 // kKeyIsSlot: every slot's key is the slot itself (PairQueues: a FIFO per transit queue), so the
 // scan compares times only, strictly, in slot order, and keeps no keys: measured about 4 ns per
@@ -15,6 +21,8 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -30,7 +38,12 @@ class BasicEarliestFront {
       time_.assign(static_cast<std::size_t>(slots), kNever);
       if constexpr (!kKeyIsSlot) key_.assign(static_cast<std::size_t>(slots), 0);
     } else {
-      heap_.reserve(static_cast<std::size_t>(slots));  // never reallocates
+      while (leaves_ < slots) leaves_ *= 2;
+      // Empty leaves (+infinity, key 0, their slot); every inner node the earlier child, which
+      // is slot 0's leaf.
+      tree_.assign(2 * static_cast<std::size_t>(leaves_), Node{0, order_bits(kNever)});
+      for (int s = 0; s < leaves_; ++s)
+        tree_[static_cast<std::size_t>(leaves_ + s)].tag = tag(0, s);
     }
   }
 
@@ -47,36 +60,29 @@ class BasicEarliestFront {
       scanned_ = std::max(scanned_, slot + 1);
       if (earlier(head, best_)) best_ = head;
     } else {
-      heap_push(head);
-      best_ = heap_.front();
+      replay(head);
     }
   }
   // The earliest slot's front left; (time, key) is its new front, time +infinity when it is now
-  // empty.
+  // empty (the key is then 0).
   void advance_top(double time, int key) {
     const Head head{time, key, best_.slot};
     if (scan_) {
       set_front(head);
       rescan();
     } else {
-      if (time < kNever)
-        heap_replace_top(head);
-      else
-        heap_pop();
-      best_ = heap_.empty() ? Head{kNever, 0, 0} : heap_.front();
+      replay(head);
     }
   }
-  // The front of non-empty `slot` became earlier: it is (time, key) now. O(slots) with the heap.
+  // The front of non-empty `slot` became earlier: it is (time, key) now.
   void advance_earlier(int slot, double time, int key) {
     const Head head{time, key, slot};
     if (scan_) {
       set_front(head);
+      if (earlier(head, best_)) best_ = head;
     } else {
-      std::size_t k = 0;
-      while (heap_[k].slot != slot) ++k;
-      heap_sift_up(k, head);
+      replay(head);
     }
-    if (earlier(head, best_)) best_ = head;
   }
 
  private:
@@ -125,38 +131,53 @@ class BasicEarliestFront {
     }
     best_ = Head{best_time, best_slot, best_slot};
   }
-  void heap_push(Head head) {
-    heap_.push_back(head);
-    heap_sift_up(heap_.size() - 1, head);
+
+  // A tree node: the earliest front below it as one 128-bit integer, (time, key, slot) from the
+  // most significant end, the time by order_bits: one unsigned comparison (cmp, sbb) orders two
+  // nodes by time, ties by key, then slot (a total order, whatever the shape of the tree), and
+  // two conditional moves choose. Compared as doubles, GCC made the tie test a branch.
+  struct Node {
+    std::uint64_t tag;   // key << 32 | slot
+    std::uint64_t time;  // order_bits(time)
+  };
+  __extension__ using Wide = unsigned __int128;
+  static Wide wide(const Node& node) { return Wide{node.time} << 64 | node.tag; }
+  static std::uint64_t tag(int key, int slot) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(key)) << 32 |
+           static_cast<std::uint32_t>(slot);
   }
-  // Puts `head` at position k and moves it up to its place.
-  void heap_sift_up(std::size_t k, Head head) {
-    while (k > 0) {
-      const std::size_t parent = (k - 1) / 2;
-      if (!earlier(head, heap_[parent])) break;
-      heap_[k] = heap_[parent];
-      k = parent;
-    }
-    heap_[k] = head;
+  static constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  // A double's bits as an unsigned integer of the same order (non-negative: the sign bit set;
+  // negative: every bit flipped), -0.0 as +0.0 (equal doubles, equal integers).
+  static std::uint64_t order_bits(double time) {
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(time);
+    bits = bits == kSign ? 0 : bits;
+    const std::uint64_t negative =
+        static_cast<std::uint64_t>(static_cast<std::int64_t>(bits) >> 63);
+    return bits ^ (negative | kSign);
   }
-  void heap_pop() {
-    const Head last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) heap_replace_top(last);
+  static double from_order_bits(std::uint64_t bits) {
+    const std::uint64_t non_negative =
+        static_cast<std::uint64_t>(static_cast<std::int64_t>(bits) >> 63);
+    return std::bit_cast<double>(bits ^ (~non_negative | kSign));
   }
-  // Puts `head` at the root and sifts it down.
-  void heap_replace_top(Head head) {
-    const std::size_t size = heap_.size();
-    std::size_t k = 0;
+  // `head` is its slot's front now: its leaf's path to the root is recomputed, each node the
+  // earlier of its two children (the one on the path just computed and its sibling): no branch
+  // but the loop's, log2(leaves) iterations every time.
+  void replay(const Head& head) {
+    Node* tree = tree_.data();
+    std::size_t k = static_cast<std::size_t>(leaves_ + head.slot);
+    Wide best = Wide{order_bits(head.time)} << 64 | tag(head.key, head.slot);
     for (;;) {
-      std::size_t child = 2 * k + 1;
-      if (child >= size) break;
-      if (child + 1 < size && earlier(heap_[child + 1], heap_[child])) ++child;
-      if (!earlier(heap_[child], head)) break;
-      heap_[k] = heap_[child];
-      k = child;
+      tree[k] = Node{static_cast<std::uint64_t>(best), static_cast<std::uint64_t>(best >> 64)};
+      if (k == 1) break;
+      const Wide sibling = wide(tree[k ^ 1]);
+      best = sibling < best ? sibling : best;
+      k >>= 1;
     }
-    heap_[k] = head;
+    const auto g = static_cast<std::uint64_t>(best);
+    best_ = Head{from_order_bits(static_cast<std::uint64_t>(best >> 64)), static_cast<int>(g >> 32),
+                 static_cast<int>(g & 0xffffffffu)};
   }
 
   bool scan_;
@@ -165,7 +186,9 @@ class BasicEarliestFront {
   int scanned_ = 1;
   std::vector<double> time_;  // per slot, +infinity when empty (scan mode only)
   std::vector<int> key_;      // per slot (scan mode only, unless kKeyIsSlot)
-  std::vector<Head> heap_;    // the non-empty slots (heap mode only)
+  int leaves_ = 1;            // tree mode: the slots padded to a power of two
+  std::vector<Node> tree_;    // tree mode: node 1 the root, k's children 2k and 2k + 1, slot s's
+                              // leaf leaves_ + s
   Head best_{kNever, 0, 0};
 };
 

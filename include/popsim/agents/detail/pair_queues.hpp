@@ -1,7 +1,7 @@
 // The agents in transit with fixed delays, as arrival times in one FIFO per transit pair: a
 // switch j -> i with d_ji > 0 takes exactly d_ji, so the arrivals of one ordered pair leave in
 // departure order (time_queue.hpp: 8 bytes per agent in pooled blocks). PairFront tracks
-// which pair arrives next (a scan of the fronts up to 8 pairs, a binary heap beyond). The store
+// which pair arrives next (a scan of the fronts up to 8 pairs, a tournament tree beyond). The store
 // of the three-strategy engine of one population, the paper's case (transit_store_for): its six
 // pair fronts are a branch-free scan, and its 8-byte entries cost less per trip than DelayQueues'
 // (time, pair) ones (delay_queues.hpp, the store of every other fixed-delay engine; bench/
