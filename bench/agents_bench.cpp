@@ -76,6 +76,10 @@ void BM_ExactEvent(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(sim.advance(forever));
     state.counters["arrival_share"] =
         static_cast<double>(sim.arrivals()) / static_cast<double>(sim.arrivals() + sim.switches());
+    // Candidates rejected by the thinning (no events, but calls timed here): the time per
+    // event is the time per call over 1 - null_share.
+    const auto calls = static_cast<double>(sim.arrivals() + sim.switches() + sim.rejections());
+    state.counters["null_share"] = static_cast<double>(sim.rejections()) / calls;
     return 0;
   });
   state.SetItemsProcessed(state.iterations());

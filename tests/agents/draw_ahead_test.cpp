@@ -20,8 +20,10 @@ namespace {
 
 using testing::paper_fig1;
 
+// The general loop without the thinning against a bound (which the engine of any n takes for
+// Smith on a linear game: another random path, the same law).
 template <int Size>
-using SmithEngine = ExactEngine<LinearPayoffs, Smith::Kernel, Size>;
+using SmithEngine = ExactEngine<LinearPayoffs, Smith::Kernel, Size, FixedDelayStore<Size>, false>;
 
 // The agents put in transit at t = 0 on the move 0 -> 2, arrival times drawn from the engine's
 // stream after its construction, as simulate_exact does.

@@ -188,6 +188,62 @@ TEST(AgentsSameLaw, Fig1ArrivingAtGivenTimesWithExponentialTransitTimes) {
   expect_same_law(s, {3, 10, 20, 60}, 3000);
 }
 
+// 4 to 13 strategies: the engine of any n with the protocols' kernels, thinned against a bound
+// on the total rate after count changes (rate_bound.hpp; GapRates from 14 strategies is thinned
+// too: gap_rates_same_law_test.cpp). N = 400 so that the bound stays within its 5 % of the
+// exact rate over several events and candidates are rejected (thinning_test.cpp counts them).
+Scenario dense_for_thinning(const std::string& name, Index n, Protocol protocol) {
+  Matrix A(n, n);
+  for (Index i = 0; i < n; ++i)
+    for (Index j = 0; j < n; ++j)
+      A(i, j) = std::cos(0.9 * static_cast<double>(i) + 1.1 * static_cast<double>(j * j));
+  Scenario s = testing::paper_fig1(400, 12.0);
+  s.name = name;
+  s.game = Game::matrix(A, Vector::Zero(n));
+  s.populations[0].protocol = std::move(protocol);
+  s.populations[0].delays = Delays::abs_diff(n, 0.3);
+  s.populations[0].delays.d(1, 3) = 0.0;  // 2 -> 4 joins at once
+  s.populations[0].x0 = Vector::Zero(n);
+  for (Index i = 0; i < n; ++i)
+    s.populations[0].x0[i] = 1.0 + 0.9 * std::sin(1.3 * static_cast<double>(i));
+  s.populations[0].x0 /= s.populations[0].x0.sum();
+  return s;
+}
+
+TEST(AgentsSameLaw, SmithOnADense6StrategyGameThinned) {
+  expect_same_law(dense_for_thinning("smith-thinned-6", 6, Protocol{Smith{0.1}}), {10, 40, 120},
+                  3000);
+}
+
+TEST(AgentsSameLaw, PairwiseOnADense6StrategyGameThinned) {
+  expect_same_law(dense_for_thinning("pairwise-thinned-6", 6, Protocol{Pairwise{0.5}}),
+                  {10, 40, 120}, 3000);
+}
+
+TEST(AgentsSameLaw, SmithOnADense10StrategyGameThinned) {
+  expect_same_law(dense_for_thinning("smith-thinned-10", 10, Protocol{Smith{0.06}}), {10, 40, 120},
+                  3000);
+}
+
+TEST(AgentsSameLaw, PairwiseOnADense10StrategyGameThinned) {
+  expect_same_law(dense_for_thinning("pairwise-thinned-10", 10, Protocol{Pairwise{0.5}}),
+                  {10, 40, 120}, 3000);
+}
+
+TEST(AgentsSameLaw, SmithOnAn8TaskCongestionGameThinned) {
+  const Index n = 8;
+  Scenario s = testing::paper_fig1(400, 12.0);
+  s.name = "congestion-thinned-8";
+  const Vector index = Vector::LinSpaced(n, 0.0, static_cast<double>(n - 1));
+  s.game = Game::congestion(0.1 * index.array().cos().abs(), 1.0 + 0.2 * index.array(), 2.0);
+  s.populations[0].protocol = Protocol{Smith{0.1}};
+  s.populations[0].delays = Delays::abs_diff(n, 0.2);
+  s.populations[0].x0 = Vector::Zero(n);
+  s.populations[0].x0[0] = 0.6;
+  s.populations[0].x0[n - 1] = 0.4;
+  expect_same_law(s, {10, 40, 120}, 3000);
+}
+
 // Many strategies on games whose count changes move few payoffs: the exact simulator takes
 // its incremental rates (GainTreeRates, O(log n) per event), the reference does not.
 Scenario cyclic56(const std::string& name, Protocol protocol) {

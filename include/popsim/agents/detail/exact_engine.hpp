@@ -43,6 +43,7 @@
 #include "popsim/agents/detail/payoff_kernels.hpp"
 #include "popsim/agents/detail/queue_transit_view.hpp"
 #include "popsim/agents/detail/random_transit.hpp"
+#include "popsim/agents/detail/rate_bound.hpp"
 #include "popsim/agents/detail/rate_kernels.hpp"
 #include "popsim/agents/detail/staged_transit.hpp"
 #include "popsim/agents/detail/transit_store.hpp"
@@ -64,7 +65,10 @@ using FixedDelayStore = std::conditional_t<Size == 3, PairQueues, DelayQueues>;
 // FixedDelayStore (FIFOs of arrivals per pair or per delay) for fixed delays, StagedTransit
 // (counts per stage) for exponential ones, RandomTransit (a calendar queue of arrival times)
 // for the other random ones; transit_store_for (transit_store.hpp) chooses.
-template <class Payoffs, class Rates, int Size = -1, class Transit = FixedDelayStore<Size>>
+// Bounded = false keeps the recomputation per event where the thinning against a bound would
+// apply (kBounded; tests/agents/draw_ahead_test.cpp's reference loop on three strategies).
+template <class Payoffs, class Rates, int Size = -1, class Transit = FixedDelayStore<Size>,
+          bool Bounded = true>
 class ExactEngine {
  public:
   using Counts = Eigen::Matrix<Count, Size, 1>;
@@ -88,6 +92,7 @@ class ExactEngine {
         weight_(initial.size()),
         lambda_(lambda),
         residual_(exponential1(rng)) {
+    if constexpr (kBounded) bound_ = RateBound<kPairwiseBound>(rates_.rho());
     resync();
   }
 
@@ -98,7 +103,11 @@ class ExactEngine {
   [[gnu::flatten]] AgentEvent advance(Time limit) {
     if constexpr (kDrawAhead) return advance_drawn_ahead(limit);
     for (;;) {  // loops only past stage completions inside transit (counted stages)
-      const double rate = lambda_ * rates_.scale() * total_weight_;
+      double rate;
+      if constexpr (kBounded)
+        rate = lambda_ * rate_;  // the bound B (thinning: switch_one() may reject)
+      else
+        rate = lambda_ * rates_.scale() * total_weight_;
       const Time t_arrival = queues_.next_time();
       const bool arrival_due = t_arrival <= limit;
       const Time until = arrival_due ? t_arrival : limit;
@@ -211,9 +220,16 @@ class ExactEngine {
     return QueueTransitView(queues_, n(), static_cast<double>(population_), now);
   }
   const Vector& payoffs() const { return payoffs_.p(); }
-  double switch_rate() const { return lambda_ * rates_.scale() * total_weight_; }
+  // The exact rate (with a bound in force, the rates are recomputed first).
+  double switch_rate() {
+    if constexpr (kBounded)
+      if (stale_) refresh_rates();
+    return lambda_ * rates_.scale() * total_weight_;
+  }
   std::uint64_t switches() const { return switches_; }
   std::uint64_t arrivals() const { return arrivals_; }
+  // Candidate switches rejected by the thinning against a bound (kBounded; no events).
+  std::uint64_t rejections() const { return rejections_; }
   // The last switch, from -> to.
   Index last_from() const { return last_from_; }
   Index last_to() const { return last_to_; }
@@ -238,6 +254,20 @@ class ExactEngine {
   // next switch's variates ahead (advance_drawn_ahead).
   static constexpr bool kDrawAhead =
       Size == 3 && std::same_as<Transit, PairQueues> && !kIncremental && !kFromPayoffs;
+  // Thinning against a bound (rate_bound.hpp): the engine of any n (not the fixed-size ones)
+  // with Smith or pairwise rates (the kernels or GapRates) on a linear or congestion game. A
+  // count change updates the payoffs and a bound B on the total rate instead of the rates; the
+  // rates are recomputed at the next candidate switch (or when B has grown past 1 + kTheta
+  // times the last exact rate), half or fewer of the recomputations of one per event.
+  static constexpr GainTotal kGainTotal = kGainTotalOf<Rates>;
+  static constexpr bool kPairwiseBound = kGainTotal == GainTotal::kPairwise;
+  static constexpr bool kBounded = Bounded && Size < 0 && !kIncremental &&
+                                   kGainTotal != GainTotal::kNone && requires(Payoffs & p) {
+    p.change_bounded(Index{}, Index{}, Count{}, 0);
+  };
+  // How far B may outgrow the last exact rate before it is recomputed instead (a tight bound
+  // rejects little; the law does not depend on it). bench/RESULTS.md, session 9.
+  static constexpr double kTheta = 0.05;
   // Fixed-size storage when Size > 0 (Eigen's Dynamic is -1): held inline, no indirection.
   using Doubles = Eigen::Matrix<double, Size, 1>;
 
@@ -253,9 +283,14 @@ class ExactEngine {
   }
 
   void change_count(Index k, int delta) {
+    if constexpr (kBounded)
+      if (!stale_) start_bound();
     counts_[k] += delta;
     if constexpr (Rates::kUsesShares) shares_[k] = share_of(k);
-    if constexpr (kIncremental) {
+    if constexpr (kBounded) {
+      bound_.changed(delta, payoffs_.change_bounded(n(), k, counts_[k], delta), n());
+      if constexpr (kFromPayoffs) rates_.count_changed(k, counts_[k]);
+    } else if constexpr (kIncremental) {
       payoffs_.change(n(), k, counts_[k], delta,
                       [this](Index i) { rates_.payoff_changed(i, payoffs_.p()[i]); });
       rates_.count_changed(k, counts_[k], shares_[k]);
@@ -273,6 +308,35 @@ class ExactEngine {
       total_weight_ = rates_.update(payoffs_.p());
     } else {
       recompute_weights();
+    }
+    if constexpr (kBounded) {
+      rate_ = exact_rate_ = rates_.scale() * total_weight_;
+      stale_ = false;
+    }
+  }
+
+  // The bound from the exact state before a count change (the rates are current): S and the
+  // payoffs' spread, O(n) once per run of count changes between two recomputations.
+  void start_bound() {
+    Count in_game = 0;
+    double low = payoffs_.p()[0], high = low;
+    for (Index i = 0; i < n(); ++i) {
+      in_game += counts_[i];
+      low = std::min(low, payoffs_.p()[i]);
+      high = std::max(high, payoffs_.p()[i]);
+    }
+    bound_.start(rate_, static_cast<double>(in_game), high - low);
+    stale_ = true;
+  }
+
+  // After an event's count changes: the bound, or the exact rates when the bound has outgrown
+  // the last exact rate by more than kTheta (NaN included) or when there is no bound.
+  void rates_after_change() {
+    if constexpr (kBounded) {
+      rate_ = bound_.rate();
+      if (!(rate_ <= (1.0 + kTheta) * exact_rate_)) refresh_rates();
+    } else {
+      refresh_rates();
     }
   }
 
@@ -297,7 +361,7 @@ class ExactEngine {
       queue = queues_.arrive();
     }
     change_count(queues_.to(queue), +1);
-    refresh_rates();
+    rates_after_change();
     ++arrivals_;
     assert(conserved());
     return true;
@@ -308,8 +372,23 @@ class ExactEngine {
   // the number of cumulative weights at or below u, counted without branches (conditional
   // moves): which strategy switches is random, so a branch per strategy would be mispredicted
   // about half the time.
+  // With a bound B in force (kBounded) the candidate is first thinned: the rates are made
+  // exact (total R), and the candidate is rejected when U B >= R (probability 1 - R / B: the
+  // agent does not revise; no event, nothing changes); else U B is uniform on [0, R) and
+  // selects the pair as the exact uniform would.
   bool switch_one() {
-    const double u = uniform01(*rng_) * total_weight_;
+    double u;
+    if constexpr (kBounded) {
+      const double candidate = uniform01(*rng_) * rate_;
+      if (stale_) refresh_rates();  // now rate_ = R
+      if (!(candidate < rate_)) {
+        ++rejections_;
+        return false;
+      }
+      u = candidate / rates_.scale();
+    } else {
+      u = uniform01(*rng_) * total_weight_;
+    }
     if constexpr (kIncremental || kFromPayoffs) {
       const auto [from, to] = rates_.sample(u);
       return move(from, to);
@@ -351,7 +430,7 @@ class ExactEngine {
       change_count(to, +1);
     else
       queues_.depart(queue, t_);
-    refresh_rates();
+    rates_after_change();
     ++switches_;
     assert(conserved());
     return true;
@@ -386,6 +465,13 @@ class ExactEngine {
   Doubles r_;       // raw weights: r_i = rates_.scale() * r_[i]
   Doubles weight_;  // c_i r_[i]
   double total_weight_ = 0.0;
+  // kBounded: the rate in force without lambda (the bound B, or the exact rate when !stale_),
+  // the last exact rate, whether the rates are stale, and the bound's state.
+  double rate_ = 0.0;
+  double exact_rate_ = 0.0;
+  bool stale_ = false;
+  RateBound<kPairwiseBound> bound_{0.0};
+  std::uint64_t rejections_ = 0;
   double lambda_;
   Time t_ = 0.0;
   double residual_;  // unit exponential still to run before the next switch

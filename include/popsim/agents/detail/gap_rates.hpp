@@ -62,6 +62,7 @@ class GapRates {
       above_[r] = r + 1 < n_ ? static_cast<double>(n_ - 1 - r) : 0.0;
   }
 
+  double rho() const { return rho_; }
   double scale() const {
     if constexpr (Pairwise) {
       const double in_game = below_[padded_ - 1];

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "popsim/core/types.hpp"
@@ -41,7 +42,18 @@ class PayoffsFromCounts {
 class LinearPayoffs : public PayoffsFromCounts<LinearGame> {
  public:
   LinearPayoffs(const LinearGame& game, Count population)
-      : PayoffsFromCounts(game, population), column_step_(game.A / population_) {}
+      : PayoffsFromCounts(game, population),
+        column_step_(game.A / population_),
+        step_spread_(game.size()) {
+    // |p_i| <= max |A| + max |c| (p = A x + c, x >= 0 summing to at most 1): a float step
+    // p_i + a_i differs from a_i by about eps |p_i + a_i| / 2 at most; 4 eps times that bound
+    // covers both ends of the spread with room to spare.
+    const double magnitude = game.A.size() > 0 ? game.A.cwiseAbs().maxCoeff() : 0.0;
+    const double offset = game.c.size() > 0 ? game.c.cwiseAbs().maxCoeff() : 0.0;
+    const double rounding = 4.0 * std::numeric_limits<double>::epsilon() * (magnitude + offset);
+    for (Index k = 0; k < game.size(); ++k)
+      step_spread_[k] = column_step_.col(k).maxCoeff() - column_step_.col(k).minCoeff() + rounding;
+  }
 
   // One agent more (delta = +1) or fewer (delta = -1) playing k; `count` is the new count; n
   // the number of strategies (a compile-time constant in fixed-size simulators).
@@ -53,9 +65,16 @@ class LinearPayoffs : public PayoffsFromCounts<LinearGame> {
     else
       for (Index i = 0; i < n; ++i) p[i] -= column[i];
   }
+  // The same, returning a bound on the spread max_i dp_i - min_i dp_i of the payoff change
+  // (RateBound: every gain p_j - p_i moves by at most that).
+  double change_bounded(Index n, Index k, Count count, int delta) {
+    change(n, k, count, delta);
+    return step_spread_[k];
+  }
 
  private:
   Matrix column_step_;  // A / N: the payoff change when one agent joins strategy k
+  Vector step_spread_;  // max - min of column k of A / N, plus the float steps' rounding
 };
 
 // A linear game whose columns are mostly zero (a cyclic game, local interaction): a count
@@ -124,6 +143,28 @@ class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
 
   void change(Index n, Index k, Count count, int delta) {
     change(n, k, count, delta, [](Index) {});
+  }
+  // The same, returning a bound on the spread max_i dp_i - min_i dp_i of the payoff change
+  // (RateBound). Only the payoffs on k's resource move; the others' change is 0 exactly, so 0
+  // is in the range (a larger bound when every strategy shares the resource: still a bound).
+  // The float differences are exact up to a relative eps (Sterbenz aside): 1e-12 covers them.
+  double change_bounded(Index n, Index k, Count count, int delta) {
+    double low = 0.0, high = 0.0;
+    if (game_.resource.empty()) {
+      const double before = p_[k];
+      change(n, k, count, delta);
+      low = high = p_[k] - before;
+    } else {
+      const Index r = game_.resource_of(k);
+      resource_count_[r] += delta;
+      for (Index i : on_resource_[static_cast<std::size_t>(r)]) {
+        const double before = p_[i];
+        p_[i] = payoff(i, resource_count_[r]);
+        low = std::min(low, p_[i] - before);
+        high = std::max(high, p_[i] - before);
+      }
+    }
+    return (std::max(high, 0.0) - std::min(low, 0.0)) * (1.0 + 1e-12);
   }
   // The same, reporting each payoff that changed to `changed`.
   template <class Changed>

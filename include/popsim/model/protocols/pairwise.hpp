@@ -51,6 +51,7 @@ struct Pairwise : RevisionScale {
       for (Index k = 0; k < n; ++k) order_[k] = k;
     }
     double scale() const { return scale_; }
+    double rho() const { return rho_; }
     template <class X, class P>
     void compute(Index n, const X& x, const P& p, double* w) {
       double s = 0.0;

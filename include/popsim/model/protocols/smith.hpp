@@ -58,6 +58,7 @@ struct Smith : RevisionScale {
       for (Index k = 0; k < n; ++k) order_[k] = k;
     }
     double scale() const { return rho_; }
+    double rho() const { return rho_; }
     template <class X, class P>
     void compute(Index n, const X& /*x*/, const P& p, double* w) {
       if (n <= kernel_detail::kDirectLimit) {
