@@ -221,11 +221,19 @@ TEST(AgentsSameLaw, PairwiseOnADense6StrategyGameThinned) {
 }
 
 TEST(AgentsSameLaw, SmithOnADense10StrategyGameThinned) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
+                  "thinned engine runs there in the 6-strategy and congestion cases)";
+#endif
   expect_same_law(dense_for_thinning("smith-thinned-10", 10, Protocol{Smith{0.06}}), {10, 40, 120},
                   3000);
 }
 
 TEST(AgentsSameLaw, PairwiseOnADense10StrategyGameThinned) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP() << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
+                  "thinned engine runs there in the 6-strategy and congestion cases)";
+#endif
   expect_same_law(dense_for_thinning("pairwise-thinned-10", 10, Protocol{Pairwise{0.5}}),
                   {10, 40, 120}, 3000);
 }
