@@ -119,15 +119,8 @@ BENCHMARK(BM_ExactRates)
 
 // cyclic(3) played by P classes of equal mass that share the game (P = 1: cyclic(3) itself).
 Scenario cyclic_classes(int classes, Count population) {
-  Scenario s = cyclic(3, population);
-  if (classes == 1) return s;
-  s.coupling = Coupling::kShared;
-  Population one = s.populations.front();
-  one.mass = 1.0 / classes;
-  s.populations.assign(static_cast<std::size_t>(classes), one);
-  for (int p = 0; p < classes; ++p)
-    s.populations[static_cast<std::size_t>(p)].name = "class" + std::to_string(p + 1);
-  return s;
+  const Scenario s = cyclic(3, population);
+  return classes == 1 ? s : testing::classes_sharing(s, classes);
 }
 
 void BM_ExactEventPopulations(benchmark::State& state) {

@@ -1,6 +1,7 @@
 // The paper's game as scenarios built in code, shared by the tests and the benchmarks.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "popsim/scenario/run.hpp"
@@ -37,6 +38,19 @@ inline Scenario paper_fig3(Count population = 100000, double horizon = 30.0) {
   s.name = "fig3";
   s.populations[0].rate = Algorithm1Spec{.lambda = 1.0, .delta = 0.25};
   return s;
+}
+
+// `classes` classes of s's one population, of equal mass, sharing its game (named class1,
+// class2, ...): with two classes of three strategies, the exact simulator's engine of six.
+inline Scenario classes_sharing(const Scenario& s, int classes) {
+  Scenario out = s;
+  out.coupling = Coupling::kShared;
+  Population one = s.populations.front();
+  one.mass = 1.0 / classes;
+  out.populations.assign(static_cast<std::size_t>(classes), one);
+  for (int p = 0; p < classes; ++p)
+    out.populations[static_cast<std::size_t>(p)].name = "class" + std::to_string(p + 1);
+  return out;
 }
 
 }  // namespace popsim::testing

@@ -57,17 +57,6 @@ SmithEngine<Size> make_engine(const Scenario& s, Engine& rng) {
 template <int Size>
 using ClassesEngine = ExactEngine<LinearPayoffs, UniformBlockRates<Smith::Kernel, 3>, Size>;
 
-Scenario two_classes(const Scenario& s) {
-  Scenario two = s;
-  two.coupling = Coupling::kShared;
-  Population one = s.populations.front();
-  one.mass = 0.5;
-  two.populations.assign(2, one);
-  two.populations[0].name = "class1";
-  two.populations[1].name = "class2";
-  return two;
-}
-
 template <int Size>
 ClassesEngine<Size> make_classes_engine(const Scenario& s, Engine& rng) {
   const Layout layout = s.layout();
@@ -151,7 +140,7 @@ TEST(DrawAhead, SameEventsWithForbiddenMoves) {
 }
 
 TEST(DrawAhead, TwoPopulationsOfThreeSameEventsAsTheLoop) {
-  Scenario s = two_classes(paper_fig1(20000));
+  Scenario s = testing::classes_sharing(paper_fig1(20000), 2);
   s.populations[1].delays.d(2, 1) = 0.0;  // class 2's move 2 -> 1 joins at once
   s.populations[1].delays.forbid(0, 1);   // and its revisions choosing 0 -> 1 are null
   Engine rng_ahead = stream(8, 0), rng_loop = stream(8, 0);

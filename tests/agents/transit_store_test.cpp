@@ -43,13 +43,8 @@ TEST(TransitStore, FixedDelaysKeepFifosPerPairOnlyForThreeStrategiesOfOnePopulat
   four.populations[0].x0 = Vector::Constant(4, 0.25);
   four.populations[0].y0 = Vector::Zero(4);
   EXPECT_EQ(transit_store_for(four, flat_delays(four)), TransitStore::kDelayQueues);
-  Scenario two = s;  // two classes of three sharing the game (the Size == 6 engine): per delay
-  two.coupling = Coupling::kShared;
-  Population one = s.populations.front();
-  one.mass = 0.5;
-  two.populations.assign(2, one);
-  two.populations[0].name = "class1";
-  two.populations[1].name = "class2";
+  // two classes of three sharing the game (the Size == 6 engine): per delay
+  const Scenario two = testing::classes_sharing(s, 2);
   EXPECT_EQ(transit_store_for(two, flat_delays(two)), TransitStore::kDelayQueues);
 }
 
