@@ -211,19 +211,30 @@ Scenario dense_for_thinning(const std::string& name, Index n, Protocol protocol)
 }
 
 TEST(AgentsSameLaw, SmithOnADense6StrategyGameThinned) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP()
+      << "3000 replicates: seconds in release, a minute and a half under ASan (the "
+         "thinned engine runs there in the congestion case and tests/agents/thinning_test)";
+#endif
   expect_same_law(dense_for_thinning("smith-thinned-6", 6, Protocol{Smith{0.1}}), {10, 40, 120},
                   3000);
 }
 
 TEST(AgentsSameLaw, PairwiseOnADense6StrategyGameThinned) {
+#ifdef POPSIM_UNDER_ASAN
+  GTEST_SKIP()
+      << "3000 replicates: seconds in release, a minute and a half under ASan (the "
+         "thinned engine runs there in the congestion case and tests/agents/thinning_test)";
+#endif
   expect_same_law(dense_for_thinning("pairwise-thinned-6", 6, Protocol{Pairwise{0.5}}),
                   {10, 40, 120}, 3000);
 }
 
 TEST(AgentsSameLaw, SmithOnADense10StrategyGameThinned) {
 #ifdef POPSIM_UNDER_ASAN
-  GTEST_SKIP() << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
-                  "thinned engine runs there in the 6-strategy and congestion cases)";
+  GTEST_SKIP()
+      << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
+         "thinned engine runs there in the congestion case and tests/agents/thinning_test)";
 #endif
   expect_same_law(dense_for_thinning("smith-thinned-10", 10, Protocol{Smith{0.06}}), {10, 40, 120},
                   3000);
@@ -231,8 +242,9 @@ TEST(AgentsSameLaw, SmithOnADense10StrategyGameThinned) {
 
 TEST(AgentsSameLaw, PairwiseOnADense10StrategyGameThinned) {
 #ifdef POPSIM_UNDER_ASAN
-  GTEST_SKIP() << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
-                  "thinned engine runs there in the 6-strategy and congestion cases)";
+  GTEST_SKIP()
+      << "3000 replicates of 10 strategies: seconds in release, minutes under ASan (the "
+         "thinned engine runs there in the congestion case and tests/agents/thinning_test)";
 #endif
   expect_same_law(dense_for_thinning("pairwise-thinned-10", 10, Protocol{Pairwise{0.5}}),
                   {10, 40, 120}, 3000);
