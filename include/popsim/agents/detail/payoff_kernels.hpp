@@ -148,41 +148,39 @@ class CongestionPayoffs : public PayoffsFromCounts<CongestionGame> {
   // (RateBound). Only the payoffs on k's resource move; the others' change is 0 exactly, so 0
   // is in the range (a larger bound when every strategy shares the resource: still a bound).
   // The float differences are exact up to a relative eps (Sterbenz aside): 1e-12 covers them.
-  double change_bounded(Index n, Index k, Count count, int delta) {
+  double change_bounded(Index /*n*/, Index k, Count count, int delta) {
     double low = 0.0, high = 0.0;
-    if (game_.resource.empty()) {
-      const double before = p_[k];
-      change(n, k, count, delta);
-      low = high = p_[k] - before;
-    } else {
-      const Index r = game_.resource_of(k);
-      resource_count_[r] += delta;
-      for (Index i : on_resource_[static_cast<std::size_t>(r)]) {
-        const double before = p_[i];
-        p_[i] = payoff(i, resource_count_[r]);
-        low = std::min(low, p_[i] - before);
-        high = std::max(high, p_[i] - before);
-      }
-    }
+    move_payoffs(k, count, delta, [&](Index i, double before) {
+      low = std::min(low, p_[i] - before);
+      high = std::max(high, p_[i] - before);
+    });
     return (std::max(high, 0.0) - std::min(low, 0.0)) * (1.0 + 1e-12);
   }
   // The same, reporting each payoff that changed to `changed`.
   template <class Changed>
   void change(Index /*n*/, Index k, Count count, int delta, Changed&& changed) {
+    move_payoffs(k, count, delta, [&](Index i, double /*before*/) { changed(i); });
+  }
+
+ private:
+  // Recomputes the payoffs that k's count change moves (k's own, or those on its resource) and
+  // reports each to moved(i, its payoff before).
+  template <class Moved>
+  void move_payoffs(Index k, Count count, int delta, Moved&& moved) {
     if (game_.resource.empty()) {
+      const double before = p_[k];
       p_[k] = payoff(k, count);
-      changed(k);
+      moved(k, before);
       return;
     }
     const Index r = game_.resource_of(k);
     resource_count_[r] += delta;
     for (Index i : on_resource_[static_cast<std::size_t>(r)]) {
+      const double before = p_[i];
       p_[i] = payoff(i, resource_count_[r]);
-      changed(i);
+      moved(i, before);
     }
   }
-
- private:
   double payoff(Index i, Count load_count) const {
     const double share = static_cast<double>(load_count) / population_;
     const double load = game_.exponent == 1.0 ? share : std::pow(share, game_.exponent);
